@@ -1,0 +1,2 @@
+add_executable(mapsim main.cpp render_command.cpp compare_command.cpp)
+target_link_libraries(mapsim PRIVATE mapsim_scenes mapsim_renderer mapsim_common mapsim_options CLI11::CLI11)

@@ -1,0 +1,10 @@
+#pragma once
+// Each subcommand lives in its own file: it declares its flags and calls one library function.
+#include <CLI/CLI.hpp>
+
+namespace mapsim::cli {
+
+void add_render_command(CLI::App& app);
+void add_compare_command(CLI::App& app);
+
+}  // namespace mapsim::cli

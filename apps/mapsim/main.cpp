@@ -1,0 +1,26 @@
+// mapsim: one executable, one subcommand per job (docs/cli.md).
+#include <cstdio>
+#include <exception>
+
+#include "commands.hpp"
+#include "mapsim/common/error.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"MAPSim: multi-agent perception datasets and benchmarks, rendered headlessly on the CPU"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "mapsim 0.1.0");
+  mapsim::cli::add_render_command(app);
+  mapsim::cli::add_compare_command(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const mapsim::Error& e) {
+    std::fprintf(stderr, "mapsim: error: %s\n", e.what());
+    return 1;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "mapsim: unexpected error: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

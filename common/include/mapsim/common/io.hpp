@@ -1,0 +1,38 @@
+#pragma once
+// File I/O with the guarantee that a file appears complete under its final name or not at all.
+#include "mapsim/common/image.hpp"
+
+#include <filesystem>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace mapsim {
+
+namespace fs = std::filesystem;
+
+// Writes bytes to `path.tmp`, flushes, then renames onto `path`. Throws mapsim::Error naming the path.
+void write_file_atomic(const fs::path& path, std::span<const uint8_t> bytes);
+void write_text_atomic(const fs::path& path, const std::string& text);
+std::vector<uint8_t> read_file(const fs::path& path);
+std::string read_text(const fs::path& path);
+
+// Creates `dir` (and parents) and checks that a file can be created in it; throws naming `dir`.
+void ensure_writable_dir(const fs::path& dir);
+// Checks, without creating anything, that `dir` is a writable folder or could be created as one.
+void check_can_create_dir(const fs::path& dir);
+
+// PNG (8-bit RGB, 8-bit grey, 16-bit grey), deterministic bytes.
+std::vector<uint8_t> encode_png(const Image<Rgb8>& image);
+std::vector<uint8_t> encode_png(const Image<uint8_t>& image);
+std::vector<uint8_t> encode_png(const Image<uint16_t>& image);
+Image<Rgb8> read_png_rgb(const fs::path& path);
+Image<uint8_t> read_png_u8(const fs::path& path);
+Image<uint16_t> read_png_u16(const fs::path& path);
+
+// NumPy .npy (format 1.0, little-endian float32), shape (H, W) or (H, W, C).
+std::vector<uint8_t> encode_npy(const float* data, std::span<const size_t> shape);
+std::vector<uint8_t> encode_npy(const Image<float>& image);
+Image<float> read_npy_f32(const fs::path& path);
+
+}  // namespace mapsim

@@ -1,0 +1,199 @@
+#include "mapsim/common/io.hpp"
+
+#include <fmt/format.h>
+#include <linux/magic.h>
+#include <sys/statfs.h>
+#include <sys/statvfs.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <sstream>
+
+namespace mapsim {
+
+namespace {
+
+std::string errno_text() { return std::strerror(errno); }
+
+// The pid keeps temporaries of concurrent writers (MPI ranks, shards) apart.
+fs::path temporary_name(const fs::path& path) {
+  return path.parent_path() / fmt::format(".{}.{}.tmp", path.filename().string(), ::getpid());
+}
+
+template <typename T>
+cv::Mat wrap(const Image<T>& image, int cv_type) {
+  return cv::Mat(image.height(), image.width(), cv_type, const_cast<T*>(image.data()));
+}
+
+std::vector<uint8_t> encode(const cv::Mat& mat) {
+  std::vector<uint8_t> bytes;
+  // Fixed compression level: the same image always gives the same bytes.
+  if (!cv::imencode(".png", mat, bytes, {cv::IMWRITE_PNG_COMPRESSION, 3}))
+    throw_error("could not encode a {}x{} PNG", mat.cols, mat.rows);
+  return bytes;
+}
+
+cv::Mat read_png(const fs::path& path, int expected_type, const char* what) {
+  if (!fs::exists(path)) throw_error("{}: no such file", path.string());
+  cv::Mat mat = cv::imread(path.string(), cv::IMREAD_UNCHANGED);
+  if (mat.empty()) throw_error("{}: not a readable PNG image", path.string());
+  if (mat.type() != expected_type)
+    throw_error("{}: expected a {} PNG, found {} channel(s) of depth {}", path.string(), what,
+                mat.channels(), mat.depth() == CV_16U ? 16 : 8);
+  return mat;
+}
+
+template <typename T>
+Image<T> to_image(const cv::Mat& mat) {
+  Image<T> image(mat.cols, mat.rows);
+  for (int y = 0; y < mat.rows; ++y)
+    std::memcpy(&image(0, y), mat.ptr(y), sizeof(T) * static_cast<size_t>(mat.cols));
+  return image;
+}
+
+}  // namespace
+
+void write_file_atomic(const fs::path& path, std::span<const uint8_t> bytes) {
+  const fs::path tmp = temporary_name(path);
+  std::FILE* file = std::fopen(tmp.c_str(), "wb");
+  if (!file) throw_error("{}: cannot create file: {}", path.string(), errno_text());
+  const bool written = std::fwrite(bytes.data(), 1, bytes.size(), file) == bytes.size();
+  const bool flushed = std::fflush(file) == 0;
+  const int saved_errno = errno;
+  const bool closed = std::fclose(file) == 0;
+  if (!written || !flushed || !closed) {
+    std::remove(tmp.c_str());
+    errno = saved_errno;
+    throw_error("{}: write failed: {}", path.string(), errno_text());
+  }
+  std::error_code ec;
+  fs::rename(tmp, path, ec);
+  if (ec) {
+    std::remove(tmp.c_str());
+    throw_error("{}: cannot rename into place: {}", path.string(), ec.message());
+  }
+}
+
+void write_text_atomic(const fs::path& path, const std::string& text) {
+  write_file_atomic(path, std::span(reinterpret_cast<const uint8_t*>(text.data()), text.size()));
+}
+
+std::vector<uint8_t> read_file(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw_error("{}: cannot open for reading", path.string());
+  std::vector<uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (in.bad()) throw_error("{}: read failed", path.string());
+  return bytes;
+}
+
+std::string read_text(const fs::path& path) {
+  const auto bytes = read_file(path);
+  return std::string(bytes.begin(), bytes.end());
+}
+
+void ensure_writable_dir(const fs::path& dir) {
+  if (dir.empty()) throw_error("output folder: empty path");
+  std::error_code ec;
+  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
+    throw_error("{}: exists and is not a folder", dir.string());
+  fs::create_directories(dir, ec);
+  if (ec) throw_error("{}: cannot create folder: {}", dir.string(), ec.message());
+  const fs::path probe = dir / fmt::format(".mapsim-write-probe.{}", ::getpid());
+  std::FILE* file = std::fopen(probe.c_str(), "wb");
+  if (!file) throw_error("{}: folder is not writable: {}", dir.string(), errno_text());
+  std::fclose(file);
+  std::remove(probe.c_str());
+}
+
+void check_can_create_dir(const fs::path& dir) {
+  if (dir.empty()) throw_error("output folder: empty path");
+  std::error_code ec;
+  fs::path existing = fs::absolute(dir, ec);
+  while (!fs::exists(existing, ec) && existing.has_parent_path() && existing != existing.parent_path())
+    existing = existing.parent_path();
+  if (!fs::is_directory(existing, ec))
+    throw_error("{}: cannot be created as a folder ({} is not a folder)", dir.string(), existing.string());
+  // access() answers yes to root everywhere; /proc, /sys and read-only mounts still refuse new files.
+  struct statfs fs_info {};
+  struct statvfs vfs_info {};
+  const bool pseudo = ::statfs(existing.c_str(), &fs_info) == 0 &&
+                      (fs_info.f_type == PROC_SUPER_MAGIC || fs_info.f_type == SYSFS_MAGIC);
+  const bool read_only = ::statvfs(existing.c_str(), &vfs_info) == 0 && (vfs_info.f_flag & ST_RDONLY);
+  if (::access(existing.c_str(), W_OK | X_OK) != 0 || pseudo || read_only)
+    throw_error("{}: folder is not writable ({})", dir.string(), existing.string());
+}
+
+std::vector<uint8_t> encode_png(const Image<Rgb8>& image) {
+  cv::Mat bgr;
+  cv::cvtColor(wrap(image, CV_8UC3), bgr, cv::COLOR_RGB2BGR);
+  return encode(bgr);
+}
+std::vector<uint8_t> encode_png(const Image<uint8_t>& image) { return encode(wrap(image, CV_8UC1)); }
+std::vector<uint8_t> encode_png(const Image<uint16_t>& image) { return encode(wrap(image, CV_16UC1)); }
+
+Image<Rgb8> read_png_rgb(const fs::path& path) {
+  cv::Mat rgb;
+  cv::cvtColor(read_png(path, CV_8UC3, "8-bit RGB"), rgb, cv::COLOR_BGR2RGB);
+  return to_image<Rgb8>(rgb);
+}
+Image<uint8_t> read_png_u8(const fs::path& path) { return to_image<uint8_t>(read_png(path, CV_8UC1, "8-bit grey")); }
+Image<uint16_t> read_png_u16(const fs::path& path) {
+  return to_image<uint16_t>(read_png(path, CV_16UC1, "16-bit grey"));
+}
+
+std::vector<uint8_t> encode_npy(const float* data, std::span<const size_t> shape) {
+  std::string shape_text;
+  size_t count = 1;
+  for (size_t extent : shape) {
+    shape_text += fmt::format("{}, ", extent);
+    count *= extent;
+  }
+  if (shape.size() > 1) shape_text.resize(shape_text.size() - 2);
+  std::string header =
+      fmt::format("{{'descr': '<f4', 'fortran_order': False, 'shape': ({}), }}", shape_text);
+  // Magic (6) + version (2) + header length (2) + header, padded with spaces to a multiple of 64.
+  const size_t unpadded = 10 + header.size() + 1;
+  header.append((64 - unpadded % 64) % 64, ' ');
+  header.push_back('\n');
+  std::vector<uint8_t> bytes = {0x93, 'N', 'U', 'M', 'P', 'Y', 1, 0};
+  bytes.push_back(static_cast<uint8_t>(header.size() & 0xff));
+  bytes.push_back(static_cast<uint8_t>(header.size() >> 8));
+  bytes.insert(bytes.end(), header.begin(), header.end());
+  const auto* raw = reinterpret_cast<const uint8_t*>(data);
+  bytes.insert(bytes.end(), raw, raw + count * sizeof(float));
+  return bytes;
+}
+
+std::vector<uint8_t> encode_npy(const Image<float>& image) {
+  const size_t shape[] = {static_cast<size_t>(image.height()), static_cast<size_t>(image.width())};
+  return encode_npy(image.data(), shape);
+}
+
+Image<float> read_npy_f32(const fs::path& path) {
+  const auto bytes = read_file(path);
+  const auto fail = [&](const char* why) -> Image<float> { throw_error("{}: not a float32 .npy image: {}", path.string(), why); };
+  if (bytes.size() < 10 || bytes[0] != 0x93 || std::memcmp(&bytes[1], "NUMPY", 5) != 0) return fail("bad magic");
+  if (bytes[6] != 1) return fail("only format version 1.0 is read");
+  const size_t header_len = bytes[8] | (static_cast<size_t>(bytes[9]) << 8);
+  if (10 + header_len > bytes.size()) return fail("truncated header");
+  const std::string header(bytes.begin() + 10, bytes.begin() + 10 + static_cast<long>(header_len));
+  if (header.find("'descr': '<f4'") == std::string::npos) return fail("dtype is not '<f4'");
+  if (header.find("'fortran_order': False") == std::string::npos) return fail("Fortran order");
+  const size_t open = header.find("'shape': (");
+  if (open == std::string::npos) return fail("no shape");
+  int height = 0, width = 0;
+  if (std::sscanf(header.c_str() + open + 10, "%d, %d)", &height, &width) != 2 || height < 0 || width < 0)
+    return fail("shape is not (H, W)");
+  const size_t payload = static_cast<size_t>(height) * static_cast<size_t>(width) * sizeof(float);
+  if (bytes.size() != 10 + header_len + payload) return fail("payload size does not match the shape");
+  Image<float> image(width, height);
+  std::memcpy(image.data(), bytes.data() + 10 + header_len, payload);
+  return image;
+}
+
+}  // namespace mapsim

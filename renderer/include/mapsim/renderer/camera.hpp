@@ -1,0 +1,39 @@
+#pragma once
+// Pinhole camera with the OpenCV convention: camera frame x right, y down, z forward; pixel (u, v) has
+// its centre at (x + 0.5, y + 0.5); K = [fx 0 cx; 0 fy cy; 0 0 1] in pixels.
+#include "mapsim/common/math.hpp"
+
+#include <optional>
+
+namespace mapsim {
+
+struct Intrinsics {
+  int width = 0;
+  int height = 0;
+  double fx = 0, fy = 0, cx = 0, cy = 0;
+
+  // Square pixels, principal point at the image centre, `hfov_deg` the horizontal field of view.
+  static Intrinsics from_hfov(int width, int height, double hfov_deg);
+  static Intrinsics from_K(int width, int height, const Mat3d& K);
+  Mat3d K() const;
+  // Throws mapsim::Error for a zero or negative size, non-finite or non-positive focal lengths.
+  void validate() const;
+};
+
+struct Camera {
+  Intrinsics intrinsics;
+  Pose world_from_camera = Pose::Identity();
+
+  // Direction of the ray through continuous pixel coordinates (u, v), camera frame, with z = 1.
+  Vec3d ray_camera(double u, double v) const;
+  // Pixel coordinates of a world point, or nullopt when it is behind the camera (z <= 0).
+  std::optional<Vec2d> project(const Vec3d& point_world) const;
+  // World point seen at (u, v) with planar depth z.
+  Vec3d unproject(double u, double v, double depth_planar) const;
+};
+
+// world_from_camera for a camera at `eye` looking at `target`, image up towards `up`.
+// Throws mapsim::Error when eye == target or the view direction is parallel to `up`.
+Pose look_at(const Vec3d& eye, const Vec3d& target, const Vec3d& up = Vec3d::UnitZ());
+
+}  // namespace mapsim

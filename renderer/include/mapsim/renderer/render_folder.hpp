@@ -1,0 +1,44 @@
+#pragma once
+// The folder that `mapsim render` writes (SPEC section 12) and `mapsim compare` reads:
+// rgb.png, depth.npy, labels.png, instances.png, labels_color.png, camera.json (+ normals.npy).
+#include "mapsim/renderer/render.hpp"
+
+#include <filesystem>
+#include <string>
+
+namespace mapsim {
+
+// Writes every file atomically; on failure removes what it wrote and throws mapsim::Error.
+void write_render_folder(const std::filesystem::path& dir, const Camera& camera, const RenderOutput& output);
+
+struct RenderFolder {
+  Camera camera;
+  Image<Rgb8> rgb;
+  Image<float> depth_planar;
+  Image<uint8_t> labels;
+  Image<uint16_t> instances;
+};
+RenderFolder read_render_folder(const std::filesystem::path& dir);
+
+struct CompareTolerances {
+  double min_psnr_db = 30.0;          // RGB PSNR
+  double min_label_agreement = 0.99;  // fraction of pixels with the same class
+  double max_depth_error_m = 0.01;    // 99th percentile of |depth difference| where both hit
+};
+
+struct CompareResult {
+  double psnr_db = 0;              // +inf for identical RGB
+  double label_agreement = 0;
+  double instance_agreement = 0;
+  double hit_agreement = 0;        // fraction of pixels where both hit or both miss
+  double depth_error_median_m = 0; // over pixels where both hit
+  double depth_error_p99_m = 0;
+  bool passed = false;
+  std::string summary;  // one line per figure, with its tolerance
+};
+
+// Throws mapsim::Error when a folder is unreadable or the two differ in size.
+CompareResult compare_render_folders(const std::filesystem::path& a, const std::filesystem::path& b,
+                                     const CompareTolerances& tolerances);
+
+}  // namespace mapsim

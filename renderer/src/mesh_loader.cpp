@@ -1,0 +1,296 @@
+#include "mapsim/renderer/mesh_loader.hpp"
+
+#include "mapsim/common/error.hpp"
+
+#include <assimp/Importer.hpp>
+#include <assimp/material.h>
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+#include <fmt/format.h>
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <memory>
+#include <optional>
+#include <utility>
+
+namespace mapsim {
+
+LabelRule LabelRule::make(const std::string& pattern, uint8_t class_id) {
+  try {
+    return LabelRule{pattern, std::regex(pattern, std::regex::ECMAScript), class_id};
+  } catch (const std::regex_error& error) {
+    throw_error("label rule '{}': not a valid regular expression: {}", pattern, error.what());
+  }
+}
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// FindInvalidData is left out: it drops a mesh with NaN/inf positions (and then reports only "No meshes
+// remaining"), where we want the file rejected with the offending mesh named.
+constexpr unsigned kPostProcessing =
+    aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_SortByPType;
+
+Mat4d to_eigen(const aiMatrix4x4& m) {
+  Mat4d out;
+  out << m.a1, m.a2, m.a3, m.a4, m.b1, m.b2, m.b3, m.b4, m.c1, m.c2, m.c3, m.c4, m.d1, m.d2, m.d3, m.d4;
+  return out;
+}
+
+// world_from_file * up-axis rotation * unit scale, as one affine matrix.
+Mat4d world_from_file_units(const MeshLoadOptions& options) {
+  Mat4d up = Mat4d::Identity();
+  if (options.up == UpAxis::kY) {
+    // File (x, y, z) -> world (x, -z, y): file +y becomes world +z.
+    up.topLeftCorner<3, 3>() << 1, 0, 0, 0, 0, -1, 0, 1, 0;
+  }
+  Mat4d scale = Mat4d::Identity();
+  scale.topLeftCorner<3, 3>() *= options.unit_scale;
+  return options.world_from_file.matrix() * up * scale;
+}
+
+std::string mesh_name(const aiScene& ai_scene, unsigned index) {
+  const aiMesh& mesh = *ai_scene.mMeshes[index];
+  return mesh.mName.length > 0 ? std::string(mesh.mName.C_Str()) : fmt::format("mesh{}", index);
+}
+
+// Must run before JoinIdenticalVertices, which can merge a NaN vertex into a finite one and so hide it.
+void reject_non_finite_vertices(const aiScene& ai_scene, const std::string& file) {
+  for (unsigned m = 0; m < ai_scene.mNumMeshes; ++m) {
+    const aiMesh& mesh = *ai_scene.mMeshes[m];
+    for (unsigned v = 0; v < mesh.mNumVertices; ++v) {
+      const aiVector3D& p = mesh.mVertices[v];
+      if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
+        throw_error("{}: mesh '{}': vertex {} is not finite ({}, {}, {})", file, mesh_name(ai_scene, m), v,
+                    p.x, p.y, p.z);
+    }
+  }
+}
+
+bool has_surfaces(const aiScene& ai_scene) {
+  for (unsigned m = 0; m < ai_scene.mNumMeshes; ++m)
+    if (ai_scene.mMeshes[m]->mPrimitiveTypes & (aiPrimitiveType_TRIANGLE | aiPrimitiveType_POLYGON)) return true;
+  return false;
+}
+
+float srgb_to_linear(float c) {
+  return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f);
+}
+
+// fmax/fmin map NaN to the other argument, so a NaN colour channel becomes 0.
+float unit_clamp(float c) { return std::fmin(std::fmax(c, 0.0f), 1.0f); }
+
+Image<Rgb8> from_bgr(const cv::Mat& bgr) {
+  Image<Rgb8> image(bgr.cols, bgr.rows);
+  for (int y = 0; y < bgr.rows; ++y)
+    for (int x = 0; x < bgr.cols; ++x) {
+      const cv::Vec3b& p = bgr.at<cv::Vec3b>(y, x);
+      image(x, y) = Rgb8{p[2], p[1], p[0]};
+    }
+  return image;
+}
+
+std::optional<Image<Rgb8>> decode_embedded(const aiTexture& texture) {
+  if (texture.mHeight == 0) {
+    // Compressed (PNG, JPEG, ...): mWidth is the byte count.
+    const cv::Mat bytes(1, static_cast<int>(texture.mWidth), CV_8UC1, texture.pcData);
+    const cv::Mat bgr = cv::imdecode(bytes, cv::IMREAD_COLOR);
+    if (bgr.empty()) return std::nullopt;
+    return from_bgr(bgr);
+  }
+  Image<Rgb8> image(static_cast<int>(texture.mWidth), static_cast<int>(texture.mHeight));
+  for (size_t i = 0; i < image.size(); ++i) {
+    const aiTexel& t = texture.pcData[i];
+    image.data()[i] = Rgb8{t.r, t.g, t.b};
+  }
+  return image;
+}
+
+// `file`, or else a file in its folder whose name differs only in case: files made on Windows (3DS above
+// all) name "TEST.PNG" what lies on disk as test.png. Empty when there is neither.
+fs::path find_ignoring_case(const fs::path& file) {
+  std::error_code error;
+  if (fs::is_regular_file(file, error)) return file;
+  const auto lower = [](std::string name) {
+    for (char& c : name) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return name;
+  };
+  const std::string wanted = lower(file.filename().string());
+  for (fs::directory_iterator it(file.parent_path(), error); !error && it != fs::directory_iterator();
+       it.increment(error))
+    if (lower(it->path().filename().string()) == wanted && it->is_regular_file(error)) return it->path();
+  return {};
+}
+
+// The scene materials made for the assimp materials that the loaded objects use, created on first use;
+// objects whose materials name the same texture share one image.
+class MaterialTable {
+ public:
+  MaterialTable(const aiScene& ai_scene, const fs::path& mesh_path, uint32_t first_index)
+      : ai_scene_(ai_scene), mesh_path_(mesh_path), first_index_(first_index) {}
+
+  // The scene index of assimp material `ai_index`.
+  uint32_t index(unsigned ai_index) {
+    const auto [it, inserted] = scene_index_.try_emplace(ai_index, 0);
+    if (inserted) {
+      it->second = first_index_ + static_cast<uint32_t>(materials_.size());
+      materials_.push_back(make(*ai_scene_.mMaterials[ai_index]));
+    }
+    return it->second;
+  }
+
+  const Material& operator[](uint32_t scene_index) const { return materials_[scene_index - first_index_]; }
+  std::vector<Material>& materials() { return materials_; }
+
+ private:
+  Material make(const aiMaterial& ai_material) {
+    Material material;
+    material.name = ai_material.GetName().C_Str();
+    aiColor4D color;
+    // glTF's base colour factor is linear already; other formats' diffuse colours are sRGB-encoded.
+    if (ai_material.Get(AI_MATKEY_BASE_COLOR, color) == AI_SUCCESS) {
+      material.albedo = Vec3f(unit_clamp(color.r), unit_clamp(color.g), unit_clamp(color.b));
+    } else if (ai_material.Get(AI_MATKEY_COLOR_DIFFUSE, color) == AI_SUCCESS) {
+      material.albedo = Vec3f(srgb_to_linear(unit_clamp(color.r)), srgb_to_linear(unit_clamp(color.g)),
+                              srgb_to_linear(unit_clamp(color.b)));
+    }
+    aiString path;
+    if (ai_material.GetTexture(aiTextureType_BASE_COLOR, 0, &path) == AI_SUCCESS ||
+        ai_material.GetTexture(aiTextureType_DIFFUSE, 0, &path) == AI_SUCCESS)
+      material.texture = texture(path.C_Str());
+    return material;
+  }
+
+  // Null, with one warning per path, when the texture cannot be found or decoded.
+  std::shared_ptr<const Image<Rgb8>> texture(const std::string& path) {
+    const auto [it, inserted] = textures_.try_emplace(path);
+    if (!inserted) return it->second;
+    std::optional<Image<Rgb8>> image = load_texture(path);
+    if (image && !image->empty()) {
+      it->second = std::make_shared<const Image<Rgb8>>(std::move(*image));
+    } else {
+      fmt::print(stderr, "warning: {}: texture '{}' is missing or unreadable; using the material colour only\n",
+                 mesh_path_.string(), path);
+    }
+    return it->second;
+  }
+
+  std::optional<Image<Rgb8>> load_texture(const std::string& path) const {
+    try {
+      if (const aiTexture* embedded = ai_scene_.GetEmbeddedTexture(path.c_str())) return decode_embedded(*embedded);
+      if (path.starts_with('*')) return std::nullopt;  // an embedded reference whose texture is absent
+      std::string portable = path;
+      std::replace(portable.begin(), portable.end(), '\\', '/');  // files written on Windows
+      // Absolute paths stay absolute; checked first because imread prints its own warning when missing.
+      const fs::path file = find_ignoring_case(mesh_path_.parent_path() / fs::path(portable));
+      if (file.empty()) return std::nullopt;
+      const cv::Mat bgr = cv::imread(file.string(), cv::IMREAD_COLOR);
+      if (bgr.empty()) return std::nullopt;
+      return from_bgr(bgr);
+    } catch (const cv::Exception&) {
+      return std::nullopt;  // a corrupt image: the same as a missing one
+    }
+  }
+
+  const aiScene& ai_scene_;
+  fs::path mesh_path_;
+  uint32_t first_index_;
+  std::map<unsigned, uint32_t> scene_index_;
+  std::vector<Material> materials_;
+  std::map<std::string, std::shared_ptr<const Image<Rgb8>>> textures_;
+};
+
+uint8_t class_of(const MeshLoadOptions& options, const std::string& node, const std::string& mesh,
+                 const std::string& material) {
+  for (const LabelRule& rule : options.label_rules)
+    if (std::regex_search(node, rule.regex) || std::regex_search(mesh, rule.regex) ||
+        std::regex_search(material, rule.regex))
+      return rule.class_id;
+  return options.default_class;
+}
+
+}  // namespace
+
+void load_mesh_file(const fs::path& path, const MeshLoadOptions& options, Scene& scene) {
+  const std::string file = path.string();
+  std::error_code error;
+  if (!fs::exists(path, error)) throw_error("{}: mesh file does not exist", file);
+  if (!fs::is_regular_file(path, error)) throw_error("{}: not a regular file", file);
+  if (fs::file_size(path, error) == 0) throw_error("{}: mesh file is empty", file);
+
+  Assimp::Importer importer;
+  importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
+  // Read and validate only; post-processing waits for the finiteness check.
+  const aiScene* ai_scene = importer.ReadFile(file, aiProcess_ValidateDataStructure);
+  if (!ai_scene) throw_error("{}: assimp cannot read it: {}", file, importer.GetErrorString());
+  reject_non_finite_vertices(*ai_scene, file);
+  if (!has_surfaces(*ai_scene)) throw_error("{}: no triangle meshes (only points, lines, cameras or lights)", file);
+  ai_scene = importer.ApplyPostProcessing(kPostProcessing);
+  if (!ai_scene) throw_error("{}: assimp post-processing failed: {}", file, importer.GetErrorString());
+
+  // Built aside and appended at the end, so that a failure leaves `scene` as it was.
+  MaterialTable materials(*ai_scene, path, static_cast<uint32_t>(scene.materials.size()));
+  std::vector<TriangleMesh> meshes;
+  uint32_t next_id = scene.next_instance_id();
+  const Mat4d world_from_units = world_from_file_units(options);
+
+  // Depth first, children in file order; an explicit stack so that a deep hierarchy cannot overflow ours.
+  std::vector<std::pair<const aiNode*, Mat4d>> stack{{ai_scene->mRootNode, to_eigen(ai_scene->mRootNode->mTransformation)}};
+  while (!stack.empty()) {
+    const auto [node, file_from_node] = stack.back();
+    stack.pop_back();
+    for (unsigned c = node->mNumChildren; c-- > 0;)
+      stack.emplace_back(node->mChildren[c], file_from_node * to_eigen(node->mChildren[c]->mTransformation));
+
+    const Mat4d world_from_node = world_from_units * file_from_node;
+    // A mirroring transform turns counter-clockwise triangles clockwise; swapping two corners undoes it.
+    const bool mirrored = world_from_node.topLeftCorner<3, 3>().determinant() < 0;
+    const std::string node_name = node->mName.C_Str();
+    for (unsigned k = 0; k < node->mNumMeshes; ++k) {
+      const unsigned ai_index = node->mMeshes[k];
+      const aiMesh& ai_mesh = *ai_scene->mMeshes[ai_index];
+      TriangleMesh mesh;
+      for (unsigned f = 0; f < ai_mesh.mNumFaces; ++f) {
+        const aiFace& face = ai_mesh.mFaces[f];
+        if (face.mNumIndices != 3) continue;  // SortByPType dropped points and lines; degenerate leftovers
+        mesh.triangles.emplace_back(face.mIndices[0], face.mIndices[mirrored ? 2 : 1],
+                                    face.mIndices[mirrored ? 1 : 2]);
+      }
+      if (mesh.triangles.empty()) continue;
+      if (next_id > UINT16_MAX) throw_error("{}: more than {} objects (instance ids are 16-bit)", file, UINT16_MAX);
+
+      const std::string name = mesh_name(*ai_scene, ai_index);
+      mesh.name = node_name + "/" + name;
+      mesh.instance_id = static_cast<uint16_t>(next_id++);
+      mesh.material = materials.index(ai_mesh.mMaterialIndex);
+      const Material& material = materials[mesh.material];
+      mesh.triangle_classes.assign(mesh.triangles.size(), class_of(options, node_name, name, material.name));
+      mesh.positions.reserve(ai_mesh.mNumVertices);
+      for (unsigned v = 0; v < ai_mesh.mNumVertices; ++v) {
+        const aiVector3D& p = ai_mesh.mVertices[v];
+        mesh.positions.push_back((world_from_node * Eigen::Vector4d(p.x, p.y, p.z, 1.0)).head<3>().cast<float>());
+      }
+      if (material.texture && ai_mesh.HasTextureCoords(0)) {
+        mesh.uvs.reserve(ai_mesh.mNumVertices);
+        for (unsigned v = 0; v < ai_mesh.mNumVertices; ++v)
+          mesh.uvs.emplace_back(ai_mesh.mTextureCoords[0][v].x, ai_mesh.mTextureCoords[0][v].y);
+      }
+      meshes.push_back(std::move(mesh));
+    }
+  }
+  if (meshes.empty()) throw_error("{}: no triangle meshes in the node hierarchy", file);
+
+  scene.materials.insert(scene.materials.end(), std::make_move_iterator(materials.materials().begin()),
+                         std::make_move_iterator(materials.materials().end()));
+  scene.meshes.insert(scene.meshes.end(), std::make_move_iterator(meshes.begin()),
+                      std::make_move_iterator(meshes.end()));
+}
+
+}  // namespace mapsim

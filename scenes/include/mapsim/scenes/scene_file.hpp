@@ -1,0 +1,17 @@
+#pragma once
+// Scene files (YAML, documented in docs/scene-format.md): generated content chosen by name, user meshes
+// with transforms and label rules, the sun and the sky. Any mesh file assimp reads is a scene too.
+#include "mapsim/renderer/scene.hpp"
+
+#include <filesystem>
+
+namespace mapsim {
+
+// Reads a .yaml/.yml scene file, or loads any other file as a mesh (class 0 unless a rule matches).
+// Throws mapsim::Error naming the file and key for unknown keys, wrong types and values out of range.
+Scene load_scene(const std::filesystem::path& path);
+
+// The built-in default scene: a 3 x 3 block grid city under the default sun.
+Scene default_scene();
+
+}  // namespace mapsim

@@ -1,0 +1,7 @@
+#!/usr/bin/env bash
+# Configures and builds MAPSim in Release into ${MAPSIM_BUILD_DIR:-build}. Extra arguments go to cmake.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+build_dir=${MAPSIM_BUILD_DIR:-build}
+cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=Release "$@"
+cmake --build "$build_dir" -j "$(nproc)"

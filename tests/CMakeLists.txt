@@ -1,0 +1,18 @@
+# One GoogleTest executable per library folder; every TEST is its own CTest case.
+function(mapsim_test_folder folder)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp)
+  set(target mapsim_${folder}_tests)
+  add_executable(${target} ${sources} ${CMAKE_CURRENT_SOURCE_DIR}/support/test_support.cpp)
+  target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+  target_link_libraries(${target} PRIVATE ${ARGN} mapsim_options GTest::gtest_main GTest::gmock)
+  target_compile_definitions(${target} PRIVATE
+    MAPSIM_BINARY="$<TARGET_FILE:mapsim>"
+    MAPSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_dependencies(${target} mapsim)
+  gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endfunction()
+
+mapsim_test_folder(common mapsim_common)
+mapsim_test_folder(renderer mapsim_scenes mapsim_renderer)
+mapsim_test_folder(scenes mapsim_scenes)
+mapsim_test_folder(cli mapsim_scenes mapsim_renderer)
