@@ -80,11 +80,17 @@ int main(int argc, char** argv) {
   std::printf("scene: grid city 6 x 6, %zu triangles, %zu objects\n", city().triangle_count(), city().meshes.size());
   RatioReporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
+  const auto seconds = [](const std::string& prefix) {
+    for (const auto& [name, s] : g_seconds_per_frame)
+      if (name.starts_with(prefix)) return s;
+    return 0.0;
+  };
   for (const char* threads : {"1", "2"}) {
-    const auto cast = g_seconds_per_frame.find(std::string("BM_PrimaryCast/") + threads + "/real_time");
-    const auto full = g_seconds_per_frame.find(std::string("BM_FullRender/") + threads + "/real_time");
-    if (cast != g_seconds_per_frame.end() && full != g_seconds_per_frame.end())
-      std::printf("threads %s: full render / primary cast = %.2f x\n", threads, full->second / cast->second);
+    const double cast = seconds(std::string("BM_PrimaryCast/") + threads + "/");
+    const double full = seconds(std::string("BM_FullRender/") + threads + "/");
+    if (cast > 0 && full > 0)
+      std::printf("threads %s: full render %.2f ms / primary cast %.2f ms = %.2f x\n", threads, 1e3 * full, 1e3 * cast,
+                  full / cast);
   }
   benchmark::Shutdown();
 }

@@ -13,8 +13,16 @@ int main(int argc, char** argv) {
   mapsim::cli::add_compare_command(app);
   try {
     app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
+  } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    // One line, like every other user error.
+    std::fprintf(stderr, "mapsim: error: %s (see mapsim --help)\n", e.what());
+    return e.get_exit_code();
   } catch (const mapsim::Error& e) {
     std::fprintf(stderr, "mapsim: error: %s\n", e.what());
     return 1;

@@ -227,7 +227,8 @@ void load_mesh_file(const fs::path& path, const MeshLoadOptions& options, Scene&
 
   Assimp::Importer importer;
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
-  // Read and validate only; post-processing waits for the finiteness check.
+  // Read and validate (face indices in range, no empty meshes, ...); post-processing waits for the
+  // finiteness check.
   const aiScene* ai_scene = importer.ReadFile(file, aiProcess_ValidateDataStructure);
   if (!ai_scene) throw_error("{}: assimp cannot read it: {}", file, importer.GetErrorString());
   reject_non_finite_vertices(*ai_scene, file);

@@ -4,6 +4,7 @@
 #include "mapsim/renderer/scene.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace mapsim::shading {
@@ -13,15 +14,40 @@ inline float linear_to_srgb(float c) {
   return c <= 0.0031308f ? 12.92f * c : 1.055f * std::pow(c, 1.0f / 2.4f) - 0.055f;
 }
 
+// 8-bit sRGB to linear, by table (it runs per texel fetch).
 inline float srgb_to_linear(uint8_t c8) {
-  const float c = c8 / 255.0f;
-  return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f);
+  static const std::array<float, 256> table = [] {
+    std::array<float, 256> t{};
+    for (int i = 0; i < 256; ++i) {
+      const float c = float(i) / 255.0f;
+      t[i] = c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f);
+    }
+    return t;
+  }();
+  return table[c8];
+}
+
+// Linear to 8-bit sRGB, equal to lround(255 * linear_to_srgb(c)) but found by binary search in the
+// table of linear values where the byte steps up (a pow per channel per pixel is the shading's main cost).
+inline uint8_t linear_to_srgb8(float c) {
+  static const std::array<float, 255> steps = [] {
+    std::array<float, 255> t{};
+    for (int k = 0; k < 255; ++k) {
+      // Smallest linear value that rounds to byte k + 1: bisect on the exact curve.
+      float lo = 0.0f, hi = 1.0f;
+      for (int it = 0; it < 40; ++it) {
+        const float mid = 0.5f * (lo + hi);
+        (std::lround(255.0f * linear_to_srgb(mid)) > k ? hi : lo) = mid;
+      }
+      t[k] = hi;
+    }
+    return t;
+  }();
+  return static_cast<uint8_t>(std::upper_bound(steps.begin(), steps.end(), c) - steps.begin());
 }
 
 inline Rgb8 to_rgb8(const Vec3f& linear) {
-  Rgb8 out;
-  for (int k = 0; k < 3; ++k) out[k] = static_cast<uint8_t>(std::lround(255.0f * linear_to_srgb(linear[k])));
-  return out;
+  return {linear_to_srgb8(linear[0]), linear_to_srgb8(linear[1]), linear_to_srgb8(linear[2])};
 }
 
 // Radiance of the sky seen along a unit world direction: horizon to zenith over elevation.
