@@ -1,4 +1,11 @@
+set(road_graph_cpp ${CMAKE_CURRENT_BINARY_DIR}/reference_road_graph.cpp)
+add_custom_command(OUTPUT ${road_graph_cpp}
+  COMMAND ${CMAKE_COMMAND} -DINPUT=${CMAKE_CURRENT_SOURCE_DIR}/data/airsim-map-road-graph.json
+          -DOUTPUT=${road_graph_cpp} -P ${CMAKE_CURRENT_SOURCE_DIR}/src/embed_road_graph.cmake
+  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/data/airsim-map-road-graph.json ${CMAKE_CURRENT_SOURCE_DIR}/src/embed_road_graph.cmake)
+
 mapsim_library(mapsim_scenes
-  SOURCES src/primitives.cpp src/grid_city.cpp src/scene_file.cpp
+  SOURCES src/primitives.cpp src/grid_city.cpp src/scene_file.cpp src/road_graph.cpp ${road_graph_cpp}
+    src/city.cpp src/textures.cpp
   PUBLIC_DEPS mapsim_renderer
-  PRIVATE_DEPS yaml-cpp)
+  PRIVATE_DEPS yaml-cpp nlohmann_json::nlohmann_json)

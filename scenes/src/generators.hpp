@@ -11,5 +11,6 @@ using SceneGenerator = void (*)(ConfigMap& section, Scene& scene);
 SceneGenerator find_scene_generator(const ConfigMap& section, const std::string& name);
 
 void generate_grid_city(ConfigMap& section, Scene& scene);
+void generate_city(ConfigMap& section, Scene& scene);
 
 }  // namespace mapsim

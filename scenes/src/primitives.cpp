@@ -7,6 +7,8 @@ namespace mapsim {
 namespace {
 
 uint32_t add_vertex(TriangleMesh& mesh, const Vec3f& p) {
+  // A textured mesh keeps one UV per vertex; untextured parts added to it sample its texture's corner.
+  if (!mesh.uvs.empty()) mesh.uvs.push_back(Vec2f::Zero());
   mesh.positions.push_back(p);
   return static_cast<uint32_t>(mesh.positions.size() - 1);
 }

@@ -21,6 +21,7 @@ constexpr struct {
   SceneGenerator generate;
 } kGenerators[] = {
     {"grid_city", generate_grid_city},
+    {"city", generate_city},
 };
 
 Vec3f read_vec3(ConfigMap& map, const std::string& key, const Vec3f& fallback) {
