@@ -6,5 +6,7 @@ namespace mapsim::cli {
 
 void add_render_command(CLI::App& app);
 void add_compare_command(CLI::App& app);
+void add_shapes_command(CLI::App& app);
+void add_city_command(CLI::App& app);
 
 }  // namespace mapsim::cli

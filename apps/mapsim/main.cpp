@@ -11,6 +11,8 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "mapsim 0.1.0");
   mapsim::cli::add_render_command(app);
   mapsim::cli::add_compare_command(app);
+  mapsim::cli::add_shapes_command(app);
+  mapsim::cli::add_city_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

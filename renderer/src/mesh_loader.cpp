@@ -1,23 +1,25 @@
+// Mesh files through assimp: read and validate, reject NaN/inf vertices, then triangulate and weld; walk
+// the node hierarchy into one TriangleMesh per (node, mesh) pair in the world frame.
 #include "mapsim/renderer/mesh_loader.hpp"
 
-#include "mapsim/common/error.hpp"
-
-#include <assimp/Importer.hpp>
 #include <assimp/material.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 #include <fmt/format.h>
-#include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
 
 #include <algorithm>
+#include <assimp/Importer.hpp>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <map>
 #include <memory>
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
 #include <optional>
 #include <utility>
+
+#include "mapsim/common/error.hpp"
 
 namespace mapsim {
 
@@ -76,13 +78,12 @@ void reject_non_finite_vertices(const aiScene& ai_scene, const std::string& file
 
 bool has_surfaces(const aiScene& ai_scene) {
   for (unsigned m = 0; m < ai_scene.mNumMeshes; ++m)
-    if (ai_scene.mMeshes[m]->mPrimitiveTypes & (aiPrimitiveType_TRIANGLE | aiPrimitiveType_POLYGON)) return true;
+    if (ai_scene.mMeshes[m]->mPrimitiveTypes & (aiPrimitiveType_TRIANGLE | aiPrimitiveType_POLYGON))
+      return true;
   return false;
 }
 
-float srgb_to_linear(float c) {
-  return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f);
-}
+float srgb_to_linear(float c) { return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f); }
 
 // fmax/fmin map NaN to the other argument, so a NaN colour channel becomes 0.
 float unit_clamp(float c) { return std::fmin(std::fmax(c, 0.0f), 1.0f); }
@@ -176,7 +177,8 @@ class MaterialTable {
     if (image && !image->empty()) {
       it->second = std::make_shared<const Image<Rgb8>>(std::move(*image));
     } else {
-      fmt::print(stderr, "warning: {}: texture '{}' is missing or unreadable; using the material colour only\n",
+      fmt::print(stderr,
+                 "warning: {}: texture '{}' is missing or unreadable; using the material colour only\n",
                  mesh_path_.string(), path);
     }
     return it->second;
@@ -184,7 +186,8 @@ class MaterialTable {
 
   std::optional<Image<Rgb8>> load_texture(const std::string& path) const {
     try {
-      if (const aiTexture* embedded = ai_scene_.GetEmbeddedTexture(path.c_str())) return decode_embedded(*embedded);
+      if (const aiTexture* embedded = ai_scene_.GetEmbeddedTexture(path.c_str()))
+        return decode_embedded(*embedded);
       if (path.starts_with('*')) return std::nullopt;  // an embedded reference whose texture is absent
       std::string portable = path;
       std::replace(portable.begin(), portable.end(), '\\', '/');  // files written on Windows
@@ -232,7 +235,8 @@ void load_mesh_file(const fs::path& path, const MeshLoadOptions& options, Scene&
   const aiScene* ai_scene = importer.ReadFile(file, aiProcess_ValidateDataStructure);
   if (!ai_scene) throw_error("{}: assimp cannot read it: {}", file, importer.GetErrorString());
   reject_non_finite_vertices(*ai_scene, file);
-  if (!has_surfaces(*ai_scene)) throw_error("{}: no triangle meshes (only points, lines, cameras or lights)", file);
+  if (!has_surfaces(*ai_scene))
+    throw_error("{}: no triangle meshes (only points, lines, cameras or lights)", file);
   ai_scene = importer.ApplyPostProcessing(kPostProcessing);
   if (!ai_scene) throw_error("{}: assimp post-processing failed: {}", file, importer.GetErrorString());
 
@@ -243,7 +247,8 @@ void load_mesh_file(const fs::path& path, const MeshLoadOptions& options, Scene&
   const Mat4d world_from_units = world_from_file_units(options);
 
   // Depth first, children in file order; an explicit stack so that a deep hierarchy cannot overflow ours.
-  std::vector<std::pair<const aiNode*, Mat4d>> stack{{ai_scene->mRootNode, to_eigen(ai_scene->mRootNode->mTransformation)}};
+  std::vector<std::pair<const aiNode*, Mat4d>> stack{
+      {ai_scene->mRootNode, to_eigen(ai_scene->mRootNode->mTransformation)}};
   while (!stack.empty()) {
     const auto [node, file_from_node] = stack.back();
     stack.pop_back();
@@ -260,12 +265,14 @@ void load_mesh_file(const fs::path& path, const MeshLoadOptions& options, Scene&
       TriangleMesh mesh;
       for (unsigned f = 0; f < ai_mesh.mNumFaces; ++f) {
         const aiFace& face = ai_mesh.mFaces[f];
-        if (face.mNumIndices != 3) continue;  // SortByPType dropped points and lines; degenerate leftovers
+        // Triangulate and SortByPType leave only triangles here; anything else is skipped, not trusted.
+        if (face.mNumIndices != 3) continue;
         mesh.triangles.emplace_back(face.mIndices[0], face.mIndices[mirrored ? 2 : 1],
                                     face.mIndices[mirrored ? 1 : 2]);
       }
       if (mesh.triangles.empty()) continue;
-      if (next_id > UINT16_MAX) throw_error("{}: more than {} objects (instance ids are 16-bit)", file, UINT16_MAX);
+      if (next_id > UINT16_MAX)
+        throw_error("{}: more than {} objects (instance ids are 16-bit)", file, UINT16_MAX);
 
       const std::string name = mesh_name(*ai_scene, ai_index);
       mesh.name = node_name + "/" + name;
@@ -276,7 +283,8 @@ void load_mesh_file(const fs::path& path, const MeshLoadOptions& options, Scene&
       mesh.positions.reserve(ai_mesh.mNumVertices);
       for (unsigned v = 0; v < ai_mesh.mNumVertices; ++v) {
         const aiVector3D& p = ai_mesh.mVertices[v];
-        mesh.positions.push_back((world_from_node * Eigen::Vector4d(p.x, p.y, p.z, 1.0)).head<3>().cast<float>());
+        mesh.positions.push_back(
+            (world_from_node * Eigen::Vector4d(p.x, p.y, p.z, 1.0)).head<3>().cast<float>());
       }
       if (material.texture && ai_mesh.HasTextureCoords(0)) {
         mesh.uvs.reserve(ai_mesh.mNumVertices);

@@ -106,6 +106,8 @@ struct BadInput {
   std::string ext;
 };
 
+void PrintTo(const BadInput& bad, std::ostream* os) { *os << bad.name; }
+
 class RenderCliBadInput : public testing::TestWithParam<BadInput> {};
 
 TEST_P(RenderCliBadInput, ExitsNonZeroNamingTheCulpritAndWritesNothing) {

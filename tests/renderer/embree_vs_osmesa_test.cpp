@@ -78,8 +78,8 @@ TEST(EmbreeVsOsmesa, CityHasEnoughTrianglesForTheComparison) { EXPECT_GE(city().
 TEST(EmbreeVsOsmesa, DroneViewAgreesOnClassesInstancesAndDepth) {
   const Agreement agreement = render_and_compare({-40, -60, 45}, {10, 10, 0});
   EXPECT_GT(agreement.both_hit, 0.5);
-  EXPECT_GE(agreement.classes, 0.99);
-  EXPECT_GE(agreement.instances, 0.98);
+  EXPECT_GE(agreement.classes, 0.999);  // measured 1.0; a half-pixel shift gives 0.991
+  EXPECT_GE(agreement.instances, 0.998);
   EXPECT_LE(agreement.median_depth_error, 0.001);
 }
 
@@ -87,8 +87,8 @@ TEST(EmbreeVsOsmesa, StreetViewAgreesOnClassesInstancesAndDepth) {
   // Eye height on the east-west street south of the middle row of blocks, looking down the street.
   const Agreement agreement = render_and_compare({-100, -38, 1.7}, {100, -35, 2.0});
   EXPECT_GT(agreement.both_hit, 0.3);
-  EXPECT_GE(agreement.classes, 0.99);
-  EXPECT_GE(agreement.instances, 0.98);
+  EXPECT_GE(agreement.classes, 0.999);  // measured 1.0; a half-pixel shift gives 0.991
+  EXPECT_GE(agreement.instances, 0.998);
   EXPECT_LE(agreement.median_depth_error, 0.001);
 }
 

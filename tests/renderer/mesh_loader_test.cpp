@@ -1,11 +1,13 @@
 // Mesh loading through assimp: every listed format from cubes written here and from Debian's assimp test
 // models, label rules, unit scale and up axis, node transforms, materials and textures, and bad inputs.
-#include <assimp/Exporter.hpp>
+#include "mapsim/renderer/mesh_loader.hpp"
+
 #include <assimp/material.h>
 #include <assimp/scene.h>
 #include <gtest/gtest.h>
 
 #include <array>
+#include <assimp/Exporter.hpp>
 #include <fstream>
 #include <functional>
 #include <memory>
@@ -14,7 +16,6 @@
 #include <vector>
 
 #include "mapsim/common/error.hpp"
-#include "mapsim/renderer/mesh_loader.hpp"
 #include "test_support.hpp"
 
 namespace mapsim {
@@ -27,18 +28,16 @@ const fs::path kTestModels = "/usr/share/assimp/models";
 
 // The unit cube [0, 1]^3: corner i is (i & 1, i >> 1 & 1, i >> 2 & 1); triangles counter-clockwise seen
 // from outside, so that its signed volume is +1.
-constexpr std::array<std::array<unsigned, 3>, 12> kCubeTriangles = {{{0, 2, 3},
-                                                                     {0, 3, 1},
-                                                                     {4, 5, 7},
-                                                                     {4, 7, 6},
-                                                                     {0, 1, 5},
-                                                                     {0, 5, 4},
-                                                                     {2, 6, 7},
-                                                                     {2, 7, 3},
-                                                                     {0, 4, 6},
-                                                                     {0, 6, 2},
-                                                                     {1, 3, 7},
-                                                                     {1, 7, 5}}};
+// clang-format off
+constexpr std::array<std::array<unsigned, 3>, 12> kCubeTriangles = {{
+    {0, 2, 3}, {0, 3, 1},  // z = 0
+    {4, 5, 7}, {4, 7, 6},  // z = 1
+    {0, 1, 5}, {0, 5, 4},  // y = 0
+    {2, 6, 7}, {2, 7, 3},  // y = 1
+    {0, 4, 6}, {0, 6, 2},  // x = 0
+    {1, 3, 7}, {1, 7, 5},  // x = 1
+}};
+// clang-format on
 
 Vec3f cube_corner(unsigned i) { return Vec3f(float(i & 1), float(i >> 1 & 1), float(i >> 2 & 1)); }
 
@@ -53,7 +52,7 @@ std::string corner_text(unsigned i, float size) {
   return fmt::format("{} {} {}", p.x(), p.y(), p.z());
 }
 
-// Text writers of the cube with edge `size`, one per hand-writable format.
+// Text writers of the cube, one per hand-writable format (OBJ also at other sizes).
 void write_cube_obj(const fs::path& path, float size = 1.0f) {
   std::string text = "o cube\n";
   for (unsigned i = 0; i < 8; ++i) text += "v " + corner_text(i, size) + "\n";
@@ -78,6 +77,23 @@ void write_cube_stl(const fs::path& path) {
     text += "  endloop\n endfacet\n";
   }
   write_file(path, text + "endsolid cube\n");
+}
+
+// Binary STL: an 80-byte header, a little-endian facet count, then 50 bytes per facet (normal, three
+// corners, attribute).
+std::string cube_stl_binary() {
+  std::string stl(80, ' ');
+  const auto append = [&stl](const auto& value) {
+    stl.append(reinterpret_cast<const char*>(&value), sizeof(value));
+  };
+  append(static_cast<uint32_t>(kCubeTriangles.size()));
+  for (const auto& t : kCubeTriangles) {
+    append(std::array<float, 3>{0, 0, 0});
+    for (unsigned k : t)
+      append(std::array<float, 3>{cube_corner(k).x(), cube_corner(k).y(), cube_corner(k).z()});
+    append(uint16_t{0});
+  }
+  return stl;
 }
 
 void write_cube_off(const fs::path& path) {
@@ -114,7 +130,7 @@ std::unique_ptr<aiScene> cube_ai_scene(const std::vector<aiMatrix4x4>& placement
   material->AddProperty(&material_name, AI_MATKEY_NAME);
   const aiColor4D base_colour(0.5f, 0.5f, 0.5f, 1.0f);
   material->AddProperty(&base_colour, 1, AI_MATKEY_BASE_COLOR);
-  scene->mMaterials = new aiMaterial*[1]{material};
+  scene->mMaterials = new aiMaterial* [1] { material };
   scene->mNumMaterials = 1;
 
   auto* mesh = new aiMesh;
@@ -130,9 +146,10 @@ std::unique_ptr<aiScene> cube_ai_scene(const std::vector<aiMatrix4x4>& placement
   mesh->mFaces = new aiFace[12];
   for (unsigned f = 0; f < 12; ++f) {
     mesh->mFaces[f].mNumIndices = 3;
-    mesh->mFaces[f].mIndices = new unsigned[3]{kCubeTriangles[f][0], kCubeTriangles[f][1], kCubeTriangles[f][2]};
+    mesh->mFaces[f].mIndices =
+        new unsigned[3]{kCubeTriangles[f][0], kCubeTriangles[f][1], kCubeTriangles[f][2]};
   }
-  scene->mMeshes = new aiMesh*[1]{mesh};
+  scene->mMeshes = new aiMesh* [1] { mesh };
   scene->mNumMeshes = 1;
 
   scene->mRootNode = new aiNode("root");
@@ -244,6 +261,7 @@ INSTANTIATE_TEST_SUITE_P(
     testing::Values(
         WrittenFormat{"obj", "obj", [](const fs::path& p) { write_cube_obj(p); }},
         WrittenFormat{"ply", "ply", write_cube_ply}, WrittenFormat{"stl", "stl", write_cube_stl},
+        WrittenFormat{"stl_binary", "stl", [](const fs::path& p) { write_file(p, cube_stl_binary()); }},
         WrittenFormat{"off", "off", write_cube_off}, WrittenFormat{"ac3d", "ac", write_cube_ac3d},
         WrittenFormat{"gltf", "gltf", [](const fs::path& p) { export_scene(*cube_ai_scene(), "gltf2", p); }},
         WrittenFormat{"glb", "glb", [](const fs::path& p) { export_scene(*cube_ai_scene(), "glb2", p); }},
@@ -264,7 +282,8 @@ struct TestModel {
 class MeshLoaderTestModel : public testing::TestWithParam<TestModel> {};
 
 TEST_P(MeshLoaderTestModel, LoadsWithTriangles) {
-  if (!fs::is_directory(kTestModels)) GTEST_SKIP() << kTestModels << " is absent (apt-get install assimp-testmodels)";
+  if (!fs::is_directory(kTestModels))
+    GTEST_SKIP() << kTestModels << " is absent (apt-get install assimp-testmodels)";
   const Scene scene = load(kTestModels / GetParam().path);
   EXPECT_GT(scene.triangle_count(), 0u);
   EXPECT_NO_THROW(scene.validate());
@@ -272,7 +291,8 @@ TEST_P(MeshLoaderTestModel, LoadsWithTriangles) {
 
 INSTANTIATE_TEST_SUITE_P(MeshLoader, MeshLoaderTestModel,
                          testing::Values(TestModel{"obj", "OBJ/box.obj"}, TestModel{"ply", "PLY/cube.ply"},
-                                         TestModel{"stl", "STL/Spider_binary.stl"}, TestModel{"off", "OFF/Cube.off"},
+                                         TestModel{"stl", "STL/Spider_binary.stl"},
+                                         TestModel{"off", "OFF/Cube.off"},
                                          TestModel{"gltf", "glTF2/BoxTextured-glTF/BoxTextured.gltf"},
                                          TestModel{"glb", "glTF2/BoxTextured-glTF-Binary/BoxTextured.glb"},
                                          TestModel{"fbx", "FBX/box.fbx"},
@@ -281,7 +301,8 @@ INSTANTIATE_TEST_SUITE_P(MeshLoader, MeshLoaderTestModel,
                          [](const testing::TestParamInfo<TestModel>& p) { return p.param.name; });
 
 TEST(MeshLoader, TexturedGltfTestModelGetsItsTextureAndUvs) {
-  if (!fs::is_directory(kTestModels)) GTEST_SKIP() << kTestModels << " is absent (apt-get install assimp-testmodels)";
+  if (!fs::is_directory(kTestModels))
+    GTEST_SKIP() << kTestModels << " is absent (apt-get install assimp-testmodels)";
   const Scene scene = load(kTestModels / "glTF2/BoxTextured-glTF/BoxTextured.gltf");
   ASSERT_FALSE(scene.meshes.empty());
   const TriangleMesh& mesh = scene.meshes[0];
@@ -291,7 +312,8 @@ TEST(MeshLoader, TexturedGltfTestModelGetsItsTextureAndUvs) {
 }
 
 TEST(MeshLoader, EmbeddedGlbTextureIsDecoded) {
-  if (!fs::is_directory(kTestModels)) GTEST_SKIP() << kTestModels << " is absent (apt-get install assimp-testmodels)";
+  if (!fs::is_directory(kTestModels))
+    GTEST_SKIP() << kTestModels << " is absent (apt-get install assimp-testmodels)";
   const Scene scene = load(kTestModels / "glTF2/BoxTextured-glTF-Binary/BoxTextured.glb");
   ASSERT_FALSE(scene.meshes.empty());
   const auto& texture = scene.materials[scene.meshes[0].material].texture;
@@ -301,7 +323,8 @@ TEST(MeshLoader, EmbeddedGlbTextureIsDecoded) {
 }
 
 TEST(MeshLoader, MirroredFbxTestModelKeepsOutwardWinding) {
-  if (!fs::is_directory(kTestModels)) GTEST_SKIP() << kTestModels << " is absent (apt-get install assimp-testmodels)";
+  if (!fs::is_directory(kTestModels))
+    GTEST_SKIP() << kTestModels << " is absent (apt-get install assimp-testmodels)";
   const Scene scene = load(kTestModels / "FBX/cubes_with_mirroring_and_pivot.fbx");
   ASSERT_GT(scene.meshes.size(), 1u);
   for (const TriangleMesh& mesh : scene.meshes) {
@@ -336,6 +359,7 @@ TEST(MeshLoader, RulesMatchingObjectNamesGiveEachObjectItsClass) {
   ASSERT_NE(tree, nullptr);
   EXPECT_EQ(car->triangle_classes, std::vector<uint8_t>{7});
   EXPECT_EQ(tree->triangle_classes, std::vector<uint8_t>{10});
+  EXPECT_NE(car->instance_id, tree->instance_id);
   EXPECT_NO_THROW(scene.validate());
 }
 
@@ -363,7 +387,8 @@ TEST(MeshLoader, UnmatchedObjectGetsTheDefaultClass) {
 TEST(MeshLoader, RuleMatchingTheMaterialNameGivesTheClass) {
   TempDir dir;
   write_file(dir / "m.mtl", "newmtl foliage_green\nKd 0.2 0.6 0.1\n");
-  write_file(dir / "thing.obj", "mtllib m.mtl\no thing\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl foliage_green\nf 1 2 3\n");
+  write_file(dir / "thing.obj",
+             "mtllib m.mtl\no thing\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl foliage_green\nf 1 2 3\n");
   MeshLoadOptions options;
   options.label_rules = {LabelRule::make("car", 7), LabelRule::make("^foliage", 10)};
   const Scene scene = load(dir / "thing.obj", options);
@@ -573,11 +598,9 @@ TEST(MeshLoader, EmptyFileThrowsNamingIt) {
 
 TEST(MeshLoader, TruncatedBinaryStlThrowsNamingIt) {
   TempDir dir;
-  // 80-byte header, a count of 12 facets, then only 2.5 of their 50-byte records.
-  std::string stl(80, ' ');
-  const uint32_t count = 12;
-  stl.append(reinterpret_cast<const char*>(&count), 4);
-  stl.append(125, '\0');
+  // The header promises 12 facets; only 2.5 follow.
+  std::string stl = cube_stl_binary();
+  stl.resize(84 + 50 * 2 + 25);
   write_file(dir / "cut.stl", stl);
   expect_load_error(dir / "cut.stl");
 }
@@ -612,11 +635,27 @@ TEST(MeshLoader, CameraOnlyGltfThrowsNoTriangleMeshes) {
   expect_load_error(dir / "camera.gltf", "no triangle meshes");
 }
 
+TEST(MeshLoader, FaceIndexOutOfRangeThrowsNamingTheFile) {
+  TempDir dir;
+  // PLY, as assimp's OFF importer clamps such an index and its OBJ importer rejects it itself.
+  write_file(
+      dir / "far.ply",
+      "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+      "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 9\n");
+  expect_load_error(dir / "far.ply", "out of range");
+}
+
+TEST(MeshLoader, InfiniteVerticesTestModelIsRejected) {
+  if (!fs::is_directory(kTestModels))
+    GTEST_SKIP() << kTestModels << " is absent (apt-get install assimp-testmodels)";
+  expect_load_error(kTestModels / "glTF2/BoxWithInfinites-glTF-Binary/BoxWithInfinites.glb", "not finite");
+}
+
 class MeshLoaderNonFiniteVertex : public testing::TestWithParam<std::string> {};
 
 TEST_P(MeshLoaderNonFiniteVertex, ThrowsNamingFileAndMesh) {
   TempDir dir;
-  // The vertex is used by one triangle only, where JoinIdenticalVertices would merge it away unseen.
+  // A lone triangle: there JoinIdenticalVertices merges a NaN vertex into another one, unseen.
   write_file(dir / "bad.obj", "o spiky\nv 0 0 0\nv 1 0 0\nv " + GetParam() + " 1 0\nf 1 2 3\n");
   expect_load_error(dir / "bad.obj", "not finite");
   expect_load_error(dir / "bad.obj", "spiky");

@@ -1,0 +1,121 @@
+#include "mapsim/renderer/mesh_writer.hpp"
+
+#include <assimp/BlobIOSystem.h>
+#include <assimp/Exporter.hpp>
+#include <assimp/scene.h>
+#include <fmt/format.h>
+
+#include <map>
+
+#include "mapsim/common/error.hpp"
+#include "glb_writer.hpp"
+#include "mapsim/common/io.hpp"
+
+namespace mapsim {
+
+namespace {
+
+const char* assimp_format(const std::string& ext) {
+  if (ext == ".obj") return "obj";
+  if (ext == ".ply") return "plyb";
+  return nullptr;
+}
+
+}  // namespace
+
+std::string labelled_node_name(uint16_t instance) { return fmt::format("mapsim_i{:05d}", instance); }
+std::string labelled_mesh_name(uint16_t instance, uint8_t class_id) {
+  return fmt::format("mapsim_i{:05d}_c{:02d}", instance, class_id);
+}
+
+void write_scene_mesh(const std::filesystem::path& path, const Scene& scene) {
+  if (path.extension() == ".glb") return write_glb(path, scene);
+  const char* format = assimp_format(path.extension().string());
+  if (!format) throw_error("{}: unknown mesh format (use .glb, .obj or .ply)", path.string());
+
+  // Group the triangles: object -> (material, class) -> triangles of that part.
+  struct Key {
+    uint32_t mesh, material;
+    uint8_t cls;
+    bool operator<(const Key& o) const { return std::tie(mesh, cls) < std::tie(o.mesh, o.cls); }
+  };
+  std::map<uint16_t, std::map<Key, std::vector<uint32_t>>> objects;
+  for (uint32_t m = 0; m < scene.meshes.size(); ++m) {
+    const TriangleMesh& mesh = scene.meshes[m];
+    for (uint32_t t = 0; t < mesh.triangles.size(); ++t)
+      objects[mesh.instance_id][Key{m, mesh.material, mesh.triangle_classes[t]}].push_back(t);
+  }
+
+  aiScene out;  // owns everything below and frees it
+  out.mRootNode = new aiNode("mapsim_scene");
+  out.mNumMaterials = static_cast<unsigned>(scene.materials.size());
+  out.mMaterials = new aiMaterial*[out.mNumMaterials];
+  for (unsigned i = 0; i < out.mNumMaterials; ++i) {
+    const Material& material = scene.materials[i];
+    auto* m = new aiMaterial;
+    const aiString name(material.name.empty() ? fmt::format("material_{}", i) : material.name);
+    const aiColor4D colour(material.albedo.x(), material.albedo.y(), material.albedo.z(), 1.0f);
+    m->AddProperty(&name, AI_MATKEY_NAME);
+    m->AddProperty(&colour, 1, AI_MATKEY_COLOR_DIFFUSE);
+    m->AddProperty(&colour, 1, AI_MATKEY_BASE_COLOR);
+    out.mMaterials[i] = m;
+  }
+  size_t part_count = 0;
+  for (const auto& [instance, parts] : objects) part_count += parts.size();
+  out.mNumMeshes = static_cast<unsigned>(part_count);
+  out.mMeshes = new aiMesh*[part_count];
+  out.mRootNode->mNumChildren = static_cast<unsigned>(objects.size());
+  out.mRootNode->mChildren = new aiNode*[objects.size()];
+
+  unsigned mesh_index = 0, node_index = 0;
+  for (const auto& [instance, parts] : objects) {
+    auto* node = new aiNode(labelled_node_name(instance));
+    node->mParent = out.mRootNode;
+    out.mRootNode->mChildren[node_index++] = node;
+    node->mNumMeshes = static_cast<unsigned>(parts.size());
+    node->mMeshes = new unsigned[parts.size()];
+    unsigned k = 0;
+    for (const auto& [key, triangles] : parts) {
+      const TriangleMesh& source = scene.meshes[key.mesh];
+      auto* mesh = new aiMesh;
+      mesh->mName = labelled_mesh_name(instance, key.cls);
+      mesh->mMaterialIndex = key.material;
+      mesh->mPrimitiveTypes = aiPrimitiveType_TRIANGLE;
+      // Unshared vertices per part: simple, and every exporter keeps them as they are.
+      mesh->mNumVertices = static_cast<unsigned>(3 * triangles.size());
+      mesh->mVertices = new aiVector3D[mesh->mNumVertices];
+      mesh->mNumFaces = static_cast<unsigned>(triangles.size());
+      mesh->mFaces = new aiFace[mesh->mNumFaces];
+      for (size_t f = 0; f < triangles.size(); ++f) {
+        aiFace& face = mesh->mFaces[f];
+        face.mNumIndices = 3;
+        face.mIndices = new unsigned[3];
+        for (int c = 0; c < 3; ++c) {
+          const Vec3f& p = source.positions[source.triangles[triangles[f]][c]];
+          const unsigned v = static_cast<unsigned>(3 * f + c);
+          mesh->mVertices[v] = aiVector3D(p.x(), p.y(), p.z());
+          face.mIndices[c] = v;
+        }
+      }
+      out.mMeshes[mesh_index] = mesh;
+      node->mMeshes[k++] = mesh_index++;
+    }
+  }
+
+  // Export to memory, then write every file atomically (OBJ comes with its .mtl beside it).
+  Assimp::Exporter exporter;
+  const aiExportDataBlob* blob = exporter.ExportToBlob(&out, format);
+  if (!blob) throw_error("{}: export failed: {}", path.string(), exporter.GetErrorString());
+  for (; blob; blob = blob->next) {
+    const bool primary = blob->name.length == 0;
+    const std::filesystem::path target =
+        primary ? path : path.parent_path() / (path.stem().string() + "." + blob->name.C_Str());
+    std::string bytes(static_cast<const char*>(blob->data), blob->size);
+    // Side files are referenced through a placeholder base name; give them the real one.
+    for (size_t at; primary && (at = bytes.find(AI_BLOBIO_MAGIC)) != std::string::npos;)
+      bytes.replace(at, std::string_view(AI_BLOBIO_MAGIC).size(), path.stem().string());
+    write_text_atomic(target, bytes);
+  }
+}
+
+}  // namespace mapsim
