@@ -582,8 +582,14 @@ class CityBuilder {
         const SemanticClass kind = pick < 16 ? SemanticClass::kCar : pick < 18 ? SemanticClass::kBus : SemanticClass::kTruck;
         const double length = kind == SemanticClass::kCar ? 5.0 : 12.5;
         if (t + length > e.length_m - trim) break;
-        if (chance(std::min(0.9, o_.vehicles_per_100m * region_rate * (parked ? 0.12 : 0.08))))
-          add_vehicle(e.from + (t + 0.5 * length) * d + offset * n, heading, parked && kind == SemanticClass::kBus ? SemanticClass::kCar : kind);
+        const Vec2d centre = e.from + (t + 0.5 * length) * d + offset * n;
+        // The reference graph has nearly overlapping roads: keep every road's centre line clear.
+        const Rect footprint{centre, d, 0.5 * length, 1.3};
+        const bool clear = std::all_of(graph_.edges.begin(), graph_.edges.end(), [&](const RoadEdge& f) {
+          return f.index == e.index || rect_segment_distance(footprint, f.from, f.to) > 0.5;
+        });
+        if (clear && chance(std::min(0.9, o_.vehicles_per_100m * region_rate * (parked ? 0.12 : 0.08))))
+          add_vehicle(centre, heading, parked && kind == SemanticClass::kBus ? SemanticClass::kCar : kind);
         t += length + uniform_d(1.0, 4.0);
       }
     }
