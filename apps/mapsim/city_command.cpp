@@ -59,7 +59,7 @@ void add_city_command(CLI::App& app) {
   cmd->add_option("--graph", flags->graph, "Road graph JSON (default: the reference AirSim-MAP graph)");
   cmd->add_option("--grid", flags->grid, "Use a grid graph instead: NX,NY,SPACING_M")->delimiter(',');
   cmd->add_option("--seed", flags->seed, "Seed; the same seed gives the same city")->capture_default_str();
-  cmd->add_option("--out", flags->out, "Output mesh: .glb, .gltf, .obj or .ply")->required();
+  cmd->add_option("--out", flags->out, "Output mesh: .glb (glTF, +y up, textured) or .obj (z up)")->required();
   cmd->add_flag("--stats", flags->stats, "Print object and triangle counts, seconds and peak memory");
   cmd->callback([flags] { run_city(*flags); });
 }

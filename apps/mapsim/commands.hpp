@@ -8,5 +8,8 @@ void add_render_command(CLI::App& app);
 void add_compare_command(CLI::App& app);
 void add_shapes_command(CLI::App& app);
 void add_city_command(CLI::App& app);
+void add_generate_command(CLI::App& app);
+void add_preview_command(CLI::App& app);
+void add_stats_command(CLI::App& app);
 
 }  // namespace mapsim::cli

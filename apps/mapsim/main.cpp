@@ -13,6 +13,9 @@ int main(int argc, char** argv) {
   mapsim::cli::add_compare_command(app);
   mapsim::cli::add_shapes_command(app);
   mapsim::cli::add_city_command(app);
+  mapsim::cli::add_generate_command(app);
+  mapsim::cli::add_preview_command(app);
+  mapsim::cli::add_stats_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

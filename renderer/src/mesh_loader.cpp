@@ -12,11 +12,13 @@
 #include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <map>
 #include <memory>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <optional>
+#include <string_view>
 #include <utility>
 
 #include "mapsim/common/error.hpp"
@@ -63,8 +65,10 @@ std::string mesh_name(const aiScene& ai_scene, unsigned index) {
   return mesh.mName.length > 0 ? std::string(mesh.mName.C_Str()) : fmt::format("mesh{}", index);
 }
 
-// Must run before JoinIdenticalVertices, which can merge a NaN vertex into a finite one and so hide it.
-void reject_non_finite_vertices(const aiScene& ai_scene, const std::string& file) {
+// Must run before post-processing: JoinIdenticalVertices can merge a NaN vertex into a finite one and so
+// hide it, and Triangulate aborts (an assert left on in Debian's assimp) on faces with no indices, which
+// assimp's PLY reader makes of a truncated file and its validation lets through.
+void reject_bad_geometry(const aiScene& ai_scene, const std::string& file) {
   for (unsigned m = 0; m < ai_scene.mNumMeshes; ++m) {
     const aiMesh& mesh = *ai_scene.mMeshes[m];
     for (unsigned v = 0; v < mesh.mNumVertices; ++v) {
@@ -73,7 +77,24 @@ void reject_non_finite_vertices(const aiScene& ai_scene, const std::string& file
         throw_error("{}: mesh '{}': vertex {} is not finite ({}, {}, {})", file, mesh_name(ai_scene, m), v,
                     p.x, p.y, p.z);
     }
+    for (unsigned f = 0; f < mesh.mNumFaces; ++f)
+      if (mesh.mFaces[f].mNumIndices == 0)
+        throw_error("{}: mesh '{}': face {} has no vertices (is the file truncated?)", file,
+                    mesh_name(ai_scene, m), f);
   }
+}
+
+// assimp 5.2's PLY reader spins forever on a header that stops before its end_header line, as in a
+// truncated file, so such a file is turned away before assimp sees it.
+void reject_unterminated_ply_header(const fs::path& path, const std::string& file) {
+  std::ifstream in(path, std::ios::binary);
+  std::string line;
+  if (!std::getline(in, line) || !(line.starts_with("ply") || line.starts_with("PLY"))) return;
+  // The keyword must end its line, as for assimp: "end_headerX" does not end the header.
+  constexpr std::string_view kEnd = "end_header";
+  while (std::getline(in, line))
+    if (line.starts_with(kEnd) && line.find_first_not_of(" \t\r", kEnd.size()) == std::string::npos) return;
+  throw_error("{}: PLY header has no end_header line (is the file truncated?)", file);
 }
 
 bool has_surfaces(const aiScene& ai_scene) {
@@ -210,13 +231,28 @@ class MaterialTable {
   std::map<std::string, std::shared_ptr<const Image<Rgb8>>> textures_;
 };
 
+// MAPSim's labelled names (mesh_writer.hpp): "mapsim_i<instance>" on an object's node, and
+// "mapsim_i<instance>_c<class>" on its meshes (and, in GLB, on the child nodes holding them).
+struct Labelled {
+  uint32_t instance = 0;  // 0: not a labelled name
+  int class_id = -1;      // -1: no class in the name
+};
+Labelled parse_labelled_name(const char* name) {
+  unsigned instance = 0, cls = 0;
+  int consumed = 0;
+  if (std::sscanf(name, "mapsim_i%5u%n", &instance, &consumed) != 1 || instance == 0) return {};
+  if (name[consumed] == '\0') return {instance, -1};
+  if (std::sscanf(name + consumed, "_c%3u", &cls) == 1 && cls < 256) return {instance, static_cast<int>(cls)};
+  return {};
+}
+
 uint8_t class_of(const MeshLoadOptions& options, const std::string& node, const std::string& mesh,
-                 const std::string& material) {
+                 const std::string& material, int labelled_class) {
   for (const LabelRule& rule : options.label_rules)
     if (std::regex_search(node, rule.regex) || std::regex_search(mesh, rule.regex) ||
         std::regex_search(material, rule.regex))
       return rule.class_id;
-  return options.default_class;
+  return labelled_class >= 0 ? static_cast<uint8_t>(labelled_class) : options.default_class;
 }
 
 }  // namespace
@@ -228,13 +264,14 @@ void load_mesh_file(const fs::path& path, const MeshLoadOptions& options, Scene&
   if (!fs::is_regular_file(path, error)) throw_error("{}: not a regular file", file);
   if (fs::file_size(path, error) == 0) throw_error("{}: mesh file is empty", file);
 
+  reject_unterminated_ply_header(path, file);
+
   Assimp::Importer importer;
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
-  // Read and validate (face indices in range, no empty meshes, ...); post-processing waits for the
-  // finiteness check.
+  // Read and validate (face indices in range, no empty meshes, ...); post-processing waits for our checks.
   const aiScene* ai_scene = importer.ReadFile(file, aiProcess_ValidateDataStructure);
   if (!ai_scene) throw_error("{}: assimp cannot read it: {}", file, importer.GetErrorString());
-  reject_non_finite_vertices(*ai_scene, file);
+  reject_bad_geometry(*ai_scene, file);
   if (!has_surfaces(*ai_scene))
     throw_error("{}: no triangle meshes (only points, lines, cameras or lights)", file);
   ai_scene = importer.ApplyPostProcessing(kPostProcessing);
@@ -243,17 +280,28 @@ void load_mesh_file(const fs::path& path, const MeshLoadOptions& options, Scene&
   // Built aside and appended at the end, so that a failure leaves `scene` as it was.
   MaterialTable materials(*ai_scene, path, static_cast<uint32_t>(scene.materials.size()));
   std::vector<TriangleMesh> meshes;
-  uint32_t next_id = scene.next_instance_id();
   const Mat4d world_from_units = world_from_file_units(options);
 
   // Depth first, children in file order; an explicit stack so that a deep hierarchy cannot overflow ours.
-  std::vector<std::pair<const aiNode*, Mat4d>> stack{
-      {ai_scene->mRootNode, to_eigen(ai_scene->mRootNode->mTransformation)}};
+  // Each entry carries the labelled instance of its nearest labelled ancestor (0: none).
+  struct Pending {
+    const aiNode* node;
+    Mat4d file_from_node;
+    uint32_t labelled_instance;
+  };
+  std::vector<Pending> stack{{ai_scene->mRootNode, to_eigen(ai_scene->mRootNode->mTransformation), 0}};
+  // Labelled instances keep their ids, shifted past the objects already in the scene.
+  const uint32_t labelled_offset = scene.next_instance_id() - 1;
+  uint32_t largest_labelled = 0;
+  std::vector<size_t> unlabelled;
   while (!stack.empty()) {
-    const auto [node, file_from_node] = stack.back();
+    const auto [node, file_from_node, inherited_instance] = stack.back();
     stack.pop_back();
+    const Labelled node_label = parse_labelled_name(node->mName.C_Str());
+    const uint32_t labelled_instance = node_label.instance ? node_label.instance : inherited_instance;
     for (unsigned c = node->mNumChildren; c-- > 0;)
-      stack.emplace_back(node->mChildren[c], file_from_node * to_eigen(node->mChildren[c]->mTransformation));
+      stack.push_back({node->mChildren[c], file_from_node * to_eigen(node->mChildren[c]->mTransformation),
+                       labelled_instance});
 
     const Mat4d world_from_node = world_from_units * file_from_node;
     // A mirroring transform turns counter-clockwise triangles clockwise; swapping two corners undoes it.
@@ -271,15 +319,25 @@ void load_mesh_file(const fs::path& path, const MeshLoadOptions& options, Scene&
                                     face.mIndices[mirrored ? 1 : 2]);
       }
       if (mesh.triangles.empty()) continue;
-      if (next_id > UINT16_MAX)
-        throw_error("{}: more than {} objects (instance ids are 16-bit)", file, UINT16_MAX);
 
       const std::string name = mesh_name(*ai_scene, ai_index);
       mesh.name = node_name + "/" + name;
-      mesh.instance_id = static_cast<uint16_t>(next_id++);
+      const Labelled mesh_label = parse_labelled_name(name.c_str());
+      const uint32_t labelled = mesh_label.instance ? mesh_label.instance : labelled_instance;
+      if (labelled) {
+        if (labelled + labelled_offset > UINT16_MAX)
+          throw_error("{}: instance {} does not fit in 16 bits after the scene's {} objects", file, labelled,
+                      labelled_offset);
+        mesh.instance_id = static_cast<uint16_t>(labelled + labelled_offset);
+        largest_labelled = std::max(largest_labelled, labelled + labelled_offset);
+      } else {
+        unlabelled.push_back(meshes.size());  // numbered after the loop, past every labelled id
+      }
       mesh.material = materials.index(ai_mesh.mMaterialIndex);
       const Material& material = materials[mesh.material];
-      mesh.triangle_classes.assign(mesh.triangles.size(), class_of(options, node_name, name, material.name));
+      mesh.triangle_classes.assign(mesh.triangles.size(),
+                                   class_of(options, node_name, name, material.name,
+                                            mesh_label.class_id >= 0 ? mesh_label.class_id : node_label.class_id));
       mesh.positions.reserve(ai_mesh.mNumVertices);
       for (unsigned v = 0; v < ai_mesh.mNumVertices; ++v) {
         const aiVector3D& p = ai_mesh.mVertices[v];
@@ -295,6 +353,10 @@ void load_mesh_file(const fs::path& path, const MeshLoadOptions& options, Scene&
     }
   }
   if (meshes.empty()) throw_error("{}: no triangle meshes in the node hierarchy", file);
+  uint32_t next_id = std::max<uint32_t>(scene.next_instance_id(), largest_labelled + 1);
+  if (next_id + unlabelled.size() - 1 > UINT16_MAX)
+    throw_error("{}: more than {} objects (instance ids are 16-bit)", file, UINT16_MAX);
+  for (const size_t index : unlabelled) meshes[index].instance_id = static_cast<uint16_t>(next_id++);
 
   scene.materials.insert(scene.materials.end(), std::make_move_iterator(materials.materials().begin()),
                          std::make_move_iterator(materials.materials().end()));

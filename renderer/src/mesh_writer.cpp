@@ -17,8 +17,7 @@ namespace {
 
 const char* assimp_format(const std::string& ext) {
   if (ext == ".obj") return "obj";
-  if (ext == ".ply") return "plyb";
-  return nullptr;
+  return nullptr;  // PLY and STL hold one unnamed mesh: they cannot carry the labels
 }
 
 }  // namespace
@@ -31,7 +30,7 @@ std::string labelled_mesh_name(uint16_t instance, uint8_t class_id) {
 void write_scene_mesh(const std::filesystem::path& path, const Scene& scene) {
   if (path.extension() == ".glb") return write_glb(path, scene);
   const char* format = assimp_format(path.extension().string());
-  if (!format) throw_error("{}: unknown mesh format (use .glb, .obj or .ply)", path.string());
+  if (!format) throw_error("{}: unknown mesh format (use .glb or .obj; PLY and STL cannot carry labels)", path.string());
 
   // Group the triangles: object -> (material, class) -> triangles of that part.
   struct Key {

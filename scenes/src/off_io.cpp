@@ -66,7 +66,8 @@ class OffLines {
   long long integer(std::string_view token, const char* what) const {
     long long value = 0;
     const auto [end, ec] = std::from_chars(token.data(), token.data() + token.size(), value);
-    if (ec != std::errc() || end != token.data() + token.size()) fail("bad {} '{}': not an integer", what, token);
+    if (ec != std::errc() || end != token.data() + token.size())
+      fail("bad {} '{}': not an integer", what, token);
     return value;
   }
 
@@ -74,7 +75,8 @@ class OffLines {
     if (token.starts_with('+')) token.remove_prefix(1);
     float value = 0;
     const auto [end, ec] = std::from_chars(token.data(), token.data() + token.size(), value);
-    if (ec != std::errc() || end != token.data() + token.size()) fail("bad coordinate '{}': not a number", token);
+    if (ec != std::errc() || end != token.data() + token.size())
+      fail("bad coordinate '{}': not a number", token);
     if (!std::isfinite(value)) fail("coordinate '{}' is not finite", token);
     return value;
   }
@@ -126,7 +128,8 @@ OffMesh read_off(const fs::path& path) {
 
   OffMesh mesh;
   // A vertex line takes at least 6 bytes, so a huge count in a small file cannot make us allocate.
-  mesh.positions.reserve(static_cast<size_t>(std::min<long long>(nv, static_cast<long long>(text.size() / 6))));
+  mesh.positions.reserve(
+      static_cast<size_t>(std::min<long long>(nv, static_cast<long long>(text.size() / 6))));
   for (long long i = 0; i < nv; ++i) {
     if (!lines.next(line))
       throw_error("{}: truncated: {} of {} vertices, then the end of the file", path.string(), i, nv);
@@ -134,18 +137,22 @@ OffMesh read_off(const fs::path& path) {
     if (t.size() < 3) lines.fail("vertex {}: expected 3 coordinates, got {}", i, t.size());
     mesh.positions.emplace_back(lines.coordinate(t[0]), lines.coordinate(t[1]), lines.coordinate(t[2]));
   }
-  mesh.triangles.reserve(static_cast<size_t>(std::min<long long>(nf, static_cast<long long>(text.size() / 8))));
+  mesh.triangles.reserve(
+      static_cast<size_t>(std::min<long long>(nf, static_cast<long long>(text.size() / 8))));
   std::vector<uint32_t> face;
   for (long long f = 0; f < nf; ++f) {
-    if (!lines.next(line)) throw_error("{}: truncated: {} of {} faces, then the end of the file", path.string(), f, nf);
+    if (!lines.next(line))
+      throw_error("{}: truncated: {} of {} faces, then the end of the file", path.string(), f, nf);
     const auto t = split_tokens(line);
     const long long n = lines.integer(t[0], "face size");
     if (n < 3) lines.fail("face {}: a face needs at least 3 vertices, got {}", f, n);
-    if (static_cast<long long>(t.size()) < n + 1) lines.fail("face {}: lists {} vertices but gives {}", f, n, t.size() - 1);
+    if (static_cast<long long>(t.size()) < n + 1)
+      lines.fail("face {}: lists {} vertices but gives {}", f, n, t.size() - 1);
     face.clear();
     for (long long k = 1; k <= n; ++k) {
       const long long index = lines.integer(t[static_cast<size_t>(k)], "vertex index");
-      if (index < 0 || index >= nv) lines.fail("face {}: vertex index {} out of range (0..{})", f, index, nv - 1);
+      if (index < 0 || index >= nv)
+        lines.fail("face {}: vertex index {} out of range (0..{})", f, index, nv - 1);
       face.push_back(static_cast<uint32_t>(index));
     }
     for (size_t k = 1; k + 1 < face.size(); ++k) mesh.triangles.emplace_back(face[0], face[k], face[k + 1]);
@@ -178,15 +185,18 @@ std::vector<ModelNetEntry> scan_modelnet_folder(const fs::path& root) {
       has_split = true;
       for (const auto& file : list(dir)) {
         std::string ext = file.path().extension().string();
-        std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+        std::transform(ext.begin(), ext.end(), ext.begin(),
+                       [](unsigned char c) { return char(std::tolower(c)); });
         if (ext == ".off" && file.is_regular_file(ec))
           entries.push_back({class_dir.path().filename().string(), split, file.path()});
       }
     }
-    if (!has_split) throw_error("{}: class folder has neither train/ nor test/ ({})", class_dir.path().string(), kLayout);
+    if (!has_split)
+      throw_error("{}: class folder has neither train/ nor test/ ({})", class_dir.path().string(), kLayout);
   }
   if (classes == 0) throw_error("{}: no class folders ({})", root.string(), kLayout);
-  if (entries.empty()) throw_error("{}: no .off files under <class>/<train|test>/ ({})", root.string(), kLayout);
+  if (entries.empty())
+    throw_error("{}: no .off files under <class>/<train|test>/ ({})", root.string(), kLayout);
   return entries;
 }
 

@@ -24,6 +24,8 @@ constexpr struct {
     {"city", generate_city},
 };
 
+bool is_gltf(const fs::path& path) { return path.extension() == ".glb" || path.extension() == ".gltf"; }
+
 Vec3f read_vec3(ConfigMap& map, const std::string& key, const Vec3f& fallback) {
   std::array<double, 3> v{fallback.x(), fallback.y(), fallback.z()};
   map.get(key, v);
@@ -77,7 +79,8 @@ void read_mesh_entry(ConfigMap& entry, const fs::path& scene_dir, Scene& scene) 
     rule.finish();
   }
   entry.get("unit_scale", options.unit_scale, 1e-6, 1e6);
-  std::string up = "z";
+  // glTF is +y up by its specification; everything else defaults to MAPSim's +z.
+  std::string up = is_gltf(path) ? "y" : "z";
   entry.get("up", up);
   if (up != "z" && up != "y") entry.fail("up", fmt::format("'{}' is not z or y", up));
   options.up = up == "y" ? UpAxis::kY : UpAxis::kZ;
@@ -112,7 +115,9 @@ Scene load_scene(const fs::path& path) {
   const std::string ext = path.extension().string();
   Scene scene;
   if (ext != ".yaml" && ext != ".yml") {
-    load_mesh_file(path, MeshLoadOptions{}, scene);
+    MeshLoadOptions options;
+    if (is_gltf(path)) options.up = UpAxis::kY;
+    load_mesh_file(path, options, scene);
     return scene;
   }
   ConfigMap root = ConfigMap::load_file(path);

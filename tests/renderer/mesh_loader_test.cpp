@@ -10,6 +10,7 @@
 #include <assimp/Exporter.hpp>
 #include <fstream>
 #include <functional>
+#include <iterator>
 #include <memory>
 #include <random>
 #include <string>
@@ -603,6 +604,27 @@ TEST(MeshLoader, TruncatedBinaryStlThrowsNamingIt) {
   stl.resize(84 + 50 * 2 + 25);
   write_file(dir / "cut.stl", stl);
   expect_load_error(dir / "cut.stl");
+}
+
+// Without the loader's own check, assimp 5.2 would spin forever on this one.
+TEST(MeshLoader, PlyCutInsideItsHeaderThrowsNamingIt) {
+  TempDir dir;
+  write_file(dir / "cut.ply", "ply\nformat ascii 1.0\nelement vertex 8\nproperty float x\n");
+  expect_load_error(dir / "cut.ply", "end_header");
+}
+
+// Without the loader's own check, assimp 5.2 would abort in Triangulate on the empty faces it makes.
+TEST(MeshLoader, PlyCutInsideItsBodyThrowsNamingIt) {
+  TempDir dir;
+  write_cube_ply(dir / "whole.ply");
+  std::ifstream in(dir / "whole.ply", std::ios::binary);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  // Keep the header and three of the eight vertex lines.
+  size_t end = text.find("end_header\n") + std::string("end_header\n").size();
+  for (int line = 0; line < 3; ++line) end = text.find('\n', end) + 1;
+  text.resize(end);
+  write_file(dir / "cut.ply", text);
+  expect_load_error(dir / "cut.ply", "truncated");
 }
 
 TEST(MeshLoader, TextFileNamedPlyThrowsNamingIt) {

@@ -1,11 +1,15 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
 #include <set>
 
 #include "mapsim/common/labels.hpp"
 #include "mapsim/renderer/render.hpp"
+#include "mapsim/renderer/mesh_writer.hpp"
 #include "mapsim/scenes/city.hpp"
+#include "mapsim/scenes/scene_file.hpp"
+#include "test_support.hpp"
 
 namespace mapsim {
 namespace {
@@ -122,6 +126,42 @@ TEST(City, DroneViewsOfTheDefaultCityShowEveryClass) {
   }
   for (int id = 0; id < kNumClasses; ++id) EXPECT_TRUE(seen.contains(uint8_t(id))) << kClassNames[id];
 }
+
+// (instance, class) -> triangle count: what a labelled export must give back.
+std::map<std::pair<uint16_t, uint8_t>, size_t> labelled_triangles(const Scene& scene) {
+  std::map<std::pair<uint16_t, uint8_t>, size_t> counts;
+  for (const auto& m : scene.meshes)
+    for (const uint8_t c : m.triangle_classes) ++counts[{m.instance_id, c}];
+  return counts;
+}
+
+class CityRoundTrip : public testing::TestWithParam<std::string> {};
+
+TEST_P(CityRoundTrip, ExportedCityReimportsWithClassesAndInstancesIntact) {
+  Scene city;
+  CityOptions options;
+  options.seed = 7;
+  add_city(city, grid_road_graph(3, 3, 110.0), options);
+  test::TempDir dir;
+  const auto path = dir / ("city" + GetParam());
+  write_scene_mesh(path, city);
+  const Scene back = load_scene(path);  // glTF comes back from its +y-up frame
+  EXPECT_EQ(labelled_triangles(back), labelled_triangles(city));
+  // The same camera sees the same classes, instances and depths.
+  const Camera c = camera(Vec3d(-150, -170, 90), Vec3d(0, 0, 0), Vec3d::UnitZ(), 128);
+  RenderOptions geometry;
+  geometry.shading = false;
+  const RenderOutput a = make_renderer("embree", city)->render(c, geometry);
+  const RenderOutput b = make_renderer("embree", back)->render(c, geometry);
+  EXPECT_EQ(a.labels, b.labels);
+  EXPECT_EQ(a.instances, b.instances);
+  for (size_t i = 0; i < a.depth_planar.size(); ++i)
+    if (std::isfinite(a.depth_planar.data()[i]))
+      ASSERT_NEAR(b.depth_planar.data()[i], a.depth_planar.data()[i], 1e-3f * a.depth_planar.data()[i]);
+}
+
+INSTANTIATE_TEST_SUITE_P(Formats, CityRoundTrip, testing::Values(".glb", ".obj"),
+                         [](const testing::TestParamInfo<std::string>& info) { return info.param.substr(1); });
 
 }  // namespace
 }  // namespace mapsim

@@ -81,7 +81,8 @@ CadDatasetSummary write_cad_dataset(const fs::path& out, const CadDatasetOptions
         const int id = classes[job / options.per_class], index = job % options.per_class;
         const CadModel model = make_cad_model(id, index, options.seed);
         const std::string name = fmt::format("{}_{:04d}.off", names[id], index + 1);
-        write_off(out / names[id] / (index < n_train ? "train" : "test") / name, model.positions, model.triangles);
+        write_off(out / names[id] / (index < n_train ? "train" : "test") / name, model.positions,
+                  model.triangles);
         triangles += model.triangles.size();
       } catch (...) {
         const std::lock_guard lock(failure_mutex);
@@ -90,8 +91,8 @@ CadDatasetSummary write_cad_dataset(const fs::path& out, const CadDatasetOptions
       }
     }
   };
-  const int threads = std::min(total, options.threads > 0 ? options.threads
-                                                          : std::max(1, int(std::thread::hardware_concurrency())));
+  const int threads = std::min(
+      total, options.threads > 0 ? options.threads : std::max(1, int(std::thread::hardware_concurrency())));
   std::vector<std::thread> pool;
   for (int t = 1; t < threads; ++t) pool.emplace_back(work);
   work();
@@ -116,11 +117,12 @@ CadDatasetSummary write_cad_dataset(const fs::path& out, const CadDatasetOptions
       {"test_per_class", n_test},
       {"test_fraction", options.test_fraction},
       {"seed", options.seed},
-      {"normalization", "bounding-box centre at the origin, largest vertex distance 1, +z up, front -y"},
+      {"normalization", "bounding-box centre at the origin, largest vertex distance 1, +z up"},
   };
   // Written last: a folder with meta.json holds every model it lists.
   write_text_atomic(out / "meta.json", meta.dump(2) + "\n");
-  return {total, triangles.load(), std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()};
+  return {total, triangles.load(),
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()};
 }
 
 }  // namespace mapsim

@@ -1,9 +1,9 @@
 #include "cad/cad_kit.hpp"
 
-#include "mapsim/scenes/primitives.hpp"
-
 #include <algorithm>
 #include <cmath>
+
+#include "mapsim/scenes/primitives.hpp"
 
 namespace mapsim::cad {
 
@@ -87,7 +87,8 @@ std::vector<Vec3u> triangulate(std::span<const Vec2f> poly) {
       const uint32_t ia = ring[(i + n - 1) % n], ib = ring[i], ic = ring[(i + 1) % n];
       const Vec2f &a = poly[ia], &b = poly[ib], &c = poly[ic];
       const float turn = cross2(b - a, c - b);
-      if (std::abs(turn) <= 1e-12f * (c - a).squaredNorm()) {
+      // Nearly collinear (within float rounding): drop the vertex; the sliver it leaves is invisible.
+      if (std::abs(turn) <= 1e-6f * (c - a).squaredNorm()) {
         ring.erase(ring.begin() + static_cast<long>(i));
         clipped = true;
         break;
@@ -127,7 +128,9 @@ void CadBuilder::append(const TriangleMesh& part, const Affine3f& xf) {
   }
 }
 
-void CadBuilder::box(const Vec3f& lo, const Vec3f& hi) { add_box(mesh_, lo.cwiseMin(hi), lo.cwiseMax(hi), 0); }
+void CadBuilder::box(const Vec3f& lo, const Vec3f& hi) {
+  add_box(mesh_, lo.cwiseMin(hi), lo.cwiseMax(hi), 0);
+}
 
 void CadBuilder::box(const Vec3f& centre, const Vec3f& size, const Mat3f& rotation) {
   TriangleMesh part;
@@ -138,7 +141,8 @@ void CadBuilder::box(const Vec3f& centre, const Vec3f& size, const Mat3f& rotati
 void CadBuilder::tapered_box(const Vec3f& base_centre, const Vec2f& base, const Vec2f& top, float height,
                              const Vec2f& top_offset) {
   TriangleMesh part;
-  add_box(part, Vec3f(-0.5f * base.x(), -0.5f * base.y(), 0), Vec3f(0.5f * base.x(), 0.5f * base.y(), height), 0);
+  add_box(part, Vec3f(-0.5f * base.x(), -0.5f * base.y(), 0), Vec3f(0.5f * base.x(), 0.5f * base.y(), height),
+          0);
   // Move the top corners of a box: the faces stay planar quads.
   for (Vec3f& p : part.positions)
     if (p.z() > 0.5f * height) {
@@ -200,7 +204,8 @@ void CadBuilder::lathe(std::span<const Vec2f> profile, int segments, const Affin
     }
     for (int s = 0; s < segments; ++s) {
       const double phi = 2.0 * kPi * s / segments;
-      add_vertex(part, Vec3f(p.x() * static_cast<float>(std::cos(phi)), p.x() * static_cast<float>(std::sin(phi)), p.y()));
+      add_vertex(part, Vec3f(p.x() * static_cast<float>(std::cos(phi)),
+                             p.x() * static_cast<float>(std::sin(phi)), p.y()));
     }
   }
   for (size_t i = 0; i + 1 < rings.size(); ++i) {
@@ -333,17 +338,27 @@ std::vector<Vec2f> closed_profile(std::span<const Vec2f> wall) {
   return out;
 }
 
+float radius_at(std::span<const Vec2f> wall, float z) {
+  for (size_t i = 1; i < wall.size(); ++i)
+    if (wall[i].y() >= z && wall[i].y() > wall[i - 1].y()) {
+      const float t = std::max(0.0f, (z - wall[i - 1].y()) / (wall[i].y() - wall[i - 1].y()));
+      return wall[i - 1].x() + t * (wall[i].x() - wall[i - 1].x());
+    }
+  return wall.back().x();
+}
+
 std::vector<Vec2f> vessel_profile(std::span<const Vec2f> wall, float wall_thickness, float floor) {
   std::vector<Vec2f> out;
   out.emplace_back(0.0f, wall.front().y());
   out.insert(out.end(), wall.begin(), wall.end());
+  // The inside follows the outside at every height, so the two walls never cross.
+  const auto inner = [&](float r) { return std::max(r - wall_thickness, 0.3f * r); };
   const float floor_z = wall.front().y() + floor;
   for (size_t k = wall.size(); k-- > 0;) {
-    const Vec2f& p = wall[k];
-    if (p.y() < floor_z) break;
-    out.emplace_back(std::max(p.x() - wall_thickness, 0.3f * p.x()), p.y());
+    if (wall[k].y() <= floor_z) break;
+    out.emplace_back(inner(wall[k].x()), wall[k].y());
   }
-  out.emplace_back(std::max(out.back().x(), 1e-3f), floor_z);
+  out.emplace_back(inner(radius_at(wall, floor_z)), floor_z);
   out.emplace_back(0.0f, floor_z);
   return out;
 }
@@ -372,9 +387,15 @@ void four_legs(CadBuilder& b, const Vec2f& lo, const Vec2f& hi, float z0, float 
     const Vec2f foot = top + splay * (top - centre).normalized();
     const Vec3f a(foot.x(), foot.y(), z0), c(top.x(), top.y(), z1);
     switch (style) {
-      case LegStyle::kSquare: b.beam(a, c, thickness); break;
-      case LegStyle::kRound: b.rod(a, c, 0.5f * thickness); break;
-      case LegStyle::kTapered: b.tapered_rod(a, c, 0.3f * thickness, 0.5f * thickness); break;
+      case LegStyle::kSquare:
+        b.beam(a, c, thickness);
+        break;
+      case LegStyle::kRound:
+        b.rod(a, c, 0.5f * thickness);
+        break;
+      case LegStyle::kTapered:
+        b.tapered_rod(a, c, 0.3f * thickness, 0.5f * thickness);
+        break;
     }
   }
 }
@@ -388,8 +409,8 @@ void drawer_fronts(CadBuilder& b, float x0, float x1, float z0, float z1, float 
     for (int c = 0; c < cols; ++c) {
       const float xa = x0 + w * float(c) + 0.5f * gap, za = z0 + h * float(r) + 0.5f * gap;
       b.box(Vec3f(xa, y_front - proud, za), Vec3f(xa + w - gap, y_front, za + h - gap));
-      pull(b, Vec3f(xa + 0.5f * (w - gap), y_front - proud, za + 0.5f * (h - gap)), 0.06f * std::min(w, h) + 0.01f,
-           bar_pulls);
+      pull(b, Vec3f(xa + 0.5f * (w - gap), y_front - proud, za + 0.5f * (h - gap)),
+           0.06f * std::min(w, h) + 0.01f, bar_pulls);
     }
 }
 

@@ -1,12 +1,12 @@
 #pragma once
 // The toolkit the CAD class generators share (private to scenes/src/cad/): a deterministic random
 // source and a mesh builder with parametric parts. Model frame: z up, x across, front towards -y.
-#include "mapsim/common/math.hpp"
-#include "mapsim/renderer/scene.hpp"
-
 #include <functional>
 #include <span>
 #include <vector>
+
+#include "mapsim/common/math.hpp"
+#include "mapsim/renderer/scene.hpp"
 
 namespace mapsim::cad {
 
@@ -36,9 +36,12 @@ class Rng {
 
 // Collects the parts of one model. Every part is a closed surface (or a thickened sheet) built from
 // scenes/primitives.hpp or the helpers below; lathe profiles are (radius, height) pairs.
+// Generators draw each random number into a named variable (or a ternary branch): C++ leaves the
+// evaluation order of function arguments unspecified, so two draws in one call could swap.
 class CadBuilder {
  public:
-  explicit CadBuilder(uint64_t seed) : rng_(seed) {}
+  // A builder for a sub-assembly (moved into place with append) needs no seed.
+  explicit CadBuilder(uint64_t seed = 0) : rng_(seed) {}
 
   float uniform(float lo, float hi) { return rng_.uniform(lo, hi); }
   int integer(int lo, int hi) { return rng_.integer(lo, hi); }
@@ -79,6 +82,8 @@ class CadBuilder {
 std::vector<Vec2f> smooth_curve(std::span<const Vec2f> control, int samples);
 // A solid of revolution's profile: the outer wall (radius > 0, bottom to top) closed at both poles.
 std::vector<Vec2f> closed_profile(std::span<const Vec2f> wall);
+// Radius of a wall profile (rising in height) at height z, interpolated; the top radius above it.
+float radius_at(std::span<const Vec2f> wall, float z);
 // An open vessel's profile: up the outer wall, over the rim, down the inside to a floor of thickness
 // `floor`; the wall is `wall` thick (measured across).
 std::vector<Vec2f> vessel_profile(std::span<const Vec2f> wall, float wall_thickness, float floor);

@@ -20,19 +20,45 @@ struct CadClass {
 
 // The one list of classes: ids are positions in it, so it must stay in ModelNet40's order.
 constexpr std::array<CadClass, kNumCadClasses> kRegistry = {{
-    {"airplane", cad::make_airplane},     {"bathtub", cad::make_bathtub},       {"bed", cad::make_bed},
-    {"bench", cad::make_bench},           {"bookshelf", cad::make_bookshelf},   {"bottle", cad::make_bottle},
-    {"bowl", cad::make_bowl},             {"car", cad::make_car},               {"chair", cad::make_chair},
-    {"cone", cad::make_cone},             {"cup", cad::make_cup},               {"curtain", cad::make_curtain},
-    {"desk", cad::make_desk},             {"door", cad::make_door},             {"dresser", cad::make_dresser},
-    {"flower_pot", cad::make_flower_pot}, {"glass_box", cad::make_glass_box},   {"guitar", cad::make_guitar},
-    {"keyboard", cad::make_keyboard},     {"lamp", cad::make_lamp},             {"laptop", cad::make_laptop},
-    {"mantel", cad::make_mantel},         {"monitor", cad::make_monitor},       {"night_stand", cad::make_night_stand},
-    {"person", cad::make_person},         {"piano", cad::make_piano},           {"plant", cad::make_plant},
-    {"radio", cad::make_radio},           {"range_hood", cad::make_range_hood}, {"sink", cad::make_sink},
-    {"sofa", cad::make_sofa},             {"stairs", cad::make_stairs},         {"stool", cad::make_stool},
-    {"table", cad::make_table},           {"tent", cad::make_tent},             {"toilet", cad::make_toilet},
-    {"tv_stand", cad::make_tv_stand},     {"vase", cad::make_vase},             {"wardrobe", cad::make_wardrobe},
+    {"airplane", cad::make_airplane},
+    {"bathtub", cad::make_bathtub},
+    {"bed", cad::make_bed},
+    {"bench", cad::make_bench},
+    {"bookshelf", cad::make_bookshelf},
+    {"bottle", cad::make_bottle},
+    {"bowl", cad::make_bowl},
+    {"car", cad::make_car},
+    {"chair", cad::make_chair},
+    {"cone", cad::make_cone},
+    {"cup", cad::make_cup},
+    {"curtain", cad::make_curtain},
+    {"desk", cad::make_desk},
+    {"door", cad::make_door},
+    {"dresser", cad::make_dresser},
+    {"flower_pot", cad::make_flower_pot},
+    {"glass_box", cad::make_glass_box},
+    {"guitar", cad::make_guitar},
+    {"keyboard", cad::make_keyboard},
+    {"lamp", cad::make_lamp},
+    {"laptop", cad::make_laptop},
+    {"mantel", cad::make_mantel},
+    {"monitor", cad::make_monitor},
+    {"night_stand", cad::make_night_stand},
+    {"person", cad::make_person},
+    {"piano", cad::make_piano},
+    {"plant", cad::make_plant},
+    {"radio", cad::make_radio},
+    {"range_hood", cad::make_range_hood},
+    {"sink", cad::make_sink},
+    {"sofa", cad::make_sofa},
+    {"stairs", cad::make_stairs},
+    {"stool", cad::make_stool},
+    {"table", cad::make_table},
+    {"tent", cad::make_tent},
+    {"toilet", cad::make_toilet},
+    {"tv_stand", cad::make_tv_stand},
+    {"vase", cad::make_vase},
+    {"wardrobe", cad::make_wardrobe},
     {"xbox", cad::make_xbox},
 }};
 
@@ -42,8 +68,8 @@ uint64_t mix(uint64_t a, uint64_t b) {
   return rng.next();
 }
 
-// Drops triangles of area <= min_area and the vertices no triangle uses any more.
-void drop_degenerate(CadModel& model, float min_area) {
+// Drops triangles of area <= min_area and the vertices no triangle uses any more; true if any went.
+bool drop_degenerate(CadModel& model, float min_area) {
   std::vector<Vec3u> kept;
   kept.reserve(model.triangles.size());
   for (const Vec3u& t : model.triangles) {
@@ -61,8 +87,10 @@ void drop_degenerate(CadModel& model, float min_area) {
       }
       t[k] = slot;
     }
+  const bool dropped = kept.size() < model.triangles.size();
   model.positions = std::move(used);
   model.triangles = std::move(kept);
+  return dropped;
 }
 
 }  // namespace
@@ -79,7 +107,8 @@ const std::array<std::string_view, kNumCadClasses>& modelnet40_classes() {
 int modelnet40_class_id(std::string_view name) {
   const auto& names = modelnet40_classes();
   const auto it = std::find(names.begin(), names.end(), name);
-  if (it == names.end()) throw_error("unknown ModelNet40 class '{}' (known: {})", name, fmt::join(names, ", "));
+  if (it == names.end())
+    throw_error("unknown ModelNet40 class '{}' (known: {})", name, fmt::join(names, ", "));
   return static_cast<int>(it - names.begin());
 }
 
@@ -103,11 +132,13 @@ CadModel make_cad_model(int class_id, int instance, uint64_t seed) {
   cad::CadBuilder builder(mix(mix(seed, static_cast<uint64_t>(class_id)), static_cast<uint64_t>(instance)));
   kRegistry[class_id].make(builder);
   TriangleMesh mesh = builder.take();
-  CadModel model{std::string(kRegistry[class_id].name), class_id, std::move(mesh.positions), std::move(mesh.triangles)};
-  // Degeneracy is judged at the final scale; dropping vertices can move the box, so normalise again.
-  normalize_to_unit_sphere(model.positions);
-  drop_degenerate(model, 1e-9f);
-  normalize_to_unit_sphere(model.positions);
+  CadModel model{std::string(kRegistry[class_id].name), class_id, std::move(mesh.positions),
+                 std::move(mesh.triangles)};
+  // Degeneracy is judged at the final scale; dropping vertices can move the box, so repeat until a
+  // pass over the normalised model drops nothing.
+  do {
+    normalize_to_unit_sphere(model.positions);
+  } while (drop_degenerate(model, 1e-9f));
   MAPSIM_CHECK(!model.triangles.empty());
   for (const Vec3f& p : model.positions) MAPSIM_CHECK(p.allFinite());
   return model;

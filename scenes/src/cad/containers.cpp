@@ -30,17 +30,7 @@ class Profile {
   std::vector<Vec2f> points_;
 };
 
-// Radius of a profile (increasing in height) at height z.
-float radius_at(std::span<const Vec2f> wall, float z) {
-  for (size_t i = 1; i < wall.size(); ++i)
-    if (wall[i].y() >= z && wall[i].y() > wall[i - 1].y()) {
-      const float t = (z - wall[i - 1].y()) / (wall[i].y() - wall[i - 1].y());
-      return wall[i - 1].x() + t * (wall[i].x() - wall[i - 1].x());
-    }
-  return wall.back().x();
-}
-
-// A ring with a rectangular cross-section (a lampshade, a toilet seat) from radius r0 to r1.
+// A ring with a rectangular cross-section (a lampshade, a toilet seat), r_bottom to r_top across z0..z1.
 std::vector<Vec2f> ring_profile(float r_bottom, float r_top, float z0, float z1, float thickness) {
   return {{r_bottom, z0}, {r_top, z1}, {r_top - thickness, z1}, {r_bottom - thickness, z0}, {r_bottom, z0}};
 }
@@ -63,9 +53,13 @@ float pot(CadBuilder& b, float r, float h) {
   const float soil_r = radius_at(wall.points(), soil) - 0.06f * r;
   b.lathe(closed_profile(std::vector<Vec2f>{{soil_r, soil - 0.02f * h}, {soil_r, soil}}), segments, xf);
   if (!square && b.chance(0.3f)) {
-    const Vec2f dish[] = {{0, 0}, {1.3f * bottom, 0}, {1.35f * bottom, 0.08f * h}, {1.25f * bottom, 0.08f * h},
-                          {1.2f * bottom, 0.03f * h}, {0, 0.03f * h}};
-    b.lathe(dish, 28, scaled({0, 0, -0.03f * h}, Vec3f::Ones()));
+    const Vec2f dish[] = {{0, 0},
+                          {1.3f * bottom, 0},
+                          {1.35f * bottom, 0.08f * h},
+                          {1.25f * bottom, 0.08f * h},
+                          {1.2f * bottom, 0.03f * h},
+                          {0, 0.03f * h}};
+    b.lathe(dish, 28, Affine3f(Eigen::Translation3f(0, 0, -0.03f * h)));
   }
   return soil;
 }
@@ -79,8 +73,8 @@ void leaf(CadBuilder& b, const Vec3f& base, float az, float el, float length, fl
         const float half = width * (std::pow(std::sin(float(kPi) * (0.08f + 0.9f * u)), 0.7f) + 0.04f);
         // A slight V across the blade, as real leaves fold along the midrib.
         const float fold = 0.15f * half * std::abs(2.0f * v - 1.0f);
-        return base + length * u * out - droop * length * u * u * Vec3f::UnitZ() + (2.0f * v - 1.0f) * half * side +
-               fold * Vec3f::UnitZ();
+        return base + length * u * out - droop * length * u * u * Vec3f::UnitZ() +
+               (2.0f * v - 1.0f) * half * side + fold * Vec3f::UnitZ();
       },
       8, 2, 0.004f + 0.01f * width);
 }
@@ -100,7 +94,8 @@ void spout(CadBuilder& b, const Vec3f& base, float rise, float reach, float radi
 
 void make_bottle(CadBuilder& b) {
   const float r = b.uniform(0.03f, 0.05f), body = b.uniform(2.5f, 6.0f) * r;
-  const float neck_r = b.uniform(0.25f, 0.45f) * r, shoulder = b.uniform(0.3f, 2.5f) * r, neck = b.uniform(0.6f, 3.5f) * r;
+  const float neck_r = b.uniform(0.25f, 0.45f) * r, shoulder = b.uniform(0.3f, 2.5f) * r,
+              neck = b.uniform(0.6f, 3.5f) * r;
   Profile wall;
   wall.to(0.9f * r, 0).to(r, 0.08f * r);
   if (b.chance(0.25f))  // a bellied jug
@@ -117,7 +112,8 @@ void make_bottle(CadBuilder& b) {
 }
 
 void make_bowl(CadBuilder& b) {
-  const float r = b.uniform(0.07f, 0.15f), depth = b.uniform(0.3f, 0.6f) * r, base = b.uniform(0.3f, 0.55f) * r;
+  const float r = b.uniform(0.07f, 0.15f), depth = b.uniform(0.3f, 0.6f) * r,
+              base = b.uniform(0.3f, 0.55f) * r;
   const float e = b.uniform(0.7f, 1.4f), foot = b.chance(0.5f) ? b.uniform(0.05f, 0.12f) * r : 0.0f;
   Profile wall;
   if (foot > 0) wall.to(0.8f * base, 0).to(0.8f * base, foot);
@@ -126,7 +122,8 @@ void make_bowl(CadBuilder& b) {
     wall.to(base + (r - base) * std::sin(a), foot + depth * std::pow(1.0f - std::cos(a) + 1e-6f, e));
   }
   if (b.chance(0.3f)) wall.to(1.08f * r, foot + depth + 0.03f * r);
-  b.lathe(vessel_profile(wall.points(), b.uniform(0.04f, 0.08f) * r, 0.06f * r + foot), b.chance(0.15f) ? 8 : 36);
+  const float thickness = b.uniform(0.04f, 0.08f) * r;
+  b.lathe(vessel_profile(wall.points(), thickness, 0.06f * r + foot), b.chance(0.15f) ? 8 : 36);
 }
 
 void make_cup(CadBuilder& b) {
@@ -143,18 +140,20 @@ void make_cup(CadBuilder& b) {
   b.lathe(vessel_profile(wall.points(), 0.08f * r, 0.1f * r), 32);
   if (kind != 2 || b.chance(0.15f)) {
     // A C-shaped handle on +x whose ends sink into the wall.
-    const float z0 = b.uniform(0.15f, 0.3f) * h, z1 = b.uniform(0.7f, 0.88f) * h, reach = b.uniform(0.35f, 0.7f) * r;
+    const float z0 = b.uniform(0.15f, 0.3f) * h, z1 = b.uniform(0.7f, 0.88f) * h,
+                reach = b.uniform(0.35f, 0.7f) * r;
     const float wall_r = radius_at(wall.points(), 0.5f * (z0 + z1));
     std::vector<Vec3f> path;
     for (int k = 0; k <= 10; ++k) {
       const float a = float(kPi) * (float(k) / 10.0f - 0.5f);
-      path.emplace_back(0.9f * wall_r + reach * std::cos(a), 0, 0.5f * (z0 + z1) - 0.5f * (z1 - z0) * std::sin(a));
+      path.emplace_back(0.9f * wall_r + reach * std::cos(a), 0,
+                        0.5f * (z0 + z1) - 0.5f * (z1 - z0) * std::sin(a));
     }
     b.tube(path, b.uniform(0.08f, 0.15f) * (z1 - z0), 8);
   }
   if (kind == 1 && b.chance(0.6f)) {
-    const Vec2f saucer[] = {{0, -0.05f * r}, {1.8f * r, -0.05f * r}, {1.9f * r, 0.1f * r}, {1.7f * r, 0.1f * r},
-                            {1.0f * r, 0.0f}, {0, 0.0f}};
+    const Vec2f saucer[] = {{0, -0.05f * r},      {1.8f * r, -0.05f * r}, {1.9f * r, 0.1f * r},
+                            {1.7f * r, 0.1f * r}, {1.0f * r, 0.0f},       {0, 0.0f}};
     b.lathe(saucer, 36);
   }
 }
@@ -163,8 +162,8 @@ void make_vase(CadBuilder& b) {
   const float h = 1.0f, r0 = b.uniform(0.12f, 0.3f);
   const float belly_z = b.uniform(0.2f, 0.55f), belly_r = b.uniform(0.2f, 0.45f);
   const float neck_z = b.uniform(0.7f, 0.9f), neck_r = b.uniform(0.06f, 0.2f);
-  const Vec2f control[] = {{0.9f * r0, 0}, {r0, 0.03f}, {belly_r, belly_z}, {neck_r, neck_z},
-                           {neck_r * b.uniform(1.0f, 1.9f), h}};
+  const Vec2f control[] = {
+      {0.9f * r0, 0}, {r0, 0.03f}, {belly_r, belly_z}, {neck_r, neck_z}, {neck_r * b.uniform(1.0f, 1.9f), h}};
   const std::vector<Vec2f> wall = smooth_curve(control, 8);
   b.lathe(vessel_profile(wall, 0.02f, 0.05f), b.chance(0.15f) ? b.integer(6, 10) : 32);
   if (b.chance(0.2f)) {
@@ -211,7 +210,9 @@ void make_flower_pot(CadBuilder& b) {
     for (int i = 0; i < stems; ++i) {
       const float a = b.uniform(0.0f, float(2 * kPi)), d = b.uniform(0.0f, 0.5f) * r;
       const Vec3f base(d * std::cos(a), d * std::sin(a), soil);
-      const Vec3f tip = base + Vec3f(b.uniform(-0.3f, 0.3f) * r, b.uniform(-0.3f, 0.3f) * r, b.uniform(0.4f, 0.9f) * h);
+      const float dx = b.uniform(-0.3f, 0.3f) * r, dy = b.uniform(-0.3f, 0.3f) * r,
+                  up = b.uniform(0.4f, 0.9f) * h;
+      const Vec3f tip = base + Vec3f(dx, dy, up);
       const Vec3f path[] = {base, 0.5f * (base + tip) + Vec3f(0.05f * r, 0, 0), tip};
       b.tube(path, 0.02f * r, 5);
       b.sphere(tip, b.uniform(0.08f, 0.18f) * r, 5, 8);
@@ -228,18 +229,21 @@ void make_plant(CadBuilder& b) {
     case 0: {  // rosette of long arching leaves
       const int n = b.integer(8, 22);
       const float len = b.uniform(2.0f, 4.5f) * r, wid = b.uniform(0.05f, 0.16f) * len;
-      for (int i = 0; i < n; ++i)
-        leaf(b, centre + Vec3f(b.uniform(-0.2f, 0.2f) * r, b.uniform(-0.2f, 0.2f) * r, 0), float(i) * golden,
-             b.uniform(0.5f, 1.4f), len * b.uniform(0.7f, 1.1f), wid, b.uniform(0.1f, 0.6f));
+      for (int i = 0; i < n; ++i) {
+        const float dx = b.uniform(-0.2f, 0.2f) * r, dy = b.uniform(-0.2f, 0.2f) * r;
+        const float el = b.uniform(0.5f, 1.4f), l = len * b.uniform(0.7f, 1.1f),
+                    droop = b.uniform(0.1f, 0.6f);
+        leaf(b, centre + Vec3f(dx, dy, 0), float(i) * golden, el, l, wid, droop);
+      }
       break;
     }
     case 1: {  // bush: stems carrying leafy clumps
       const int n = b.integer(5, 12);
       const float spread = b.uniform(1.5f, 3.0f) * r;
       for (int i = 0; i < n; ++i) {
-        const float a = float(i) * golden, lift = b.uniform(0.6f, 1.6f) * spread;
-        const Vec3f clump = centre + Vec3f(0.6f * spread * std::cos(a) * b.uniform(0.2f, 1.0f),
-                                           0.6f * spread * std::sin(a) * b.uniform(0.2f, 1.0f), lift);
+        const float a = float(i) * golden, lift = b.uniform(0.6f, 1.6f) * spread,
+                    out = b.uniform(0.12f, 0.6f) * spread;
+        const Vec3f clump = centre + Vec3f(out * std::cos(a), out * std::sin(a), lift);
         b.rod(centre, clump, 0.03f * r, 5);
         b.ellipsoid(clump, Vec3f::Constant(b.uniform(0.35f, 0.6f) * spread).cwiseProduct(Vec3f(1, 1, 0.8f)),
                     rot_z(a), 6, 10);
@@ -248,22 +252,29 @@ void make_plant(CadBuilder& b) {
     }
     default: {  // small tree or palm: a trunk with a crown of drooping fronds
       const float trunk = b.uniform(2.0f, 5.0f) * r;
-      const Vec3f top = centre + Vec3f(b.uniform(-0.3f, 0.3f) * r, b.uniform(-0.3f, 0.3f) * r, trunk);
-      const Vec3f path[] = {centre, 0.5f * (centre + top) + Vec3f(b.uniform(-0.3f, 0.3f) * r, 0, 0), top};
+      const float dx = b.uniform(-0.3f, 0.3f) * r, dy = b.uniform(-0.3f, 0.3f) * r,
+                  bend = b.uniform(-0.3f, 0.3f) * r;
+      const Vec3f top = centre + Vec3f(dx, dy, trunk);
+      const Vec3f path[] = {centre, 0.5f * (centre + top) + Vec3f(bend, 0, 0), top};
       b.tube(path, b.uniform(0.05f, 0.12f) * r, 8);
       const int n = b.integer(6, 14);
       const float len = b.uniform(1.5f, 3.0f) * r;
-      for (int i = 0; i < n; ++i)
-        leaf(b, top, float(i) * golden, b.uniform(-0.2f, 0.9f), len, b.uniform(0.08f, 0.2f) * len, b.uniform(0.2f, 0.7f));
+      for (int i = 0; i < n; ++i) {
+        const float el = b.uniform(-0.2f, 0.9f), wid = b.uniform(0.08f, 0.2f) * len,
+                    droop = b.uniform(0.2f, 0.7f);
+        leaf(b, top, float(i) * golden, el, len, wid, droop);
+      }
     }
   }
 }
 
 void make_lamp(CadBuilder& b) {
   const int kind = b.integer(0, 2);  // floor lamp, table lamp, desk lamp with an arm
-  const float base_r = b.uniform(0.1f, 0.18f);
-  const float base_h = b.uniform(0.02f, 0.05f);
-  if (b.chance(0.5f))
+  const float base_r = (kind == 0 ? 1.4f : 1.0f) * b.uniform(0.1f, 0.2f), base_h = b.uniform(0.02f, 0.05f);
+  const bool tripod = kind == 0 && b.chance(0.5f);
+  if (tripod)
+    b.rod({0, 0, 0}, {0, 0, base_h}, 0.03f, 8);
+  else if (b.chance(0.5f))
     b.rod({0, 0, 0}, {0, 0, base_h}, base_r, 24);
   else
     b.lathe(closed_profile(Profile().to(base_r, 0).ease_to(0.3f * base_r, 2.0f * base_h, 5).points()), 24);
@@ -283,18 +294,26 @@ void make_lamp(CadBuilder& b) {
   }
   float top;
   if (kind == 0) {
-    top = b.uniform(1.3f, 1.8f);
-    b.rod({0, 0, base_h}, {0, 0, top}, 0.012f, 8);
+    // Floor lamp: a stout pole, on a broad foot or three splayed legs, so it is not all shade.
+    top = b.uniform(1.0f, 1.4f);
+    b.rod({0, 0, base_h}, {0, 0, top}, b.uniform(0.012f, 0.022f), 8);
+    if (tripod)
+      for (int k = 0; k < 3; ++k) {
+        const float a = float(2.0 * kPi * k / 3), reach = b.uniform(0.25f, 0.4f);
+        b.rod({0, 0, b.uniform(0.35f, 0.5f) * top}, {reach * std::cos(a), reach * std::sin(a), 0}, 0.014f, 6);
+      }
   } else {
     top = b.uniform(0.3f, 0.5f);
     const float body_r = b.uniform(0.3f, 0.7f) * base_r;
     const Vec2f control[] = {{0.6f * body_r, base_h},
                              {body_r * b.uniform(0.8f, 1.4f), base_h + b.uniform(0.2f, 0.5f) * top},
-                             {0.3f * body_r, 0.85f * top}, {0.15f * body_r, top}};
+                             {0.3f * body_r, 0.85f * top},
+                             {0.15f * body_r, top}};
     b.lathe(closed_profile(smooth_curve(control, 6)), 24);
   }
   // A drum or conical shade, open at both ends, around the bulb.
-  const float shade_h = b.uniform(0.18f, 0.32f), r_low = b.uniform(0.12f, 0.25f);
+  const float scale = kind == 0 ? 1.3f : 1.0f;
+  const float shade_h = scale * b.uniform(0.18f, 0.32f), r_low = scale * b.uniform(0.12f, 0.25f);
   const float r_high = r_low * b.uniform(0.55f, 1.0f), z0 = top - 0.6f * shade_h;
   b.lathe(ring_profile(r_low, r_high, z0, z0 + shade_h, 0.006f), 28);
   b.sphere({0, 0, top}, 0.035f, 6, 10);
@@ -307,11 +326,13 @@ void make_bathtub(CadBuilder& b) {
     // Freestanding oval tub: a revolved vessel stretched along x, on four feet.
     const float feet = b.chance(0.6f) ? b.uniform(0.06f, 0.12f) : 0.0f;
     const float r = 0.5f * w;
-    const std::vector<Vec2f> wall = Profile().to(0.75f * r, 0).ease_to(r, h - feet, 8).to(1.03f * r, h - feet).points();
+    const std::vector<Vec2f> wall =
+        Profile().to(0.75f * r, 0).ease_to(r, h - feet, 8).to(1.03f * r, h - feet).points();
     b.lathe(vessel_profile(wall, 0.05f, 0.08f), 36, scaled({0, 0, feet}, Vec3f(len / w, 1, 1)));
     if (feet > 0)
       for (int k = 0; k < 4; ++k)
-        b.sphere({(k & 1 ? 0.32f : -0.32f) * len, (k & 2 ? 0.25f : -0.25f) * w, 0.5f * feet}, 0.6f * feet, 5, 8);
+        b.sphere({(k & 1 ? 0.32f : -0.32f) * len, (k & 2 ? 0.25f : -0.25f) * w, 0.5f * feet}, 0.6f * feet, 5,
+                 8);
   } else {
     // Built-in tub: floor, four walls and a rim, with a front apron panel.
     const float t = b.uniform(0.05f, 0.1f), floor = 0.1f;
@@ -333,7 +354,7 @@ void make_bathtub(CadBuilder& b) {
     const Vec3f at(0.5f * len - 0.08f, 0, rim_z);
     Affine3f face_in(rot_z(float(-kPi / 2)));
     face_in.translation() = at;
-    CadBuilder tap(0);
+    CadBuilder tap;
     spout(tap, Vec3f::Zero(), 0.12f, 0.12f, 0.015f);
     b.append(tap.mesh(), face_in);
   }
@@ -341,8 +362,12 @@ void make_bathtub(CadBuilder& b) {
 
 void make_sink(CadBuilder& b) {
   const float r = b.uniform(0.18f, 0.26f), stretch = b.uniform(1.1f, 1.5f), depth = b.uniform(0.12f, 0.2f);
-  const std::vector<Vec2f> wall =
-      Profile().to(0.45f * r, 0).ease_to(r, depth, 8).to(1.08f * r, depth).to(1.08f * r, depth + 0.02f).points();
+  const std::vector<Vec2f> wall = Profile()
+                                      .to(0.45f * r, 0)
+                                      .ease_to(r, depth, 8)
+                                      .to(1.08f * r, depth)
+                                      .to(1.08f * r, depth + 0.02f)
+                                      .points();
   const int kind = b.integer(0, 2);  // pedestal, vanity cabinet, wall-hung
   const float top = b.uniform(0.8f, 0.9f);
   const float basin_z = top - depth - 0.02f;
@@ -350,21 +375,29 @@ void make_sink(CadBuilder& b) {
   const float back_y = r + 0.04f;
   if (kind == 0) {
     const float pr = b.uniform(0.07f, 0.12f);
-    b.lathe(closed_profile(Profile().to(1.6f * pr, 0).ease_to(pr, 0.3f * basin_z, 5).to(0.8f * pr, basin_z)
-                               .ease_to(0.45f * r, basin_z + 0.02f, 3).points()), 24);
+    b.lathe(closed_profile(Profile()
+                               .to(1.6f * pr, 0)
+                               .ease_to(pr, 0.3f * basin_z, 5)
+                               .to(0.8f * pr, basin_z)
+                               .ease_to(0.45f * r, basin_z + 0.02f, 3)
+                               .points()),
+            24);
   } else if (kind == 1) {
     const float w = std::max(b.uniform(0.6f, 1.2f), 2.4f * stretch * r), d = 2.0f * r + 0.12f;
     b.box({-0.5f * w, -0.5f * d, 0.08f}, {0.5f * w, back_y, basin_z + 0.02f});
     b.box({-0.5f * w + 0.03f, -0.5f * d + 0.02f, 0}, {0.5f * w - 0.03f, back_y, 0.08f});
     drawer_fronts(b, -0.5f * w, 0.5f * w, 0.08f, basin_z + 0.01f, -0.5f * d, 1, 2, b.chance(0.5f));
-    b.box({-0.5f * w - 0.01f, -0.5f * d - 0.01f, basin_z + 0.02f}, {0.5f * w + 0.01f, back_y, basin_z + 0.05f});
+    b.box({-0.5f * w - 0.01f, -0.5f * d - 0.01f, basin_z + 0.02f},
+          {0.5f * w + 0.01f, back_y, basin_z + 0.05f});
   } else {
     b.box({-stretch * r - 0.05f, back_y, basin_z - 0.1f}, {stretch * r + 0.05f, back_y + 0.03f, top + 0.25f});
   }
   // The tap stands behind the basin and arches over it; two handles beside it.
-  spout(b, {0, r + 0.02f, top}, b.uniform(0.08f, 0.2f), b.uniform(0.1f, 0.16f), 0.012f);
+  const float rise = b.uniform(0.08f, 0.2f), reach = b.uniform(0.1f, 0.16f);
+  spout(b, {0, r + 0.02f, top}, rise, reach, 0.012f);
   if (b.chance(0.6f))
-    for (float s : {-1.0f, 1.0f}) b.rod({s * 0.09f, r + 0.02f, top}, {s * 0.09f, r + 0.02f, top + 0.05f}, 0.018f, 8);
+    for (float s : {-1.0f, 1.0f})
+      b.rod({s * 0.09f, r + 0.02f, top}, {s * 0.09f, r + 0.02f, top + 0.05f}, 0.018f, 8);
 }
 
 void make_toilet(CadBuilder& b) {
@@ -393,8 +426,10 @@ void make_toilet(CadBuilder& b) {
   if (tank) {
     const float tank_top = rim_z + b.uniform(0.3f, 0.42f);
     b.box({-0.5f * tank_w, back - 0.02f, rim_z - 0.05f}, {0.5f * tank_w, back + tank_d, tank_top});
-    b.box({-0.5f * tank_w - 0.01f, back - 0.03f, tank_top}, {0.5f * tank_w + 0.01f, back + tank_d + 0.01f, tank_top + 0.025f});
-    b.rod({0.3f * tank_w, back - 0.02f, tank_top - 0.06f}, {0.3f * tank_w, back - 0.05f, tank_top - 0.06f}, 0.015f, 8);
+    b.box({-0.5f * tank_w - 0.01f, back - 0.03f, tank_top},
+          {0.5f * tank_w + 0.01f, back + tank_d + 0.01f, tank_top + 0.025f});
+    b.rod({0.3f * tank_w, back - 0.02f, tank_top - 0.06f}, {0.3f * tank_w, back - 0.05f, tank_top - 0.06f},
+          0.015f, 8);
   } else {
     b.box({-0.5f * tank_w, back - 0.02f, 0}, {0.5f * tank_w, back + 0.05f, rim_z});
   }

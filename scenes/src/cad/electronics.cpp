@@ -59,7 +59,7 @@ void make_laptop(CadBuilder& b) {
   // The lid is built closed-shut in its own frame (x across, y from the hinge, screen face at z = 0),
   // then swung open about the hinge at the back edge.
   const float lt = b.uniform(0.005f, 0.012f), bezel = b.uniform(0.008f, 0.02f);
-  CadBuilder lid(0);
+  CadBuilder lid;
   lid.box({-0.5f * w, 0, 0}, {0.5f * w, d, lt});
   lid.box({-0.5f * w + bezel, bezel, -0.0015f}, {0.5f * w - bezel, d - bezel, 0});
   const float open = b.uniform(float(deg_to_rad(95)), float(deg_to_rad(135)));
@@ -75,14 +75,16 @@ void make_monitor(CadBuilder& b) {
   const float t = crt ? b.uniform(0.04f, 0.06f) : b.uniform(0.012f, 0.035f), lift = b.uniform(0.06f, 0.2f);
   const float zc = lift + 0.5f * h, bezel = b.uniform(0.008f, 0.03f);
   b.box({-0.5f * w, -0.5f * t, lift}, {0.5f * w, 0.5f * t, lift + h});
-  b.box({-0.5f * w + bezel, -0.5f * t - 0.002f, lift + bezel}, {0.5f * w - bezel, -0.5f * t, lift + h - bezel});
+  b.box({-0.5f * w + bezel, -0.5f * t - 0.002f, lift + bezel},
+        {0.5f * w - bezel, -0.5f * t, lift + h - bezel});
   if (crt) {
     // The tube's tapered back.
-    CadBuilder tube(0);
+    CadBuilder tube;
     tube.tapered_box(Vec3f::Zero(), {0.95f * w, 0.95f * h}, {0.5f * w, 0.45f * h}, b.uniform(0.5f, 0.8f) * w);
     b.append(tube.mesh(), z_to_back({0, 0.5f * t, zc}));
   } else if (b.chance(0.7f)) {
-    b.box({-0.3f * w, 0.5f * t, zc - 0.3f * h}, {0.3f * w, 0.5f * t + b.uniform(0.01f, 0.03f), zc + 0.25f * h});
+    b.box({-0.3f * w, 0.5f * t, zc - 0.3f * h},
+          {0.3f * w, 0.5f * t + b.uniform(0.01f, 0.03f), zc + 0.25f * h});
   }
   const float back = 0.5f * t + (crt ? 0.0f : 0.02f);
   const float base_d = b.uniform(0.15f, 0.25f), base_y = back;
@@ -93,9 +95,12 @@ void make_monitor(CadBuilder& b) {
       b.lathe(closed_profile(std::vector<Vec2f>{{0.5f * base_d, 0}, {0.48f * base_d, 0.015f}}), 32,
               scaled({0, base_y - 0.2f * base_d, 0}, {b.uniform(1.0f, 1.8f), 1, 1}));
       break;
-    case 1: b.box({-0.4f * base_d, base_y - 0.7f * base_d, 0}, {0.4f * base_d, base_y + 0.3f * base_d, 0.015f}); break;
+    case 1:
+      b.box({-0.4f * base_d, base_y - 0.7f * base_d, 0}, {0.4f * base_d, base_y + 0.3f * base_d, 0.015f});
+      break;
     default:
-      for (float s : {-1.0f, 1.0f}) b.beam({0, base_y, 0.01f}, {s * 0.35f * w, base_y - 0.6f * base_d, 0.01f}, 0.02f);
+      for (float s : {-1.0f, 1.0f})
+        b.beam({0, base_y, 0.01f}, {s * 0.35f * w, base_y - 0.6f * base_d, 0.01f}, 0.02f);
   }
 }
 
@@ -127,7 +132,10 @@ void make_radio(CadBuilder& b) {
   }
   if (b.chance(0.5f)) {
     const float a = b.uniform(-0.6f, 0.6f);
-    b.rod({0.45f * w, 0.3f * d, 0.95f * h}, Vec3f(0.45f * w, 0.3f * d, 0.95f * h) + b.uniform(0.5f, 1.1f) * w * Vec3f(std::sin(a), 0, std::cos(a)), 0.004f, 6);
+    b.rod({0.45f * w, 0.3f * d, 0.95f * h},
+          Vec3f(0.45f * w, 0.3f * d, 0.95f * h) +
+              b.uniform(0.5f, 1.1f) * w * Vec3f(std::sin(a), 0, std::cos(a)),
+          0.004f, 6);
   }
   if (b.chance(0.5f)) {
     const float lift = b.uniform(0.05f, 0.12f) * w;
@@ -143,15 +151,17 @@ void make_radio(CadBuilder& b) {
 void make_xbox(CadBuilder& b) {
   const int kind = b.integer(0, 2);  // original (box with an X badge), 360 (flared side panels), slim slab
   const float w = b.uniform(0.26f, 0.32f), h = b.uniform(0.06f, 0.1f), d = b.uniform(0.22f, 0.3f);
-  CadBuilder c(0);
+  CadBuilder c;
   c.box({-0.5f * w, -0.5f * d, 0}, {0.5f * w, 0.5f * d, h});
   if (kind == 0) {
     // The round badge on top with an X across it.
     const float r = b.uniform(0.15f, 0.25f) * w;
     c.rod({0, -0.1f * d, h}, {0, -0.1f * d, h + 0.01f}, r, 24);
-    for (float s : {-1.0f, 1.0f}) c.box({0, -0.1f * d, h + 0.012f}, {1.6f * r, 0.25f * r, 0.006f}, rot_z(s * 0.785f));
-    for (int k = 0; k < 4; ++k) c.box({(-0.3f + 0.2f * float(k)) * w - 0.012f, -0.5f * d - 0.004f, 0.2f * h},
-                                       {(-0.3f + 0.2f * float(k)) * w + 0.012f, -0.5f * d, 0.45f * h});
+    for (float s : {-1.0f, 1.0f})
+      c.box({0, -0.1f * d, h + 0.012f}, {1.6f * r, 0.25f * r, 0.006f}, rot_z(s * 0.785f));
+    for (int k = 0; k < 4; ++k)
+      c.box({(-0.3f + 0.2f * float(k)) * w - 0.012f, -0.5f * d - 0.004f, 0.2f * h},
+            {(-0.3f + 0.2f * float(k)) * w + 0.012f, -0.5f * d, 0.45f * h});
   } else if (kind == 1) {
     for (float s : {-1.0f, 1.0f})
       c.extrude(rounded_rect(1.05f * d, 1.12f * h, 0.3f * h), 0.012f,
@@ -174,7 +184,8 @@ void make_xbox(CadBuilder& b) {
     Affine3f stand(rot_y(float(kPi / 2)));
     stand.translation() = Vec3f(0, 0, 0.5f * w + 0.012f);
     b.append(c.mesh(), stand);
-    for (float s : {-1.0f, 1.0f}) b.box({-0.7f * h, s * 0.3f * d - 0.02f, 0}, {0.7f * h, s * 0.3f * d + 0.02f, 0.012f});
+    for (float s : {-1.0f, 1.0f})
+      b.box({-0.7f * h, s * 0.3f * d - 0.02f, 0}, {0.7f * h, s * 0.3f * d + 0.02f, 0.012f});
   } else {
     b.append(c.mesh());
   }
@@ -216,7 +227,8 @@ void make_range_hood(CadBuilder& b) {
       top += gh;
     }
   }
-  b.box({-0.5f * cw, chimney_y - 0.5f * cd, top}, {0.5f * cw, chimney_y + 0.5f * cd, top + b.uniform(0.35f, 0.8f)});
+  b.box({-0.5f * cw, chimney_y - 0.5f * cd, top},
+        {0.5f * cw, chimney_y + 0.5f * cd, top + b.uniform(0.35f, 0.8f)});
   // Control buttons along the front edge.
   const int buttons = b.integer(0, 5);
   for (int i = 0; i < buttons; ++i) {

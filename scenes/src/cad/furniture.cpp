@@ -21,11 +21,14 @@ void carcass(CadBuilder& b, float w, float d, float z0, float z1, float t) {
 // What a cabinet stands on, `h` high: a recessed plinth, short legs or bun feet. Returns its height.
 float cabinet_base(CadBuilder& b, float w, float d, float h) {
   switch (b.integer(0, 2)) {
-    case 0: b.box({-0.5f * w + 0.02f, -0.5f * d + 0.03f, 0}, {0.5f * w - 0.02f, 0.5f * d - 0.01f, h}); break;
-    case 1:
-      four_legs(b, {-0.5f * w, -0.5f * d}, {0.5f * w, 0.5f * d}, 0, h, b.uniform(0.03f, 0.06f), random_leg_style(b),
-                b.uniform(0.0f, 0.02f));
+    case 0:
+      b.box({-0.5f * w + 0.02f, -0.5f * d + 0.03f, 0}, {0.5f * w - 0.02f, 0.5f * d - 0.01f, h});
       break;
+    case 1: {
+      const float thickness = b.uniform(0.03f, 0.06f), splay = b.uniform(0.0f, 0.02f);
+      four_legs(b, {-0.5f * w, -0.5f * d}, {0.5f * w, 0.5f * d}, 0, h, thickness, random_leg_style(b), splay);
+      break;
+    }
     default:
       for (int k = 0; k < 4; ++k)
         b.ellipsoid(Vec3f((k & 1 ? 0.45f : -0.45f) * w, (k & 2 ? 0.4f : -0.4f) * d, 0.5f * h),
@@ -72,9 +75,9 @@ void make_chair(CadBuilder& b) {
   const float w = b.uniform(0.40f, 0.58f), d = b.uniform(0.40f, 0.55f);
   const float seat_z = b.uniform(0.40f, 0.50f), seat_t = b.uniform(0.025f, 0.08f);
   const float post = b.uniform(0.025f, 0.05f);
+  const float back_h = b.uniform(0.35f, 0.65f) + seat_t, tilt = b.uniform(0.0f, 0.25f);
   b.box({-0.5f * w, -0.5f * d, seat_z - seat_t}, {0.5f * w, 0.5f * d, seat_z});
-  seat_back(b, w, 0.5f * d - 0.5f * post, seat_z - seat_t, b.uniform(0.35f, 0.65f) + seat_t, b.uniform(0.0f, 0.25f),
-            post);
+  seat_back(b, w, 0.5f * d - 0.5f * post, seat_z - seat_t, back_h, tilt, post);
   if (b.chance(0.2f)) {
     // Swivel office chair: a gas column on a five-star base with casters.
     b.rod({0, 0, 0.08f}, {0, 0, seat_z - seat_t}, b.uniform(0.02f, 0.035f));
@@ -89,7 +92,8 @@ void make_chair(CadBuilder& b) {
   } else {
     const float leg = b.uniform(0.025f, 0.05f);
     const float splay = b.chance(0.3f) ? b.uniform(0.01f, 0.05f) : 0.0f;
-    four_legs(b, {-0.5f * w, -0.5f * d}, {0.5f * w, 0.5f * d}, 0, seat_z - seat_t, leg, random_leg_style(b), splay);
+    four_legs(b, {-0.5f * w, -0.5f * d}, {0.5f * w, 0.5f * d}, 0, seat_z - seat_t, leg, random_leg_style(b),
+              splay);
     if (splay == 0.0f && b.chance(0.4f)) {
       const float z = b.uniform(0.1f, 0.2f), x = 0.5f * w - 0.5f * leg, y = 0.5f * d - 0.5f * leg;
       for (float s : {-1.0f, 1.0f}) b.beam({s * x, -y, z}, {s * x, y, z}, 0.6f * leg);
@@ -167,11 +171,15 @@ void make_bench(CadBuilder& b) {
   switch (b.integer(0, 2)) {
     case 0:  // two slab ends
       for (float s : {-1.0f, 1.0f})
-        b.box({s * (0.5f * len - inset) - 0.025f, -0.45f * d, 0}, {s * (0.5f * len - inset) + 0.025f, 0.45f * d, h - t});
+        b.box({s * (0.5f * len - inset) - 0.025f, -0.45f * d, 0},
+              {s * (0.5f * len - inset) + 0.025f, 0.45f * d, h - t});
       break;
-    case 1: four_legs(b, {-0.5f * len + inset, -0.5f * d}, {0.5f * len - inset, 0.5f * d}, 0, h - t, 0.05f,
-                      random_leg_style(b), b.uniform(0.0f, 0.04f));
+    case 1: {
+      const LegStyle style = random_leg_style(b);
+      four_legs(b, {-0.5f * len + inset, -0.5f * d}, {0.5f * len - inset, 0.5f * d}, 0, h - t, 0.05f, style,
+                b.uniform(0.0f, 0.04f));
       break;
+    }
     default:  // A-frames
       for (float s : {-1.0f, 1.0f}) {
         const float x = s * (0.5f * len - inset);
@@ -189,8 +197,8 @@ void make_bench(CadBuilder& b) {
     }
     const int boards = b.integer(2, 4);
     for (int i = 0; i < boards; ++i)
-      b.box(Vec3f(0, 0.5f * d, h) + (float(i + 1) / float(boards) * back_h - 0.04f) * up, {len, 0.025f, 0.07f},
-            rot_x(-tilt));
+      b.box(Vec3f(0, 0.5f * d, h) + (float(i + 1) / float(boards) * back_h - 0.04f) * up,
+            {len, 0.025f, 0.07f}, rot_x(-tilt));
   }
 }
 
@@ -198,7 +206,8 @@ void make_sofa(CadBuilder& b) {
   const int seats = b.integer(1, 3);
   const float seat_w = b.uniform(0.55f, 0.7f), arm_w = b.uniform(0.08f, 0.25f);
   const float len = float(seats) * seat_w, d = b.uniform(0.8f, 1.0f);
-  const float leg_h = b.uniform(0.03f, 0.15f), seat_z = b.uniform(0.4f, 0.47f), cushion = b.uniform(0.1f, 0.18f);
+  const float leg_h = b.uniform(0.03f, 0.15f), seat_z = b.uniform(0.4f, 0.47f),
+              cushion = b.uniform(0.1f, 0.18f);
   const float back_z = b.uniform(0.75f, 0.95f), back_t = b.uniform(0.15f, 0.25f);
   const bool arms = b.chance(0.85f);
   const float arm_z = b.uniform(0.55f, 0.7f);
@@ -207,16 +216,19 @@ void make_sofa(CadBuilder& b) {
   b.box({-half, 0.5f * d - back_t, seat_z - cushion}, {half, 0.5f * d, back_z});
   for (int i = 0; i < seats; ++i) {
     const float x0 = -0.5f * len + float(i) * seat_w;
-    b.box({x0 + 0.01f, -0.5f * d + 0.02f, seat_z - cushion}, {x0 + seat_w - 0.01f, 0.5f * d - back_t, seat_z});
+    b.box({x0 + 0.01f, -0.5f * d + 0.02f, seat_z - cushion},
+          {x0 + seat_w - 0.01f, 0.5f * d - back_t, seat_z});
     if (b.chance(0.6f))
-      b.box({x0 + 0.02f, 0.5f * d - back_t - 0.12f, seat_z}, {x0 + seat_w - 0.02f, 0.5f * d - back_t, back_z - 0.05f});
+      b.box({x0 + 0.02f, 0.5f * d - back_t - 0.12f, seat_z},
+            {x0 + seat_w - 0.02f, 0.5f * d - back_t, back_z - 0.05f});
   }
   if (arms) {
     const bool rolled = b.chance(0.4f);
     for (float s : {-1.0f, 1.0f}) {
       const float x0 = s * (0.5f * len), x1 = s * half;
       b.box({std::min(x0, x1), -0.5f * d, leg_h}, {std::max(x0, x1), 0.5f * d, arm_z});
-      if (rolled) b.rod({0.5f * (x0 + x1), -0.5f * d, arm_z}, {0.5f * (x0 + x1), 0.5f * d, arm_z}, 0.5f * arm_w, 12);
+      if (rolled)
+        b.rod({0.5f * (x0 + x1), -0.5f * d, arm_z}, {0.5f * (x0 + x1), 0.5f * d, arm_z}, 0.5f * arm_w, 12);
     }
   }
   if (b.chance(0.2f)) {
@@ -239,10 +251,12 @@ void make_bed(CadBuilder& b) {
   b.box({-0.5f * w + 0.02f, -0.5f * len + 0.02f, frame_z}, {0.5f * w - 0.02f, 0.5f * len - 0.02f, top});
   const float board = b.uniform(0.03f, 0.08f);
   b.box({-0.5f * w, 0.5f * len, 0}, {0.5f * w, 0.5f * len + board, top + head_h});
-  if (b.chance(0.5f)) b.box({-0.5f * w, -0.5f * len - board, 0}, {0.5f * w, -0.5f * len, top + b.uniform(0.0f, 0.4f)});
+  if (b.chance(0.5f))
+    b.box({-0.5f * w, -0.5f * len - board, 0}, {0.5f * w, -0.5f * len, top + b.uniform(0.0f, 0.4f)});
   const bool posts = b.chance(0.2f);
   const float post_h = posts ? top + head_h + b.uniform(0.5f, 1.0f) : frame_z;
-  four_legs(b, {-0.5f * w, -0.5f * len}, {0.5f * w, 0.5f * len + board}, 0, post_h, b.uniform(0.05f, 0.09f),
+  const float post_t = b.uniform(0.05f, 0.09f);
+  four_legs(b, {-0.5f * w, -0.5f * len}, {0.5f * w, 0.5f * len + board}, 0, post_h, post_t,
             random_leg_style(b), 0.0f);
   const int pillows = w > 1.3f ? 2 : b.integer(1, 2);
   for (int i = 0; i < pillows; ++i) {
@@ -252,7 +266,8 @@ void make_bed(CadBuilder& b) {
   if (b.chance(0.5f)) {
     // A duvet over the lower part, hanging a little over the sides.
     const float start = b.uniform(0.45f, 0.65f) * len;
-    b.box({-0.5f * w - 0.03f, -0.5f * len - 0.03f, top - 0.1f}, {0.5f * w + 0.03f, -0.5f * len + start, top + 0.04f});
+    b.box({-0.5f * w - 0.03f, -0.5f * len - 0.03f, top - 0.1f},
+          {0.5f * w + 0.03f, -0.5f * len + start, top + 0.04f});
   }
 }
 
@@ -271,8 +286,8 @@ void make_table(CadBuilder& b) {
         b.beam({0, 0, 0.03f}, {reach * std::cos(a), reach * std::sin(a), 0.03f}, 0.06f);
       }
     } else {
-      const float s = 0.55f * r;
-      four_legs(b, {-s, -s}, {s, s}, 0, h - t, b.uniform(0.03f, 0.06f), random_leg_style(b), b.uniform(0.0f, 0.08f));
+      const float s = 0.55f * r, leg = b.uniform(0.03f, 0.06f), splay = b.uniform(0.0f, 0.08f);
+      four_legs(b, {-s, -s}, {s, s}, 0, h - t, leg, random_leg_style(b), splay);
     }
     return;
   }
@@ -289,7 +304,8 @@ void make_table(CadBuilder& b) {
     b.box({lo.x(), -0.03f, 0.25f * h}, {hi.x(), 0.03f, 0.25f * h + 0.08f});
     return;
   }
-  four_legs(b, lo, hi, 0, h - t, leg, random_leg_style(b), b.chance(0.2f) ? b.uniform(0.01f, 0.05f) : 0.0f);
+  const LegStyle style = random_leg_style(b);
+  four_legs(b, lo, hi, 0, h - t, leg, style, b.chance(0.2f) ? b.uniform(0.01f, 0.05f) : 0.0f);
   if (b.chance(0.5f)) {
     const float apron = b.uniform(0.06f, 0.12f), a = 0.3f * leg;
     b.box({lo.x() + a, lo.y() + a, h - t - apron}, {hi.x() - a, lo.y() + a + 0.02f, h - t});
@@ -322,18 +338,18 @@ void make_desk(CadBuilder& b) {
       b.beam({x, 0.5f * d - 0.05f, 0}, {x, 0.5f * d - 0.05f, h - t}, 0.05f);
     }
   }
-  if (b.chance(0.7f)) b.box({-0.5f * w + 0.04f, 0.5f * d - 0.04f, 0.3f * h}, {0.5f * w - 0.04f, 0.5f * d - 0.02f, h - t});
+  if (b.chance(0.7f))
+    b.box({-0.5f * w + 0.04f, 0.5f * d - 0.04f, 0.3f * h}, {0.5f * w - 0.04f, 0.5f * d - 0.02f, h - t});
   if (pedestals == 0 && b.chance(0.5f))
-    drawer_fronts(b, -0.25f * w, 0.25f * w, h - t - 0.12f, h - t, -0.5f * d + 0.03f, 1, b.integer(1, 2), bars);
+    drawer_fronts(b, -0.25f * w, 0.25f * w, h - t - 0.12f, h - t, -0.5f * d + 0.03f, 1, b.integer(1, 2),
+                  bars);
   if (b.chance(0.25f)) {
     // Hutch: a shelf unit standing on the back of the top.
     const float hh = b.uniform(0.4f, 0.8f), hd = b.uniform(0.2f, 0.3f);
-    Affine3f lift = Affine3f::Identity();
-    lift.translation() = Vec3f(0, 0.5f * d - 0.5f * hd, 0);
-    CadBuilder hutch(0);
+    CadBuilder hutch;
     carcass(hutch, w, hd, h, h + hh, 0.02f);
     hutch.box({-0.5f * w, -0.5f * hd, h + 0.5f * hh}, {0.5f * w, 0.5f * hd, h + 0.5f * hh + 0.02f});
-    b.append(hutch.mesh(), lift);
+    b.append(hutch.mesh(), Affine3f(Eigen::Translation3f(0, 0.5f * d - 0.5f * hd, 0)));
   }
 }
 
@@ -343,9 +359,9 @@ void make_dresser(CadBuilder& b) {
   const float top_t = b.uniform(0.02f, 0.04f);
   b.box({-0.5f * w + 0.02f, -0.5f * d + 0.02f, base}, {0.5f * w - 0.02f, 0.5f * d, h - top_t});
   top_slab(b, w - 0.04f, d - 0.02f, h - top_t, top_t, b.uniform(0.0f, 0.03f));
-  const int cols = w > 1.2f ? b.integer(2, 3) : b.integer(1, 2);
+  const int cols = w > 1.2f ? b.integer(2, 3) : b.integer(1, 2), rows = b.integer(3, 5);
   drawer_fronts(b, -0.5f * w + 0.03f, 0.5f * w - 0.03f, base + 0.01f, h - top_t - 0.01f, -0.5f * d + 0.02f,
-                b.integer(3, 5), cols, b.chance(0.5f));
+                rows, cols, b.chance(0.5f));
   if (b.chance(0.3f)) {
     // A framed mirror standing on the back of the top.
     const float mw = b.uniform(0.5f, 0.9f) * w, mh = b.uniform(0.5f, 0.9f), y = 0.5f * d - 0.03f;
@@ -366,8 +382,8 @@ void make_night_stand(CadBuilder& b) {
   if (shelf) carcass(b, w, d, base, split + t, t);
   b.box({-0.5f * w, -0.5f * d + 0.02f, split}, {0.5f * w, 0.5f * d, h - top_t});
   top_slab(b, w, d, h - top_t, top_t, b.uniform(0.0f, 0.03f));
-  drawer_fronts(b, -0.5f * w + 0.01f, 0.5f * w - 0.01f, split + 0.01f, h - top_t - 0.005f, -0.5f * d + 0.02f, drawers,
-                1, b.chance(0.4f));
+  drawer_fronts(b, -0.5f * w + 0.01f, 0.5f * w - 0.01f, split + 0.01f, h - top_t - 0.005f, -0.5f * d + 0.02f,
+                drawers, 1, b.chance(0.4f));
 }
 
 void make_tv_stand(CadBuilder& b) {
@@ -383,9 +399,14 @@ void make_tv_stand(CadBuilder& b) {
     if (c > 0) b.box({x0 - t, -0.5f * d, base}, {x0, 0.5f * d, h});
     // Each compartment: open with a shelf, a door, or drawers.
     switch (b.integer(0, 2)) {
-      case 0: b.box({x0, -0.5f * d + 0.02f, 0.5f * (base + h)}, {x1, 0.5f * d, 0.5f * (base + h) + t}); break;
-      case 1: drawer_fronts(b, x0, x1, base + t, h - t, -0.5f * d, 1, 1, bars); break;
-      default: drawer_fronts(b, x0, x1, base + t, h - t, -0.5f * d, 2, 1, bars);
+      case 0:
+        b.box({x0, -0.5f * d + 0.02f, 0.5f * (base + h)}, {x1, 0.5f * d, 0.5f * (base + h) + t});
+        break;
+      case 1:
+        drawer_fronts(b, x0, x1, base + t, h - t, -0.5f * d, 1, 1, bars);
+        break;
+      default:
+        drawer_fronts(b, x0, x1, base + t, h - t, -0.5f * d, 2, 1, bars);
     }
   }
   if (b.chance(0.3f)) top_slab(b, w, d, h, 0.02f, 0.03f);
@@ -395,7 +416,8 @@ void make_wardrobe(CadBuilder& b) {
   const float w = b.uniform(0.8f, 2.0f), h = b.uniform(1.8f, 2.3f), d = b.uniform(0.5f, 0.65f);
   const float base = cabinet_base(b, w - 0.04f, d - 0.04f, b.uniform(0.05f, 0.15f));
   b.box({-0.5f * w, -0.5f * d + 0.02f, base}, {0.5f * w, 0.5f * d, h});
-  if (b.chance(0.6f)) b.box({-0.5f * w - 0.03f, -0.5f * d - 0.01f, h}, {0.5f * w + 0.03f, 0.5f * d + 0.03f, h + 0.06f});
+  if (b.chance(0.6f))
+    b.box({-0.5f * w - 0.03f, -0.5f * d - 0.01f, h}, {0.5f * w + 0.03f, 0.5f * d + 0.03f, h + 0.06f});
   float doors_z = base;
   if (b.chance(0.4f)) {
     doors_z = base + b.uniform(0.2f, 0.4f);

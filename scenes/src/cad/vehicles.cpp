@@ -14,8 +14,8 @@ Affine3f along_x(const Vec3f& origin) {
 
 // A pair of mirrored lifting surfaces (wings, tailplane): planform in (x back from the root leading
 // edge, y out along the span), `thick` deep, raised by `dihedral` radians.
-void wing_pair(CadBuilder& b, const Vec3f& root_le, float root_chord, float tip_chord, float span, float sweep,
-               float thick, float dihedral) {
+void wing_pair(CadBuilder& b, const Vec3f& root_le, float root_chord, float tip_chord, float span,
+               float sweep, float thick, float dihedral) {
   const Vec2f outline[] = {{0, 0}, {-root_chord, 0}, {-sweep - tip_chord, span}, {-sweep, span}};
   Affine3f right(rot_x(dihedral));
   right.translation() = root_le;
@@ -27,7 +27,8 @@ void wing_pair(CadBuilder& b, const Vec3f& root_le, float root_chord, float tip_
 
 // An engine pod along x: intake at the front, exhaust cone at the back.
 void nacelle(CadBuilder& b, const Vec3f& front, float r, float len) {
-  const Vec2f profile[] = {{0, 0}, {0.5f * r, 0}, {0.9f * r, 0.25f * len}, {r, 0.6f * len}, {0.85f * r, len}, {0, len}};
+  const Vec2f profile[] = {{0, 0},          {0.5f * r, 0},    {0.9f * r, 0.25f * len},
+                           {r, 0.6f * len}, {0.85f * r, len}, {0, len}};
   b.lathe(profile, 16, along_x(front - Vec3f(len, 0, 0)));
 }
 
@@ -60,16 +61,21 @@ void make_airplane(CadBuilder& b) {
   wing_pair(b, {wing_x, 0, wing_z}, root, tip, span, sweep, thick, dihedral);
 
   // Fin on top of the tail, and a tailplane either at its root or on its top (T-tail).
-  const float fin_root = b.uniform(0.1f, 0.18f), fin_h = b.uniform(0.1f, 0.2f), fin_sweep = b.uniform(0.03f, 0.12f);
+  const float fin_root = b.uniform(0.1f, 0.18f), fin_h = b.uniform(0.1f, 0.2f),
+              fin_sweep = b.uniform(0.03f, 0.12f);
   const float fin_x = b.uniform(0.12f, 0.2f);
-  const Vec2f fin[] = {{fin_x, 0}, {fin_x - fin_root, 0}, {fin_x - fin_sweep - 0.6f * fin_root, fin_h},
+  const Vec2f fin[] = {{fin_x, 0},
+                       {fin_x - fin_root, 0},
+                       {fin_x - fin_sweep - 0.6f * fin_root, fin_h},
                        {fin_x - fin_sweep, fin_h}};
   b.extrude(fin, 0.012f, frame({0, -0.006f, 0.5f * r}, Vec3f::UnitX(), Vec3f::UnitZ(), Vec3f::UnitY()));
   if (!delta) {
     const bool t_tail = b.chance(0.25f);
     const float stab_root = b.uniform(0.5f, 0.8f) * fin_root, stab_span = b.uniform(0.12f, 0.2f);
-    const Vec3f stab_le = t_tail ? Vec3f(fin_x - fin_sweep, 0, 0.5f * r + fin_h) : Vec3f(fin_x - 0.02f, 0, 0.2f * r);
-    wing_pair(b, stab_le, stab_root, 0.5f * stab_root, stab_span, 0.5f * stab_span * sweep / span + 0.02f, 0.01f, 0);
+    const Vec3f stab_le =
+        t_tail ? Vec3f(fin_x - fin_sweep, 0, 0.5f * r + fin_h) : Vec3f(fin_x - 0.02f, 0, 0.2f * r);
+    wing_pair(b, stab_le, stab_root, 0.5f * stab_root, stab_span, 0.5f * stab_span * sweep / span + 0.02f,
+              0.01f, 0);
   }
 
   // Engines: under the wings, on the rear fuselage, or a propeller at the nose.
@@ -91,7 +97,8 @@ void make_airplane(CadBuilder& b) {
     const int blades = b.integer(2, 4);
     const float prop = b.uniform(2.0f, 3.0f) * r;
     for (int k = 0; k < blades; ++k)
-      b.box({len + 0.01f, 0, 0}, {0.01f, 0.15f * prop, 2.0f * prop}, rot_x(float(kPi) * float(k) / float(blades)));
+      b.box({len + 0.01f, 0, 0}, {0.01f, 0.15f * prop, 2.0f * prop},
+            rot_x(float(kPi) * float(k) / float(blades)));
   }
 }
 
@@ -102,24 +109,29 @@ void make_car(CadBuilder& b) {
   const float belt = clearance + (kind >= 2 ? b.uniform(0.6f, 0.8f) : b.uniform(0.45f, 0.6f));
   const float roof = belt + b.uniform(0.4f, 0.55f);
   const float hood = (kind == 1 ? b.uniform(0.18f, 0.24f) : b.uniform(0.22f, 0.3f)) * len;
-  const float rear = kind == 0 ? b.uniform(0.15f, 0.22f) * len : kind == 3 ? b.uniform(0.3f, 0.4f) * len : 0.03f * len;
-  const float screen = b.uniform(0.12f, 0.2f) * len, back_glass = (kind == 0 ? b.uniform(0.1f, 0.16f) : b.uniform(0.02f, 0.06f)) * len;
+  const float rear = kind == 0   ? b.uniform(0.15f, 0.22f) * len
+                     : kind == 3 ? b.uniform(0.3f, 0.4f) * len
+                                 : 0.03f * len;
+  const float screen = b.uniform(0.12f, 0.2f) * len,
+              back_glass = (kind == 0 ? b.uniform(0.1f, 0.16f) : b.uniform(0.02f, 0.06f)) * len;
   // Side profiles in (x along the car, z up), extruded across its width.
   const float nose = b.uniform(0.03f, 0.08f) * len;
-  const Vec2f body[] = {{0.02f * len, clearance}, {len - 0.02f * len, clearance}, {len, clearance + 0.12f},
-                        {len, belt - 0.12f},        {len - nose, belt},             {0.03f * len, belt + (kind == 0 ? 0.04f : 0.0f)},
-                        {0, belt - 0.1f},           {0, clearance + 0.1f}};
+  const Vec2f body[] = {{0.02f * len, clearance}, {len - 0.02f * len, clearance},
+                        {len, clearance + 0.12f}, {len, belt - 0.12f},
+                        {len - nose, belt},       {0.03f * len, belt + (kind == 0 ? 0.04f : 0.0f)},
+                        {0, belt - 0.1f},         {0, clearance + 0.1f}};
   const Affine3f across = frame({0, 0.5f * w, 0}, Vec3f::UnitX(), Vec3f::UnitZ(), -Vec3f::UnitY());
   b.extrude(body, w, across);
   const float cabin_w = b.uniform(0.84f, 0.92f) * w;
   const float cabin_front = len - hood, cabin_back = rear;
-  const Vec2f cabin[] = {{cabin_back, belt}, {cabin_front, belt}, {cabin_front - screen, roof},
-                         {cabin_back + back_glass, roof}};
+  const Vec2f cabin[] = {
+      {cabin_back, belt}, {cabin_front, belt}, {cabin_front - screen, roof}, {cabin_back + back_glass, roof}};
   b.extrude(cabin, cabin_w, frame({0, 0.5f * cabin_w, 0}, Vec3f::UnitX(), Vec3f::UnitZ(), -Vec3f::UnitY()));
   if (kind == 3) {
     // A pickup's open bed: side walls and a tailgate above the belt behind the cab.
     for (float s : {-1.0f, 1.0f})
-      b.box({0.02f * len, s * 0.5f * w - 0.04f, belt}, {cabin_back, s * 0.5f * w + (s > 0 ? 0.0f : 0.04f), belt + 0.12f});
+      b.box({0.02f * len, s * 0.5f * w - 0.04f, belt},
+            {cabin_back, s * 0.5f * w + (s > 0 ? 0.0f : 0.04f), belt + 0.12f});
     b.box({0, -0.5f * w, belt}, {0.04f, 0.5f * w, belt + 0.12f});
   }
   // Wheels: axles at a random wheelbase, tyres standing slightly proud of the body.
@@ -134,7 +146,8 @@ void make_car(CadBuilder& b) {
   // Mirrors, and sometimes a spoiler on the boot lid.
   for (float s : {-1.0f, 1.0f})
     b.box({cabin_front - 0.1f, s * (0.5f * w + 0.08f), belt + 0.1f}, {0.12f, 0.14f, 0.1f}, Mat3f::Identity());
-  if (kind == 0 && b.chance(0.3f)) b.box({0.06f * len, -0.45f * w, belt + 0.08f}, {0.1f * len, 0.45f * w, belt + 0.11f});
+  if (kind == 0 && b.chance(0.3f))
+    b.box({0.06f * len, -0.45f * w, belt + 0.08f}, {0.1f * len, 0.45f * w, belt + 0.11f});
 }
 
 }  // namespace mapsim::cad

@@ -1,15 +1,16 @@
 #pragma once
 // A procedural CAD library: parametric models of the 40 ModelNet40 classes, the stand-in for
 // ModelNet40 in the 3D-shape case (SPEC section 6), and the writer of `mapsim shapes`.
-// Models are unitless, upright along +z, front towards -y, normalised to the unit sphere.
-#include "mapsim/common/math.hpp"
-
+// Models are unitless, upright along +z, normalised to the unit sphere; furniture faces -y, vehicles
+// point their nose along +x.
 #include <array>
 #include <cstdint>
 #include <filesystem>
 #include <string>
 #include <string_view>
 #include <vector>
+
+#include "mapsim/common/math.hpp"
 
 namespace mapsim {
 
@@ -42,7 +43,7 @@ struct CadDatasetOptions {
   uint64_t seed = 0;
   std::vector<std::string> classes;  // empty: all 40
   double test_fraction = 0.2;
-  int threads = 0;                   // 0: all cores; the files never depend on it
+  int threads = 0;  // 0: all cores; the files never depend on it
 };
 
 struct CadDatasetSummary {

@@ -1,11 +1,11 @@
 #pragma once
 // Object File Format (OFF) meshes, as ModelNet ships them, and ModelNet's folder layout.
-#include "mapsim/common/math.hpp"
-
 #include <filesystem>
 #include <span>
 #include <string>
 #include <vector>
+
+#include "mapsim/common/math.hpp"
 
 namespace mapsim {
 
@@ -18,7 +18,8 @@ struct OffMesh {
 // coordinates written so that they read back bit-exact.
 std::string format_off(std::span<const Vec3f> positions, std::span<const Vec3u> triangles);
 // format_off written atomically (path.tmp, then renamed). Throws mapsim::Error naming the path.
-void write_off(const std::filesystem::path& path, std::span<const Vec3f> positions, std::span<const Vec3u> triangles);
+void write_off(const std::filesystem::path& path, std::span<const Vec3f> positions,
+               std::span<const Vec3u> triangles);
 
 // Reads text OFF: the standard header, or ModelNet's malformed one with the counts on the "OFF" line
 // ("OFF490 518 0"); '#' comments and blank lines anywhere; faces of any size >= 3 (fan-triangulated);

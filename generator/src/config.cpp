@@ -1,0 +1,190 @@
+#include "mapsim/generator/config.hpp"
+
+#include "mapsim/common/config.hpp"
+#include "mapsim/generator/cases.hpp"
+
+#include <fmt/ranges.h>
+
+#include <cmath>
+#include <functional>
+#include <map>
+
+namespace mapsim {
+
+namespace {
+
+// ci: a small grid city, two edges, three frames each: seconds on two cores.
+GenerateConfig ci_preset() {
+  GenerateConfig c;
+  c.graph = "grid";
+  c.grid_nx = 3;
+  c.grid_ny = 2;
+  c.grid_spacing_m = 80;
+  c.max_edges = 2;
+  c.width = c.height = 96;
+  c.speed_mps = 10;
+  c.step_hz = 10;
+  c.capture_every = 20;
+  c.max_frames_per_edge = 3;
+  return c;
+}
+
+// cpu: the reference city, tens of edges at 256 x 256.
+GenerateConfig cpu_preset() {
+  GenerateConfig c;
+  c.max_edges = 20;
+  c.width = c.height = 256;
+  return c;
+}
+
+// paper: every reference edge at the paper's 512 x 512.
+GenerateConfig paper_preset() { return GenerateConfig{}; }
+
+const std::map<std::string, std::function<GenerateConfig()>>& presets() {
+  static const std::map<std::string, std::function<GenerateConfig()>> registry = {
+      {"ci", ci_preset}, {"cpu", cpu_preset}, {"paper", paper_preset}};
+  return registry;
+}
+
+std::vector<int> integers(ConfigMap& map, const std::string& key, std::vector<int> current) {
+  if (!map.has(key)) return current;
+  std::vector<double> values;
+  map.get(key, values);
+  std::vector<int> out;
+  for (double v : values) {
+    if (v != std::floor(v) || v < 0 || v > 1e6) map.fail(key, fmt::format("{} is not a non-negative integer", v));
+    out.push_back(static_cast<int>(v));
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<std::string> preset_names() {
+  std::vector<std::string> names;
+  for (const auto& [name, make] : presets()) names.push_back(name);
+  return names;
+}
+
+GenerateConfig preset_config(const std::string& name) {
+  const auto it = presets().find(name);
+  if (it == presets().end()) throw_error("--preset {}: unknown (known: {})", name, fmt::join(preset_names(), ", "));
+  return it->second();
+}
+
+void apply_config_file(GenerateConfig& c, const std::filesystem::path& path) {
+  ConfigMap root = ConfigMap::load_file(path);
+  root.get("seed", c.seed);
+  root.get("case", c.case_name);
+
+  ConfigMap world = root.map("world");
+  world.get("graph", c.graph);
+  if (world.has("grid")) {
+    std::vector<double> grid;
+    world.get("grid", grid);
+    if (grid.size() != 3 || grid[0] != std::floor(grid[0]) || grid[1] != std::floor(grid[1]))
+      world.fail("grid", "expected [NX, NY, SPACING_M] with integer NX and NY");
+    c.grid_nx = static_cast<int>(grid[0]);
+    c.grid_ny = static_cast<int>(grid[1]);
+    c.grid_spacing_m = grid[2];
+  }
+  world.get("scene", c.scene);
+  world.get("city_detail", c.city_detail, 1, 8);
+  world.finish();
+  // Files named in a config are found next to it, wherever the command runs.
+  const auto beside_config = [&](std::string& file) {
+    if (!file.empty() && std::filesystem::path(file).is_relative())
+      file = std::filesystem::weakly_canonical(path.parent_path() / file).string();
+  };
+  if (world.has("graph") && c.graph != "reference" && c.graph != "grid") beside_config(c.graph);
+  if (world.has("scene")) beside_config(c.scene);
+
+  ConfigMap edges = root.map("edges");
+  edges.get("split", c.edge_split);
+  if (c.edge_split != "all" && c.edge_split != "train" && c.edge_split != "val" && c.edge_split != "test")
+    edges.fail("split", fmt::format("'{}' is not all, train, val or test", c.edge_split));
+  c.edge_indices = integers(edges, "indices", c.edge_indices);
+  edges.get("max_count", c.max_edges, 0, 100000);
+  edges.finish();
+
+  ConfigMap swarm = root.map("swarm");
+  swarm.get("altitude_m", c.altitude_m, 0.5, 10000.0);
+  swarm.get("speed_mps", c.speed_mps, 0.01, 1000.0);
+  swarm.get("formation_spacing_m", c.formation_spacing_m, 0.0, 1000.0);
+  if (swarm.has("agents")) {
+    c.agents.clear();
+    for (ConfigMap agent : swarm.list_of_maps("agents")) {
+      AgentConfig a;
+      std::vector<double> offset;
+      agent.get("offset_m", offset);
+      if (agent.has("offset_m") && offset.size() != 2) agent.fail("offset_m", "expected [ALONG, ACROSS]");
+      if (offset.size() == 2) a.along_m = offset[0], a.across_m = offset[1];
+      agent.get("yaw_deg", a.yaw_deg, -360.0, 360.0);
+      agent.get("yaw_rate_dps", a.yaw_rate_dps, -720.0, 720.0);
+      agent.finish();
+      c.agents.push_back(a);
+    }
+  }
+  swarm.finish();
+
+  ConfigMap camera = root.map("camera");
+  camera.get("pitch_deg", c.pitch_deg, -90.0, 90.0);
+  camera.get("hfov_deg", c.hfov_deg, 1.0, 170.0);
+  camera.get("width", c.width, 1, 8192);
+  camera.get("height", c.height, 1, 8192);
+  camera.finish();
+
+  ConfigMap sim = root.map("sim");
+  sim.get("step_hz", c.step_hz, 0.01, 10000.0);
+  sim.get("capture_every", c.capture_every, 1, 1000000);
+  sim.get("max_frames_per_edge", c.max_frames_per_edge, 0, 999999);
+  sim.finish();
+
+  ConfigMap render = root.map("render");
+  render.get("supersampling", c.supersampling, 1, 8);
+  render.get("shadows", c.shadows);
+  render.finish();
+  root.finish();
+}
+
+void resolve_config(GenerateConfig& c) {
+  const SwarmCase& swarm = swarm_case(c.case_name);
+  if (c.agents.empty()) {
+    for (AgentConfig a : swarm.formation) {
+      a.along_m *= c.formation_spacing_m;
+      a.across_m *= c.formation_spacing_m;
+      c.agents.push_back(a);
+    }
+  }
+  if (c.agents.size() != swarm.cameras.size())
+    throw_error("swarm.agents: case {} flies {} drones, the config lists {}", c.case_name, swarm.cameras.size(),
+                c.agents.size());
+  if (c.graph == "grid" && (c.grid_nx < 2 || c.grid_ny < 2))
+    throw_error("world.grid: {} x {} intersections, need at least 2 x 2", c.grid_nx, c.grid_ny);
+  if (!(c.width >= 1 && c.height >= 1)) throw_error("camera: {} x {} pixels is not an image size", c.width, c.height);
+  if (!(c.step_hz > 0 && c.speed_mps > 0 && c.capture_every >= 1))
+    throw_error("sim: step_hz {} and speed_mps {} must be positive, capture_every {} at least 1", c.step_hz,
+                c.speed_mps, c.capture_every);
+}
+
+nlohmann::json config_to_json(const GenerateConfig& c) {
+  nlohmann::json agents = nlohmann::json::array();
+  for (const auto& a : c.agents)
+    agents.push_back({{"offset_m", {a.along_m, a.across_m}}, {"yaw_deg", a.yaw_deg}, {"yaw_rate_dps", a.yaw_rate_dps}});
+  return {
+      {"seed", c.seed},
+      {"case", c.case_name},
+      {"world",
+       {{"graph", c.graph}, {"grid", {c.grid_nx, c.grid_ny, c.grid_spacing_m}}, {"scene", c.scene},
+        {"city_detail", c.city_detail}}},
+      {"edges", {{"split", c.edge_split}, {"indices", c.edge_indices}, {"max_count", c.max_edges}}},
+      {"swarm",
+       {{"altitude_m", c.altitude_m}, {"speed_mps", c.speed_mps}, {"formation_spacing_m", c.formation_spacing_m},
+        {"agents", agents}}},
+      {"camera", {{"pitch_deg", c.pitch_deg}, {"hfov_deg", c.hfov_deg}, {"width", c.width}, {"height", c.height}}},
+      {"sim", {{"step_hz", c.step_hz}, {"capture_every", c.capture_every}, {"max_frames_per_edge", c.max_frames_per_edge}}},
+      {"render", {{"supersampling", c.supersampling}, {"shadows", c.shadows}}},
+  };
+}
+
+}  // namespace mapsim

@@ -1,0 +1,421 @@
+#include "mapsim/common/io.hpp"
+#include "mapsim/common/labels.hpp"
+#include "mapsim/generator/airsim_images.hpp"
+#include "mapsim/generator/cases.hpp"
+#include "mapsim/generator/dataset.hpp"
+#include "mapsim/generator/flight.hpp"
+#include "mapsim/renderer/render.hpp"
+#include "mapsim/scenes/city.hpp"
+#include "mapsim/scenes/scene_file.hpp"
+#include "layout.hpp"
+#include "progress.hpp"
+#include "ranks.hpp"
+
+#include <signal.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cerrno>
+#include <cstdlib>
+#include <charconv>
+#include <chrono>
+#include <cmath>
+#include <functional>
+#include <set>
+#include <thread>
+
+namespace mapsim {
+
+namespace {
+
+constexpr const char* kFormat = "mapsim-dataset";
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+
+struct Unit {
+  size_t edge = 0;  // into the selected edges
+  int frame = 0;
+};
+
+RoadGraph load_graph(const GenerateConfig& c) {
+  if (c.graph == "reference") return reference_road_graph();
+  if (c.graph == "grid") return grid_road_graph(c.grid_nx, c.grid_ny, c.grid_spacing_m);
+  return load_road_graph(c.graph);
+}
+
+std::vector<RoadEdge> select_edges(const RoadGraph& graph, const GenerateConfig& c) {
+  std::vector<RoadEdge> candidates;
+  for (int index : c.edge_indices) {
+    if (index >= static_cast<int>(graph.edges.size()))
+      throw_error("edges.indices: {} is not an edge of the graph (0..{})", index, graph.edges.size() - 1);
+    candidates.push_back(graph.edges[static_cast<size_t>(index)]);
+  }
+  if (c.edge_indices.empty()) candidates = graph.edges;
+  std::vector<RoadEdge> edges;
+  for (const RoadEdge& e : candidates)
+    if (c.edge_split == "all" || e.split == c.edge_split) edges.push_back(e);
+  if (c.max_edges > 0 && edges.size() > static_cast<size_t>(c.max_edges)) edges.resize(static_cast<size_t>(c.max_edges));
+  if (edges.empty()) throw_error("edges: no edge of the graph is selected (split {})", c.edge_split);
+  std::set<std::string> folders;
+  for (const RoadEdge& e : edges)
+    if (!folders.insert(e.folder).second) throw_error("edges: two selected edges share the folder name {}", e.folder);
+  return edges;
+}
+
+Scene build_scene(const GenerateConfig& c, const RoadGraph& graph) {
+  if (!c.scene.empty()) return load_scene(c.scene);
+  Scene scene;
+  CityOptions options;
+  options.seed = c.seed;
+  options.detail = c.city_detail;
+  add_city(scene, graph, options);
+  return scene;
+}
+
+nlohmann::json rows(const Eigen::MatrixXd& m) {
+  nlohmann::json out = nlohmann::json::array();
+  for (int r = 0; r < m.rows(); ++r) {
+    nlohmann::json row = nlohmann::json::array();
+    for (int col = 0; col < m.cols(); ++col) row.push_back(m(r, col));
+    out.push_back(row);
+  }
+  return out;
+}
+
+nlohmann::json make_meta(const GenerateConfig& c, const SwarmCase& swarm, const Intrinsics& intrinsics,
+                         const std::vector<RoadEdge>& edges, size_t units, const DatasetLayout& layout) {
+  nlohmann::json classes = nlohmann::json::array(), agents = nlohmann::json::array(),
+                 edge_list = nlohmann::json::array();
+  for (int id = 0; id < kNumClasses; ++id) {
+    const Rgb8& colour = kClassPalette[static_cast<size_t>(id)];
+    classes.push_back({{"id", id}, {"name", kClassNames[static_cast<size_t>(id)]}, {"color", colour}});
+  }
+  for (size_t a = 0; a < swarm.cameras.size(); ++a) agents.push_back({{"index", a}, {"name", swarm.cameras[a]}});
+  for (const RoadEdge& e : edges)
+    edge_list.push_back({{"index", e.index}, {"folder", e.folder}, {"split", e.split}, {"region", region_name(e.region)},
+                         {"from", {e.from.x(), e.from.y()}}, {"to", {e.to.x(), e.to.y()}},
+                         {"length_m", e.length_m}, {"frames", frames_on_edge(e, c)}});
+  return {
+      {"format", kFormat},
+      {"version", MAPSIM_VERSION},
+      {"case", c.case_name},
+      {"agents", agents},
+      {"classes", classes},
+      {"image_size", {{"width", intrinsics.width}, {"height", intrinsics.height}}},
+      {"K", rows(intrinsics.K())},
+      {"conventions",
+       {{"world", "metres, right-handed, z up (x east, y north), ground z = 0"},
+        {"body", "x forward, y left, z up"},
+        {"camera", "OpenCV: x right, y down, z forward; pixel centres at integer + 0.5"},
+        {"pose", "world_from_camera, 4 x 4, rows"},
+        {"depth", "planar (camera z), float32 metres, +inf where nothing is hit"},
+        {"airsim_pose", "timestamp (ns of simulated time since the edge's start), x, y, z, qx, qy, qz, qw of "
+                        "world_from_camera in these world and camera frames"}}},
+      {"seed", c.seed},
+      {"config", config_to_json(c)},
+      {"edges", edge_list},
+      {"frames", units},
+      {"airsim_roots", {layout.airsim_root()}},
+  };
+}
+
+// The first key path at which two JSON values differ, for the message that refuses a folder.
+std::string first_difference(const nlohmann::json& a, const nlohmann::json& b, const std::string& path) {
+  if (a.is_object() && b.is_object()) {
+    for (const auto& [key, value] : a.items()) {
+      const std::string sub = path.empty() ? key : path + "." + key;
+      if (!b.contains(key)) return sub;
+      if (auto d = first_difference(value, b[key], sub); !d.empty()) return d;
+    }
+    for (const auto& [key, value] : b.items())
+      if (!a.contains(key)) return path.empty() ? key : path + "." + key;
+    return "";
+  }
+  return a == b ? "" : (path.empty() ? "(whole file)" : path);
+}
+
+// The temporaries of write_file_atomic: ".<name>.<pid>.tmp".
+std::optional<pid_t> temporary_owner(const std::string& name) {
+  if (name.size() < 6 || name[0] != '.' || !name.ends_with(".tmp")) return std::nullopt;
+  const std::string stem = name.substr(0, name.size() - 4);
+  const size_t dot = stem.rfind('.');
+  if (dot == std::string::npos || dot == 0) return std::nullopt;
+  pid_t pid = 0;
+  const auto [end, ec] = std::from_chars(stem.data() + dot + 1, stem.data() + stem.size(), pid);
+  if (ec != std::errc() || end != stem.data() + stem.size()) return std::nullopt;
+  return pid;
+}
+
+// Leftovers of killed writers: their process is gone (a live one, even another user's, is left alone).
+void remove_stale_temporaries(const fs::path& out) {
+  std::vector<fs::path> stale;
+  for (const auto& entry : fs::recursive_directory_iterator(out)) {
+    const auto owner = temporary_owner(entry.path().filename().string());
+    if (owner && entry.is_regular_file() && ::kill(*owner, 0) != 0 && errno == ESRCH) stale.push_back(entry.path());
+  }
+  for (const auto& path : stale) fs::remove(path);
+}
+
+enum class OutputState { kNew, kResume };
+
+// A new or empty folder is filled; one with this very dataset's meta.json is resumed; anything else is
+// refused before a file is touched.
+OutputState check_output(const fs::path& out, const std::string& meta_text) {
+  check_can_create_dir(out);
+  if (!fs::exists(out)) return OutputState::kNew;
+  bool empty = true;
+  for (const auto& entry : fs::directory_iterator(out))
+    if (!temporary_owner(entry.path().filename().string())) empty = false;
+  if (empty) return OutputState::kNew;
+  const fs::path meta_path = out / DatasetLayout::kMeta;
+  if (!fs::exists(meta_path))
+    throw_error("{}: not empty and not a MAPSim dataset (no {}); give a new or empty folder", out.string(),
+                DatasetLayout::kMeta);
+  const std::string existing = read_text(meta_path);
+  if (existing == meta_text) return OutputState::kResume;
+  nlohmann::json old_meta = nlohmann::json::parse(existing, nullptr, false);
+  if (old_meta.is_discarded() || !old_meta.is_object() || old_meta.value("format", "") != kFormat)
+    throw_error("{}: not empty and its {} is not a MAPSim dataset's; give a new or empty folder", out.string(),
+                DatasetLayout::kMeta);
+  throw_error("{}: holds a MAPSim dataset of another config ({} differs); give a new or empty folder, or the "
+              "same config to resume it",
+              out.string(), first_difference(old_meta, nlohmann::json::parse(meta_text), ""));
+}
+
+std::string pose_text(const CapturedFrame& capture, const Pose& world_from_camera) {
+  Eigen::Quaterniond q(world_from_camera.rotation());
+  q.normalize();
+  if (q.w() < 0) q.coeffs() = -q.coeffs();  // one of the two equal quaternions, always the same
+  const Vec3d t = world_from_camera.translation();
+  const auto timestamp_ns = static_cast<int64_t>(std::llround(capture.time_s * 1e9));
+  return fmt::format("{}\n{}\n{}\n{}\n{}\n{}\n{}\n{}\n", timestamp_ns, t.x(), t.y(), t.z(), q.x(), q.y(), q.z(), q.w());
+}
+
+std::vector<uint8_t> bytes_of(const std::string& text) { return {text.begin(), text.end()}; }
+
+// Fault injection for the resume tests: MAPSIM_TEST_KILL_AT=N makes the process SIGKILL itself in the
+// middle of its N-th file write (unit files and records counted from 1), leaving half the bytes in the
+// temporary as a kill inside write_file_atomic would.
+void write_or_die_for_test(const fs::path& path, std::span<const uint8_t> bytes) {
+  static const long kill_at = [] {
+    const char* value = std::getenv("MAPSIM_TEST_KILL_AT");
+    return value ? std::atol(value) : 0L;
+  }();
+  static std::atomic<long> writes{0};
+  if (kill_at > 0 && ++writes >= kill_at) {
+    const auto half = bytes.first(bytes.size() / 2);
+    write_file_atomic(path.parent_path() / fmt::format(".{}.{}.tmp", path.filename().string(), ::getpid()), half);
+    ::raise(SIGKILL);
+  }
+  write_file_atomic(path, bytes);
+}
+
+struct UnitContext {
+  fs::path out;
+  DatasetLayout layout;
+  const SwarmCase* swarm = nullptr;
+  const Renderer* renderer = nullptr;
+  Intrinsics intrinsics;
+  RenderOptions render_options;
+  tbb::task_arena* arena = nullptr;
+};
+
+// Renders every agent of one unit and writes its files, then its record (the unit's line of frames.jsonl
+// and of the label file). Returns the seconds spent rendering.
+double write_unit(const UnitContext& ctx, const RoadEdge& edge, const CapturedFrame& capture, size_t unit) {
+  const SwarmCase& swarm = *ctx.swarm;
+  const std::string frame = DatasetLayout::frame_id(capture.frame);
+  std::vector<RenderOutput> outputs;
+  double render_s = 0;
+  for (const Pose& world_from_camera : capture.world_from_camera) {
+    const auto start = Clock::now();
+    outputs.push_back(ctx.renderer->render(Camera{ctx.intrinsics, world_from_camera}, ctx.render_options));
+    render_s += seconds_since(start);
+  }
+
+  struct FileJob {
+    std::string path;
+    std::function<std::vector<uint8_t>()> encode;
+  };
+  std::vector<FileJob> jobs;
+  nlohmann::json agents = nlohmann::json::array();
+  for (size_t a = 0; a < outputs.size(); ++a) {
+    const RenderOutput& o = outputs[a];
+    const std::string& camera = swarm.cameras[a];
+    const auto airsim = [&](const char* modality, const char* ext) {
+      return ctx.layout.airsim_file(modality, edge.folder, camera, frame, ext);
+    };
+    const auto native = [&](const char* name) { return DatasetLayout::native_file(edge.folder, camera, frame, name); };
+    const Pose& world_from_camera = capture.world_from_camera[a];
+    agents.push_back({{"index", a},
+                      {"name", camera},
+                      {"rgb", airsim("scene", "png")},
+                      {"depth", native("depth.npy")},
+                      {"labels", native("labels.png")},
+                      {"instances", native("instances.png")},
+                      {"segmentation", airsim("segmentation_decoded", "png")},
+                      {"depth_encoded", airsim("depth_encoded", "png")},
+                      {"pose", airsim("pose", "txt")},
+                      {"world_from_camera", rows(world_from_camera.matrix())},
+                      {"world_from_body", rows(capture.world_from_body[a].matrix())},
+                      {"degraded", false},
+                      {"link", a}});
+    jobs.push_back({airsim("scene", "png"), [&o] { return encode_png(o.rgb); }});
+    jobs.push_back({airsim("segmentation_decoded", "png"), [&o] { return encode_label_rgb_png(o.labels); }});
+    jobs.push_back({airsim("depth_encoded", "png"), [&o] { return encode_depth_rgba_png(o.depth_planar); }});
+    jobs.push_back({airsim("pose", "txt"), [&capture, world_from_camera] { return bytes_of(pose_text(capture, world_from_camera)); }});
+    jobs.push_back({native("depth.npy"), [&o] { return encode_npy(o.depth_planar); }});
+    jobs.push_back({native("labels.png"), [&o] { return encode_png(o.labels); }});
+    jobs.push_back({native("instances.png"), [&o] { return encode_png(o.instances); }});
+  }
+  std::set<fs::path> folders;
+  for (const FileJob& job : jobs) folders.insert((ctx.out / job.path).parent_path());
+  for (const fs::path& folder : folders) fs::create_directories(folder);
+  ctx.arena->execute([&] {
+    tbb::parallel_for(size_t{0}, jobs.size(), [&](size_t i) { write_or_die_for_test(ctx.out / jobs[i].path, jobs[i].encode()); });
+  });
+
+  const nlohmann::json line = {{"index", unit},
+                               {"edge", edge.folder},
+                               {"edge_index", edge.index},
+                               {"split", edge.split},
+                               {"region", region_name(edge.region)},
+                               {"frame", frame},
+                               {"step", capture.step},
+                               {"time_s", capture.time_s},
+                               {"agents", agents}};
+  const std::string label_path = fmt::format("{}/{}/{}/{}", ctx.layout.label_prefix(), edge.folder, swarm.cameras[0], frame);
+  const nlohmann::json record = {{"frame", line}, {"label_line", swarm.clean_label_line(unit, outputs.size(), label_path)}};
+  const fs::path record_path = ctx.out / DatasetLayout::unit_record(unit);
+  fs::create_directories(record_path.parent_path());
+  write_or_die_for_test(record_path, bytes_of(record.dump() + "\n"));
+  return render_s;
+}
+
+bool all_units_recorded(const fs::path& out, size_t units) {
+  for (size_t u = 0; u < units; ++u)
+    if (!fs::exists(out / DatasetLayout::unit_record(u))) return false;
+  return true;
+}
+
+// frames.jsonl and the label file, in unit order; frames.jsonl last, as it marks the dataset complete.
+void assemble_dataset(const fs::path& out, const DatasetLayout& layout, const SwarmCase& swarm, size_t units) {
+  std::string frames, labels;
+  for (size_t u = 0; u < units; ++u) {
+    const fs::path path = out / DatasetLayout::unit_record(u);
+    const auto record = nlohmann::json::parse(read_text(path), nullptr, false);
+    if (record.is_discarded() || !record.contains("frame") || !record.contains("label_line"))
+      throw_error("{}: not a unit record; remove it and run again to redo that frame", path.string());
+    frames += record["frame"].dump() + "\n";
+    labels += record["label_line"].get<std::string>() + "\n";
+  }
+  remove_stale_temporaries(out);
+  write_text_atomic(out / layout.airsim_root() / swarm.label_file, labels);
+  write_text_atomic(out / DatasetLayout::kFrames, frames);
+}
+
+int worker_threads(int requested, const Ranks& ranks) {
+  if (requested > 0) return requested;
+  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  return std::max(1, cores / ranks.local_size());
+}
+
+}  // namespace
+
+Shard parse_shard(const std::string& spec) {
+  Shard shard;
+  const size_t slash = spec.find('/');
+  const auto number = [&](std::string_view text, int& value) {
+    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+    return ec == std::errc() && end == text.data() + text.size() && !text.empty();
+  };
+  if (slash == std::string::npos || !number(std::string_view(spec).substr(0, slash), shard.index) ||
+      !number(std::string_view(spec).substr(slash + 1), shard.count))
+    throw_error("--shard {}: expected I/K, e.g. 0/4", spec);
+  if (shard.count < 1 || shard.index < 0 || shard.index >= shard.count)
+    throw_error("--shard {}: I must be in 0..K-1 and K at least 1", spec);
+  return shard;
+}
+
+GenerateSummary generate_dataset(GenerateConfig config, const GenerateOptions& options) {
+  resolve_config(config);
+  const SwarmCase& swarm = swarm_case(config.case_name);
+  Intrinsics intrinsics = Intrinsics::from_hfov(config.width, config.height, config.hfov_deg);
+  intrinsics.validate();
+  if (!config.scene.empty() && !fs::exists(config.scene)) throw_error("world.scene: {}: no such file", config.scene);
+  const RoadGraph graph = load_graph(config);
+  const std::vector<RoadEdge> edges = select_edges(graph, config);
+  std::vector<Unit> units;
+  for (size_t e = 0; e < edges.size(); ++e)
+    for (int f = 0; f < frames_on_edge(edges[e], config); ++f) units.push_back({e, f});
+  const DatasetLayout layout{config.case_name};
+  const std::string meta_text = make_meta(config, swarm, intrinsics, edges, units.size(), layout).dump(2) + "\n";
+
+  Ranks ranks;
+  if (options.shard && ranks.size() > 1) throw_error("--shard: not under mpirun, whose ranks already split the frames");
+  const Shard shard = options.shard.value_or(Shard{ranks.rank(), ranks.size()});
+  const bool resume = check_output(options.out, meta_text) == OutputState::kResume;
+  // Every rank has checked the folder before any rank writes to it.
+  ranks.barrier();
+
+  const auto scene_start = Clock::now();
+  const Scene scene = build_scene(config, graph);
+  const auto renderer = make_renderer("embree", scene);
+  const double scene_s = seconds_since(scene_start);
+  if (ranks.rank() == 0 && !resume) {
+    fs::create_directories(options.out);
+    write_text_atomic(options.out / DatasetLayout::kMeta, meta_text);
+  }
+  ranks.barrier();
+
+  const int threads = worker_threads(options.threads, ranks);
+  tbb::task_arena arena(threads);
+  UnitContext ctx{options.out, layout, &swarm, renderer.get(), intrinsics, {}, &arena};
+  ctx.render_options.threads = threads;
+  ctx.render_options.supersampling = config.supersampling;
+  ctx.render_options.shadows = config.shadows;
+
+  std::vector<size_t> mine;
+  for (size_t u = static_cast<size_t>(shard.index); u < units.size(); u += static_cast<size_t>(shard.count)) mine.push_back(u);
+  const std::string label = shard.count > 1 ? fmt::format("generate {}/{}", shard.index, shard.count) : "generate";
+  Progress progress(mine.size(), swarm.cameras.size(), options.quiet || (ranks.mpi() && ranks.rank() != 0), label);
+  size_t rendered = 0, skipped = 0;
+  double render_s = 0;
+  const auto loop_start = Clock::now();
+  for (size_t u : mine) {
+    if (fs::exists(options.out / DatasetLayout::unit_record(u))) {
+      ++skipped;
+    } else {
+      const RoadEdge& edge = edges[units[u].edge];
+      render_s += write_unit(ctx, edge, capture_frame(edge, config, units[u].frame), u);
+      ++rendered;
+    }
+    progress.advance();
+  }
+  progress.finish();
+  const double loop_s = seconds_since(loop_start);
+  ranks.barrier();
+
+  GenerateSummary summary;
+  summary.units = units.size();
+  if (ranks.rank() == 0 && all_units_recorded(options.out, units.size())) {
+    assemble_dataset(options.out, layout, swarm, units.size());
+    summary.complete = true;
+  }
+  const size_t agents = swarm.cameras.size();
+  summary.units_rendered = static_cast<size_t>(ranks.sum(static_cast<double>(rendered)));
+  summary.units_skipped = static_cast<size_t>(ranks.sum(static_cast<double>(skipped)));
+  summary.agent_frames = summary.units_rendered * agents;
+  summary.ranks = ranks.size();
+  summary.scene_s = ranks.max(scene_s);
+  summary.render_fps = ranks.sum(render_s > 0 ? static_cast<double>(rendered * agents) / render_s : 0.0);
+  const double wall_s = ranks.max(loop_s);
+  summary.end_to_end_fps = wall_s > 0 ? static_cast<double>(summary.agent_frames) / wall_s : 0.0;
+  summary.reporter = ranks.rank() == 0;
+  return summary;
+}
+
+}  // namespace mapsim

@@ -1,0 +1,103 @@
+// The generate config: presets, the example file, strict keys, resolution of the case's formation.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <functional>
+
+#include "mapsim/common/error.hpp"
+#include "mapsim/common/io.hpp"
+#include "mapsim/generator/cases.hpp"
+#include "mapsim/generator/config.hpp"
+#include "test_support.hpp"
+
+namespace mapsim {
+namespace {
+
+using test::TempDir;
+
+std::string error_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+fs::path write_yaml(const TempDir& dir, const std::string& text) {
+  const fs::path path = dir / "config.yaml";
+  std::ofstream(path) << text;
+  return path;
+}
+
+TEST(GenerateConfig, ExampleConfigLoadsAndResolves) {
+  GenerateConfig config = preset_config("paper");
+  apply_config_file(config, test::source_dir() / "generator/examples/generate.yaml");
+  resolve_config(config);
+  EXPECT_EQ(config.width, 128);
+  EXPECT_EQ(config.graph, "grid");
+  ASSERT_EQ(config.agents.size(), 5u);
+  EXPECT_DOUBLE_EQ(config.agents[1].across_m, 10);
+  EXPECT_DOUBLE_EQ(config.agents[1].yaw_rate_dps, -6);
+}
+
+TEST(GenerateConfig, PresetsGiveTheirSizes) {
+  EXPECT_LE(preset_config("ci").width, 128);
+  EXPECT_EQ(preset_config("cpu").width, 256);
+  const GenerateConfig paper = preset_config("paper");
+  EXPECT_EQ(paper.width, 512);
+  EXPECT_EQ(paper.graph, "reference");
+  EXPECT_EQ(paper.max_edges, 0);
+  EXPECT_NE(error_of([] { preset_config("huge"); }).find("ci, cpu, paper"), std::string::npos);
+}
+
+TEST(GenerateConfig, EveryCaseResolvesToItsCameraCount) {
+  for (const std::string& name : swarm_case_names()) {
+    GenerateConfig config;
+    config.case_name = name;
+    resolve_config(config);
+    EXPECT_EQ(config.agents.size(), swarm_case(name).cameras.size()) << name;
+  }
+  EXPECT_EQ(swarm_case("mrms").cameras.size(), 6u);
+  EXPECT_EQ(swarm_case("srms").cameras.front(), "target");
+}
+
+TEST(GenerateConfig, UnknownKeyIsAnErrorNamingFileAndKey) {
+  TempDir dir;
+  const fs::path path = write_yaml(dir, "camera:\n  widht: 64\n");
+  GenerateConfig config;
+  const std::string message = error_of([&] { apply_config_file(config, path); });
+  EXPECT_NE(message.find(path.string()), std::string::npos) << message;
+  EXPECT_NE(message.find("camera.widht"), std::string::npos) << message;
+}
+
+TEST(GenerateConfig, OutOfRangeValueNamesTheKey) {
+  TempDir dir;
+  GenerateConfig config;
+  EXPECT_NE(error_of([&] { apply_config_file(config, write_yaml(dir, "sim:\n  capture_every: 0\n")); })
+                .find("sim.capture_every"),
+            std::string::npos);
+  EXPECT_NE(error_of([&] { apply_config_file(config, write_yaml(dir, "camera:\n  width: -3\n")); }).find("camera.width"),
+            std::string::npos);
+}
+
+TEST(GenerateConfig, FormationOfTheWrongSizeIsAnError) {
+  TempDir dir;
+  GenerateConfig config;
+  apply_config_file(config, write_yaml(dir, "case: mrms\nswarm:\n  agents:\n    - {offset_m: [0, 0]}\n"));
+  const std::string message = error_of([&] { resolve_config(config); });
+  EXPECT_NE(message.find("swarm.agents"), std::string::npos) << message;
+  EXPECT_NE(message.find("6"), std::string::npos) << message;
+}
+
+TEST(GenerateConfig, ResolvedConfigIsWrittenWithTheFileKeys) {
+  GenerateConfig config = preset_config("ci");
+  resolve_config(config);
+  const nlohmann::json json = config_to_json(config);
+  EXPECT_EQ(json["camera"]["width"], config.width);
+  EXPECT_EQ(json["swarm"]["agents"].size(), 5u);
+  EXPECT_EQ(json["seed"], config.seed);
+}
+
+}  // namespace
+}  // namespace mapsim
