@@ -10,6 +10,8 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <zlib.h>
+
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <sstream>
@@ -23,19 +25,6 @@ std::string errno_text() { return std::strerror(errno); }
 // The pid keeps temporaries of concurrent writers (MPI ranks, shards) apart.
 fs::path temporary_name(const fs::path& path) {
   return path.parent_path() / fmt::format(".{}.{}.tmp", path.filename().string(), ::getpid());
-}
-
-template <typename T>
-cv::Mat wrap(const Image<T>& image, int cv_type) {
-  return cv::Mat(image.height(), image.width(), cv_type, const_cast<T*>(image.data()));
-}
-
-std::vector<uint8_t> encode(const cv::Mat& mat) {
-  std::vector<uint8_t> bytes;
-  // Fixed compression level: the same image always gives the same bytes.
-  if (!cv::imencode(".png", mat, bytes, {cv::IMWRITE_PNG_COMPRESSION, 3}))
-    throw_error("could not encode a {}x{} PNG", mat.cols, mat.rows);
-  return bytes;
 }
 
 cv::Mat read_png(const fs::path& path, int expected_type, const char* what) {
@@ -128,13 +117,69 @@ void check_can_create_dir(const fs::path& dir) {
     throw_error("{}: folder is not writable ({})", dir.string(), existing.string());
 }
 
-std::vector<uint8_t> encode_png(const Image<Rgb8>& image) {
-  cv::Mat bgr;
-  cv::cvtColor(wrap(image, CV_8UC3), bgr, cv::COLOR_RGB2BGR);
-  return encode(bgr);
+namespace {
+
+void put_u32(std::vector<uint8_t>& out, uint32_t v) {
+  for (int shift = 24; shift >= 0; shift -= 8) out.push_back(static_cast<uint8_t>(v >> shift));
 }
-std::vector<uint8_t> encode_png(const Image<uint8_t>& image) { return encode(wrap(image, CV_8UC1)); }
-std::vector<uint8_t> encode_png(const Image<uint16_t>& image) { return encode(wrap(image, CV_16UC1)); }
+
+void put_chunk(std::vector<uint8_t>& out, const char* type, const uint8_t* data, size_t size) {
+  put_u32(out, static_cast<uint32_t>(size));
+  const size_t start = out.size();
+  out.insert(out.end(), type, type + 4);
+  out.insert(out.end(), data, data + size);
+  put_u32(out, static_cast<uint32_t>(crc32(0, out.data() + start, static_cast<uInt>(size + 4))));
+}
+
+}  // namespace
+
+std::vector<uint8_t> encode_png(const uint8_t* pixels, int width, int height, PngFormat format) {
+  const int channels = format == PngFormat::kGrey8 || format == PngFormat::kGrey16 ? 1
+                       : format == PngFormat::kRgb8                                ? 3
+                                                                                   : 4;
+  const int sample_bytes = format == PngFormat::kGrey16 ? 2 : 1;
+  const size_t row_bytes = static_cast<size_t>(width) * channels * sample_bytes;
+  // Every row with the "Up" filter (difference to the row above) and big-endian 16-bit samples. One
+  // fixed filter and fast deflate: libpng's adaptive filter search was half of a dataset's write time.
+  std::vector<uint8_t> filtered((row_bytes + 1) * static_cast<size_t>(height));
+  std::vector<uint8_t> previous(row_bytes, 0), current(row_bytes);
+  for (int y = 0; y < height; ++y) {
+    const uint8_t* row = pixels + static_cast<size_t>(y) * row_bytes;
+    if (sample_bytes == 2)
+      for (size_t i = 0; i < row_bytes; i += 2) current[i] = row[i + 1], current[i + 1] = row[i];
+    else
+      std::memcpy(current.data(), row, row_bytes);
+    uint8_t* out = filtered.data() + static_cast<size_t>(y) * (row_bytes + 1);
+    out[0] = 2;
+    for (size_t i = 0; i < row_bytes; ++i) out[i + 1] = static_cast<uint8_t>(current[i] - previous[i]);
+    std::swap(previous, current);
+  }
+  uLongf compressed_size = compressBound(static_cast<uLong>(filtered.size()));
+  std::vector<uint8_t> compressed(compressed_size);
+  if (compress2(compressed.data(), &compressed_size, filtered.data(), static_cast<uLong>(filtered.size()), 1) != Z_OK)
+    throw_error("could not compress a {}x{} PNG", width, height);
+
+  std::vector<uint8_t> png = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  std::vector<uint8_t> header;
+  put_u32(header, static_cast<uint32_t>(width));
+  put_u32(header, static_cast<uint32_t>(height));
+  const uint8_t colour_type = channels == 1 ? 0 : channels == 3 ? 2 : 6;
+  header.insert(header.end(), {static_cast<uint8_t>(8 * sample_bytes), colour_type, 0, 0, 0});
+  put_chunk(png, "IHDR", header.data(), header.size());
+  put_chunk(png, "IDAT", compressed.data(), compressed_size);
+  put_chunk(png, "IEND", nullptr, 0);
+  return png;
+}
+
+std::vector<uint8_t> encode_png(const Image<Rgb8>& image) {
+  return encode_png(image.data()->data(), image.width(), image.height(), PngFormat::kRgb8);
+}
+std::vector<uint8_t> encode_png(const Image<uint8_t>& image) {
+  return encode_png(image.data(), image.width(), image.height(), PngFormat::kGrey8);
+}
+std::vector<uint8_t> encode_png(const Image<uint16_t>& image) {
+  return encode_png(reinterpret_cast<const uint8_t*>(image.data()), image.width(), image.height(), PngFormat::kGrey16);
+}
 
 Image<Rgb8> read_png_rgb(const fs::path& path) {
   cv::Mat rgb;

@@ -11,19 +11,8 @@ namespace mapsim {
 constexpr int kMatChannelOfByte[4] = {2, 1, 0, 3};
 
 std::vector<uint8_t> encode_depth_rgba_png(const Image<float>& depth) {
-  cv::Mat bgra(depth.height(), depth.width(), CV_8UC4);
-  for (int y = 0; y < depth.height(); ++y) {
-    auto* row = bgra.ptr<uint8_t>(y);
-    for (int x = 0; x < depth.width(); ++x) {
-      uint8_t bytes[4];
-      std::memcpy(bytes, &depth(x, y), 4);  // little-endian host (x86-64, aarch64)
-      for (int b = 0; b < 4; ++b) row[4 * x + kMatChannelOfByte[b]] = bytes[b];
-    }
-  }
-  std::vector<uint8_t> png;
-  if (!cv::imencode(".png", bgra, png, {cv::IMWRITE_PNG_COMPRESSION, 3}))
-    throw_error("could not encode a {}x{} RGBA PNG", depth.width(), depth.height());
-  return png;
+  // The float's bytes in memory order (little-endian host: x86-64, aarch64) are R, G, B, A.
+  return encode_png(reinterpret_cast<const uint8_t*>(depth.data()), depth.width(), depth.height(), PngFormat::kRgba8);
 }
 
 Image<float> read_depth_rgba_png(const std::filesystem::path& path) {

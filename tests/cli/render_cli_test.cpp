@@ -162,7 +162,7 @@ INSTANTIATE_TEST_SUITE_P(
                  "/proc/mapsim/out", "", ""},
         BadInput{"UnknownSceneKey", with_view({"--scene", "@/input.yaml"}), "input.yaml: sunn", "sunn: {}\n", "yaml"},
         BadInput{"UnknownFlag", with_view({"--colour", "red"}), "--colour", "", ""}),
-    [](const testing::TestParamInfo<BadInput>& info) { return info.param.name; });
+    [](const testing::TestParamInfo<BadInput>& param) { return param.param.name; });
 
 }  // namespace
 }  // namespace mapsim

@@ -22,7 +22,10 @@ void ensure_writable_dir(const fs::path& dir);
 // Checks, without creating anything, that `dir` is a writable folder or could be created as one.
 void check_can_create_dir(const fs::path& dir);
 
-// PNG (8-bit RGB, 8-bit grey, 16-bit grey), deterministic bytes.
+// PNG, deterministic bytes. `pixels` rows are tightly packed; 16-bit samples in host (little-endian)
+// order.
+enum class PngFormat { kGrey8, kGrey16, kRgb8, kRgba8 };
+std::vector<uint8_t> encode_png(const uint8_t* pixels, int width, int height, PngFormat format);
 std::vector<uint8_t> encode_png(const Image<Rgb8>& image);
 std::vector<uint8_t> encode_png(const Image<uint8_t>& image);
 std::vector<uint8_t> encode_png(const Image<uint16_t>& image);
