@@ -1,4 +1,4 @@
-// Render throughput on a city-like scene of more than 100,000 triangles at 512 x 512:
+// Render throughput on the default city (the reference road graph, ~390,000 triangles) at 512 x 512:
 //  - PrimaryCast: the bare coherent primary-ray cast (4 x 4 packets, hit records stored, no shading);
 //  - FullRender: RGB with sun shadows and sky light, planar and range depth, class and instance.
 // Reports Mrays/s (total and per thread) and frames/s, then the ratio FullRender / PrimaryCast.
@@ -8,7 +8,7 @@
 #include <map>
 
 #include "mapsim/renderer/render.hpp"
-#include "mapsim/scenes/grid_city.hpp"
+#include "mapsim/scenes/city.hpp"
 
 namespace {
 
@@ -19,9 +19,7 @@ constexpr int kSize = 512;
 const Scene& city() {
   static const Scene scene = [] {
     Scene s;
-    GridCityOptions options;
-    options.blocks_x = options.blocks_y = 6;
-    add_grid_city(s, options);
+    add_city(s, reference_road_graph(), CityOptions{});
     return s;
   }();
   return scene;
@@ -35,7 +33,8 @@ const Renderer& embree() {
 Camera drone_camera() {
   Camera camera;
   camera.intrinsics = Intrinsics::from_hfov(kSize, kSize, 90.0);
-  camera.world_from_camera = look_at(Vec3d(-150, -170, 60), Vec3d(40, 30, 0));
+  // A drone over the first reference edge, 45 m up, looking down the street (skyscraper district).
+  camera.world_from_camera = look_at(Vec3d(-20, -90, 45), Vec3d(8, -37, 0));
   return camera;
 }
 
@@ -77,7 +76,8 @@ class RatioReporter : public benchmark::ConsoleReporter {
 
 int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
-  std::printf("scene: grid city 6 x 6, %zu triangles, %zu objects\n", city().triangle_count(), city().meshes.size());
+  std::printf("scene: the default reference city, %zu triangles, %zu objects\n", city().triangle_count(),
+              city().meshes.size());
   RatioReporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
   const auto seconds = [](const std::string& prefix) {

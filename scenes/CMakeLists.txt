@@ -6,7 +6,7 @@ add_custom_command(OUTPUT ${road_graph_cpp}
 
 mapsim_library(mapsim_scenes
   SOURCES src/primitives.cpp src/grid_city.cpp src/scene_file.cpp src/road_graph.cpp ${road_graph_cpp}
-    src/city.cpp src/textures.cpp src/off_io.cpp src/cad/cad_kit.cpp src/cad/cad_library.cpp
+    src/city.cpp src/textures.cpp src/cad_model_generator.cpp src/off_io.cpp src/cad/cad_kit.cpp src/cad/cad_library.cpp
     src/cad/cad_dataset.cpp src/cad/furniture.cpp src/cad/containers.cpp src/cad/electronics.cpp
     src/cad/vehicles.cpp src/cad/misc.cpp
   PUBLIC_DEPS mapsim_renderer

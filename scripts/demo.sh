@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# MAPSim's main job on the built-in default: installs what is missing, builds, renders the default
-# scene with the Embree ray caster and the OSMesa reference, and compares the two.
+# MAPSim's main job on the built-in defaults: installs what is missing, builds, renders the default
+# city with the Embree ray caster and the OSMesa reference and compares them, then generates a small
+# dataset (the ci preset) and writes a contact sheet of its first frame.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/install_deps.sh
@@ -9,12 +10,16 @@ build_dir=${MAPSIM_BUILD_DIR:-build}
 mapsim="$build_dir/apps/mapsim/mapsim"
 out=${MAPSIM_DEMO_OUT:-out/demo}
 rm -rf "$out"
-"$mapsim" render --eye -150,-170,90 --look-at 0,0,0 --width 512 --height 512 --supersampling 2 \
-  --out "$out/embree" --stats
-"$mapsim" render --backend osmesa --eye -150,-170,90 --look-at 0,0,0 --width 512 --height 512 \
-  --out "$out/osmesa" --stats
+view=(--scene scenes/examples/reference_city.yaml --eye -20,-90,45 --look-at 8,-37,0 --width 512 --height 512)
+"$mapsim" render "${view[@]}" --supersampling 2 --out "$out/embree" --stats
+"$mapsim" render "${view[@]}" --backend osmesa --out "$out/osmesa" --stats
 # The reference RGB is flat (unlit), so only labels and depth are held to tolerances here.
 "$mapsim" compare "$out/embree" "$out/osmesa" --min-psnr 0 --min-label-agreement 0.99 --max-depth-error 0.05
+"$mapsim" generate --preset ci --out "$out/dataset" --stats
+"$mapsim" stats "$out/dataset"
+"$mapsim" preview "$out/dataset" --frame 0 --out "$out/dataset_frame0.png"
 echo
-echo "demo: images are in $out/embree (ray-cast) and $out/osmesa (rasterized reference):"
+echo "demo: renders in $out/embree (ray-cast) and $out/osmesa (rasterized reference):"
 echo "      rgb.png, depth.npy, labels.png, labels_color.png, instances.png, camera.json"
+echo "demo: a small dataset in $out/dataset (AirSim-MAP layout in airsim-*-data/), its first frame"
+echo "      in $out/dataset_frame0.png"

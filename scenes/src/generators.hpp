@@ -12,5 +12,6 @@ SceneGenerator find_scene_generator(const ConfigMap& section, const std::string&
 
 void generate_grid_city(ConfigMap& section, Scene& scene);
 void generate_city(ConfigMap& section, Scene& scene);
+void generate_cad_model(ConfigMap& section, Scene& scene);
 
 }  // namespace mapsim

@@ -22,6 +22,7 @@ constexpr struct {
 } kGenerators[] = {
     {"grid_city", generate_grid_city},
     {"city", generate_city},
+    {"cad_model", generate_cad_model},
 };
 
 bool is_gltf(const fs::path& path) { return path.extension() == ".glb" || path.extension() == ".gltf"; }

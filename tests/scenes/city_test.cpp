@@ -66,7 +66,9 @@ TEST(City, EveryClassOccursAndObjectsHaveTheirOwnInstances) {
     instances.insert(m.instance_id);
   }
   for (int id = 0; id < kNumClasses; ++id)
-    if (id != class_id(SemanticClass::kSky)) EXPECT_TRUE(classes.contains(uint8_t(id))) << kClassNames[id];
+    if (id != class_id(SemanticClass::kSky)) {
+      EXPECT_TRUE(classes.contains(uint8_t(id))) << kClassNames[id];
+    }
   EXPECT_GT(instances.size(), 3000u);
 }
 
@@ -155,13 +157,15 @@ TEST_P(CityRoundTrip, ExportedCityReimportsWithClassesAndInstancesIntact) {
   const RenderOutput b = make_renderer("embree", back)->render(c, geometry);
   EXPECT_EQ(a.labels, b.labels);
   EXPECT_EQ(a.instances, b.instances);
-  for (size_t i = 0; i < a.depth_planar.size(); ++i)
-    if (std::isfinite(a.depth_planar.data()[i]))
+  for (size_t i = 0; i < a.depth_planar.size(); ++i) {
+    if (std::isfinite(a.depth_planar.data()[i])) {
       ASSERT_NEAR(b.depth_planar.data()[i], a.depth_planar.data()[i], 1e-3f * a.depth_planar.data()[i]);
+    }
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Formats, CityRoundTrip, testing::Values(".glb", ".obj"),
-                         [](const testing::TestParamInfo<std::string>& info) { return info.param.substr(1); });
+                         [](const testing::TestParamInfo<std::string>& param) { return param.param.substr(1); });
 
 }  // namespace
 }  // namespace mapsim

@@ -45,7 +45,9 @@ TEST(SceneFile, GridCityHasEveryObjectClassAndUniqueInstances) {
   }
   // Every class but unlabeled (0) and sky (4, what no geometry is).
   for (int id = 0; id < kNumClasses; ++id)
-    if (id != 0 && id != 4) EXPECT_TRUE(classes.contains(uint8_t(id))) << kClassNames[id];
+    if (id != 0 && id != 4) {
+      EXPECT_TRUE(classes.contains(uint8_t(id))) << kClassNames[id];
+    }
 }
 
 TEST(SceneFile, SameSeedGivesTheSameCityAndAnotherSeedAnother) {
@@ -136,6 +138,41 @@ TEST(SceneFile, SceneWithoutGeometryIsAnError) {
   TempDir dir;
   const auto message = load_error(write(dir, "s.yaml", "sun: {intensity: 1}\n"));
   EXPECT_NE(message.find("no geometry"), std::string::npos) << message;
+}
+
+}  // namespace
+}  // namespace mapsim
+
+namespace mapsim {
+namespace {
+
+TEST(SceneFile, ShippedExamplesLoad) {
+  for (const char* name : {"reference_city.yaml", "ci_city.yaml", "cad_chair.yaml", "grid_city.yaml"}) {
+    const Scene scene = load_scene(test::source_dir() / "scenes/examples" / name);
+    EXPECT_NO_THROW(scene.validate()) << name;
+    EXPECT_GT(scene.triangle_count(), 10u) << name;
+  }
+}
+
+TEST(SceneFile, CadModelFillsTheGivenRadius) {
+  test::TempDir dir;
+  std::ofstream(dir / "s.yaml") << "generate: [{type: cad_model, class: bottle, radius_m: 2, centre: [5, 0, 0]}]\n";
+  const Scene scene = load_scene(dir / "s.yaml");
+  ASSERT_EQ(scene.meshes.size(), 1u);
+  float farthest = 0;
+  for (const auto& p : scene.meshes[0].positions) farthest = std::max(farthest, (p - Vec3f(5, 0, 0)).norm());
+  EXPECT_NEAR(farthest, 2.0f, 1e-4f);
+}
+
+TEST(SceneFile, UnknownCadClassNamesTheKey) {
+  test::TempDir dir;
+  std::ofstream(dir / "s.yaml") << "generate: [{type: cad_model, class: spaceship}]\n";
+  try {
+    load_scene(dir / "s.yaml");
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("s.yaml: generate[0].class"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace
