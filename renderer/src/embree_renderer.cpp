@@ -65,10 +65,7 @@ class EmbreeRenderer final : public Renderer {
   EmbreeRenderer(const EmbreeRenderer&) = delete;
   EmbreeRenderer& operator=(const EmbreeRenderer&) = delete;
 
-  RenderOutput render(const Camera& camera, const RenderOptions& options) const override {
-    camera.intrinsics.validate();
-    if (options.supersampling < 1 || options.supersampling > 8)
-      throw_error("supersampling: {} is outside 1..8", options.supersampling);
+  RenderOutput render_checked(const Camera& camera, const RenderOptions& options) const override {
     const int width = camera.intrinsics.width, height = camera.intrinsics.height;
     RenderOutput out;
     out.depth_planar = Image<float>(width, height, kInf);

@@ -108,10 +108,7 @@ class OsmesaRenderer final : public Renderer {
   OsmesaRenderer(const OsmesaRenderer&) = delete;
   OsmesaRenderer& operator=(const OsmesaRenderer&) = delete;
 
-  RenderOutput render(const Camera& camera, const RenderOptions& options) const override {
-    camera.intrinsics.validate();
-    if (options.supersampling < 1 || options.supersampling > 8)
-      throw_error("supersampling: {} is outside 1..8", options.supersampling);
+  RenderOutput render_checked(const Camera& camera, const RenderOptions& options) const override {
     const std::vector<uint32_t> ids = draw_triangle_ids(camera);
     return shade(camera, options, ids);
   }

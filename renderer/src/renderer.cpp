@@ -22,6 +22,14 @@ constexpr Backend kBackends[] = {
 
 }  // namespace
 
+RenderOutput Renderer::render(const Camera& camera, const RenderOptions& options) const {
+  camera.intrinsics.validate();
+  if (options.supersampling < 1 || options.supersampling > 8)
+    throw_error("supersampling: {} is outside 1..8", options.supersampling);
+  if (options.threads < 0) throw_error("threads: {} is negative", options.threads);
+  return render_checked(camera, options);
+}
+
 std::vector<std::string> renderer_names() {
   std::vector<std::string> names;
   for (const auto& backend : kBackends) names.emplace_back(backend.name);

@@ -33,7 +33,12 @@ struct RenderOutput {
 class Renderer {
  public:
   virtual ~Renderer() = default;
-  virtual RenderOutput render(const Camera& camera, const RenderOptions& options) const = 0;
+  // Throws mapsim::Error for an invalid camera or options (a zero-sized image, supersampling outside
+  // 1..8) before any backend work.
+  RenderOutput render(const Camera& camera, const RenderOptions& options) const;
+
+ private:
+  virtual RenderOutput render_checked(const Camera& camera, const RenderOptions& options) const = 0;
 };
 
 // The scene must outlive the renderer. Throws mapsim::Error for an unknown backend name (listing the
