@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 
 #include "mapsim/common/error.hpp"
 #include "mapsim/common/labels.hpp"
@@ -30,7 +31,7 @@ struct ObjectData {
   const Vec2f* uvs = nullptr;  // null without a texture
   uint16_t instance_id = 0;
   Vec3f albedo;
-  const Image<Rgb8>* texture = nullptr;
+  const Image<Vec3f>* texture = nullptr;  // decoded to linear once, at build time
 };
 
 // The nearest hits of one packet, in pixel order of its 4 x 4 block.
@@ -102,10 +103,10 @@ class EmbreeRenderer final : public Renderer {
     rtcReleaseGeometry(geometry);
 
     const Material& material = scene_.materials[mesh.material];
-    const bool textured = material.texture && !mesh.uvs.empty();
+    const bool textured = material.texture && !mesh.uvs.empty() && !material.texture->empty();
     objects_.push_back(ObjectData{mesh.triangle_classes.data(), mesh.triangles.data(),
                                   textured ? mesh.uvs.data() : nullptr, mesh.instance_id, material.albedo,
-                                  textured ? material.texture.get() : nullptr});
+                                  textured ? &linear_texture(*material.texture) : nullptr});
   }
 
   // Casts the primary rays of the 4 x 4 block at (x0, y0), each through (x + du, y + dv).
@@ -159,20 +160,31 @@ class EmbreeRenderer final : public Renderer {
     return object.albedo.cwiseProduct(sample_texture(*object.texture, uv));
   }
 
+  const Image<Vec3f>& linear_texture(const Image<Rgb8>& srgb) {
+    auto [it, added] = linear_textures_.try_emplace(&srgb);
+    if (added) {
+      it->second = Image<Vec3f>(srgb.width(), srgb.height(), Vec3f::Zero());
+      for (size_t i = 0; i < srgb.size(); ++i) {
+        const Rgb8& c = srgb.data()[i];
+        it->second.data()[i] = Vec3f(shading::srgb_to_linear(c[0]), shading::srgb_to_linear(c[1]),
+                                     shading::srgb_to_linear(c[2]));
+      }
+    }
+    return it->second;
+  }
+
   // Bilinear, wrapping; v runs upward from the bottom row (the assimp / OpenGL convention).
-  static Vec3f sample_texture(const Image<Rgb8>& texture, const Vec2f& uv) {
-    const float fx = (uv.x() - std::floor(uv.x())) * texture.width() - 0.5f;
-    const float fy = (1.0f - (uv.y() - std::floor(uv.y()))) * texture.height() - 0.5f;
-    const int x0 = static_cast<int>(std::floor(fx)), y0 = static_cast<int>(std::floor(fy));
-    const float ax = fx - x0, ay = fy - y0;
-    const auto texel = [&](int x, int y) {
-      x = (x % texture.width() + texture.width()) % texture.width();
-      y = (y % texture.height() + texture.height()) % texture.height();
-      const Rgb8& c = texture(x, y);
-      return Vec3f(shading::srgb_to_linear(c[0]), shading::srgb_to_linear(c[1]), shading::srgb_to_linear(c[2]));
-    };
-    return (1 - ay) * ((1 - ax) * texel(x0, y0) + ax * texel(x0 + 1, y0)) +
-           ay * ((1 - ax) * texel(x0, y0 + 1) + ax * texel(x0 + 1, y0 + 1));
+  static Vec3f sample_texture(const Image<Vec3f>& texture, const Vec2f& uv) {
+    const int w = texture.width(), h = texture.height();
+    const float fx = (uv.x() - std::floor(uv.x())) * float(w) - 0.5f;
+    const float fy = (1.0f - (uv.y() - std::floor(uv.y()))) * float(h) - 0.5f;
+    const float floor_x = std::floor(fx), floor_y = std::floor(fy);
+    const float ax = fx - floor_x, ay = fy - floor_y;
+    // fx, fy lie in [-0.5, size - 0.5): one wrap per axis is enough.
+    const int x0 = floor_x < 0 ? w - 1 : int(floor_x), y0 = floor_y < 0 ? h - 1 : int(floor_y);
+    const int x1 = x0 + 1 == w ? 0 : x0 + 1, y1 = y0 + 1 == h ? 0 : y0 + 1;
+    return (1 - ay) * ((1 - ax) * texture(x0, y0) + ax * texture(x1, y0)) +
+           ay * ((1 - ax) * texture(x0, y1) + ax * texture(x1, y1));
   }
 
   // Linear radiance of every ray of the packet: Lambert under the sun with hard shadows, plus sky light.
@@ -267,6 +279,7 @@ class EmbreeRenderer final : public Renderer {
   RTCDevice device_ = nullptr;
   RTCScene rtc_scene_ = nullptr;
   std::vector<ObjectData> objects_;
+  std::map<const Image<Rgb8>*, Image<Vec3f>> linear_textures_;  // node-based: pointers stay valid
 };
 
 }  // namespace
