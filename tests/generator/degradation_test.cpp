@@ -26,13 +26,14 @@ std::string error_of(const std::function<void()>& f) {
 
 Image<Rgb8> grey(int width, int height, uint8_t level) { return Image<Rgb8>(width, height, Rgb8{level, level, level}); }
 
-// Smooth gradients plus fine stripes: something for blur and JPEG to lose, and no pixel at 0.
+// Gradients and waves a few pixels long, like a render's detail (finer stripes would be lost to JPEG's
+// chroma subsampling at any quality); no pixel is black.
 Image<Rgb8> textured(int width, int height) {
   Image<Rgb8> image(width, height);
   for (int y = 0; y < height; ++y)
     for (int x = 0; x < width; ++x)
       image(x, y) = Rgb8{static_cast<uint8_t>(20 + (x * 200) / width), static_cast<uint8_t>(20 + (y * 200) / height),
-                         static_cast<uint8_t>((x + y) % 4 < 2 ? 60 : 190)};
+                         static_cast<uint8_t>(std::lround(100 + 80 * std::sin(x / 5.0) * std::cos(y / 7.0)))};
   return image;
 }
 
@@ -197,7 +198,8 @@ TEST(Degradation, LowLightDarkensMoreAsSeverityRises) {
   double previous = std::numeric_limits<double>::infinity();
   for (double severity : {0.0, 0.3, 0.6, 1.0}) {
     double sum = 0;
-    for (const Rgb8& p : apply(clean, "low_light", severity).pixels()) sum += p[0] + p[1] + p[2];
+    const Image<Rgb8> dark = apply(clean, "low_light", severity);
+    for (const Rgb8& p : dark.pixels()) sum += p[0] + p[1] + p[2];
     EXPECT_LT(sum, previous) << severity;
     previous = sum;
   }
