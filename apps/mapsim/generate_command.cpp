@@ -24,7 +24,7 @@ void run_generate(const GenerateFlags& f) {
   GenerateConfig config = preset_config(f.preset.empty() ? "paper" : f.preset);
   if (!f.config.empty()) apply_config_file(config, f.config);
   if (!f.case_name.empty()) {
-    swarm_case(f.case_name);  // an unknown name fails here, naming the known ones
+    if (f.case_name != "shapes") swarm_case(f.case_name);  // an unknown name fails here, naming the known ones
     if (f.case_name != config.case_name) config.agents.clear();  // the new case's own formation
     config.case_name = f.case_name;
   }
@@ -52,7 +52,7 @@ void add_generate_command(CLI::App& app) {
                   "resumes a killed run; under mpirun the ranks split the frames");
   cmd->add_option("--config", flags->config, "YAML config (docs/dataset-format.md); its keys override the preset");
   cmd->add_option("--preset", flags->preset, "ci, cpu or paper (default paper)");
-  cmd->add_option("--case", flags->case_name, "srms, mrms or mrmps: the swarm and its camera names");
+  cmd->add_option("--case", flags->case_name, "srms, mrms or mrmps (the swarm and its camera names), or shapes (CAD models, 9-agent trials)");
   cmd->add_option("--out", flags->options.out, "Dataset folder: new, empty, or this config's dataset to resume")->required();
   cmd->add_option("--threads", flags->options.threads, "Threads per process (0 = the cores, shared by the ranks of a node)")
       ->capture_default_str()

@@ -26,14 +26,27 @@ GenerateConfig ci_preset() {
   c.step_hz = 10;
   c.capture_every = 20;
   c.max_frames_per_edge = 3;
+  // shapes: 6 classes x 3 models (2 train, 1 test) at 64 x 64, a few trials per split.
+  c.shapes.classes = {"airplane", "bed", "car", "chair", "guitar", "lamp"};
+  c.shapes.models_per_class = 3;
+  c.shapes.test_fraction = 1.0 / 3;
+  c.shapes.size = 64;
+  c.shapes.train_trials = 6;
+  c.shapes.val_trials = c.shapes.test_trials = 3;
   return c;
 }
 
-// cpu: the reference city, tens of edges at 256 x 256.
+// cpu: every reference edge at 128 x 128, a frame every 10 m (about 1,000 frames): what the benchmark's
+// cpu preset trains on in minutes per method on two cores (it downsamples further on loading).
 GenerateConfig cpu_preset() {
   GenerateConfig c;
-  c.max_edges = 20;
-  c.width = c.height = 256;
+  c.width = c.height = 128;
+  c.capture_every = 60;
+  // shapes: every class, 10 models each (8 train, 2 test) at 64 x 64: a CPU benchmark trains on it in minutes.
+  c.shapes.models_per_class = 10;
+  c.shapes.size = 64;
+  c.shapes.train_trials = 400;
+  c.shapes.val_trials = c.shapes.test_trials = 100;
   return c;
 }
 
@@ -144,10 +157,38 @@ void apply_config_file(GenerateConfig& c, const std::filesystem::path& path) {
   render.get("supersampling", c.supersampling, 1, 8);
   render.get("shadows", c.shadows);
   render.finish();
+
+  if (root.has("degradation")) {
+    ConfigMap degradation = root.map("degradation");
+    degradation.get("fraction", c.degraded_fraction, 0.0, 1.0);
+    if (degradation.has("options")) c.degradation = parse_degradation_mix(degradation);
+    degradation.finish();
+  }
+
+  ConfigMap shapes = root.map("shapes");
+  ShapesConfig& s = c.shapes;
+  shapes.get("source", s.source);
+  if (shapes.has("classes")) {
+    s.classes.clear();
+    shapes.get("classes", s.classes);
+  }
+  shapes.get("models_per_class", s.models_per_class, 1, 100000);
+  shapes.get("test_fraction", s.test_fraction, 0.0, 1.0);
+  shapes.get("views", s.views, 3, 360);
+  shapes.get("elevation_deg", s.elevation_deg, -89.0, 89.0);
+  shapes.get("size", s.size, 8, 8192);
+  shapes.get("hfov_deg", s.hfov_deg, 1.0, 170.0);
+  shapes.get("train_trials", s.train_trials, 0, 10000000);
+  shapes.get("val_trials", s.val_trials, 0, 10000000);
+  shapes.get("test_trials", s.test_trials, 0, 10000000);
+  shapes.finish();
+  if (shapes.has("source") && s.source != "cad") beside_config(s.source);
   root.finish();
 }
 
 void resolve_config(GenerateConfig& c) {
+  // The shapes case flies no swarm; generate_shapes_dataset checks its own section.
+  if (c.case_name == "shapes") return;
   const SwarmCase& swarm = swarm_case(c.case_name);
   if (c.agents.empty()) {
     for (AgentConfig a : swarm.formation) {
@@ -171,6 +212,10 @@ nlohmann::json config_to_json(const GenerateConfig& c) {
   nlohmann::json agents = nlohmann::json::array();
   for (const auto& a : c.agents)
     agents.push_back({{"offset_m", {a.along_m, a.across_m}}, {"yaw_deg", a.yaw_deg}, {"yaw_rate_dps", a.yaw_rate_dps}});
+  nlohmann::json options = nlohmann::json::array();
+  for (size_t i = 0; i < c.degradation.options.size(); ++i)
+    options.push_back({{"name", c.degradation.options[i].name}, {"severity", c.degradation.options[i].severity},
+                       {"weight", c.degradation.weights[i]}});
   return {
       {"seed", c.seed},
       {"case", c.case_name},
@@ -184,6 +229,12 @@ nlohmann::json config_to_json(const GenerateConfig& c) {
       {"camera", {{"pitch_deg", c.pitch_deg}, {"hfov_deg", c.hfov_deg}, {"width", c.width}, {"height", c.height}}},
       {"sim", {{"step_hz", c.step_hz}, {"capture_every", c.capture_every}, {"max_frames_per_edge", c.max_frames_per_edge}}},
       {"render", {{"supersampling", c.supersampling}, {"shadows", c.shadows}}},
+      {"degradation", {{"fraction", c.degraded_fraction}, {"options", options}}},
+      {"shapes",
+       {{"source", c.shapes.source}, {"classes", c.shapes.classes}, {"models_per_class", c.shapes.models_per_class},
+        {"test_fraction", c.shapes.test_fraction}, {"views", c.shapes.views}, {"elevation_deg", c.shapes.elevation_deg},
+        {"size", c.shapes.size}, {"hfov_deg", c.shapes.hfov_deg}, {"train_trials", c.shapes.train_trials},
+        {"val_trials", c.shapes.val_trials}, {"test_trials", c.shapes.test_trials}}},
   };
 }
 

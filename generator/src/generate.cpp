@@ -4,33 +4,29 @@
 #include "mapsim/generator/cases.hpp"
 #include "mapsim/generator/dataset.hpp"
 #include "mapsim/generator/flight.hpp"
+#include "mapsim/generator/overlap.hpp"
+#include "mapsim/generator/shapes.hpp"
 #include "mapsim/renderer/render.hpp"
 #include "mapsim/scenes/city.hpp"
 #include "mapsim/scenes/scene_file.hpp"
 #include "layout.hpp"
+#include "output_folder.hpp"
 #include "progress.hpp"
+#include "random.hpp"
 #include "ranks.hpp"
 
-#include <signal.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
-#include <unistd.h>
 
-#include <atomic>
-#include <cerrno>
-#include <cstdlib>
 #include <charconv>
 #include <chrono>
 #include <cmath>
 #include <functional>
 #include <set>
-#include <thread>
 
 namespace mapsim {
 
 namespace {
-
-constexpr const char* kFormat = "mapsim-dataset";
 
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
@@ -99,7 +95,7 @@ nlohmann::json make_meta(const GenerateConfig& c, const SwarmCase& swarm, const 
                          {"from", {e.from.x(), e.from.y()}}, {"to", {e.to.x(), e.to.y()}},
                          {"length_m", e.length_m}, {"frames", frames_on_edge(e, c)}});
   return {
-      {"format", kFormat},
+      {"format", kDatasetFormat},
       {"version", MAPSIM_VERSION},
       {"case", c.case_name},
       {"agents", agents},
@@ -118,71 +114,8 @@ nlohmann::json make_meta(const GenerateConfig& c, const SwarmCase& swarm, const 
       {"config", config_to_json(c)},
       {"edges", edge_list},
       {"frames", units},
-      {"airsim_roots", {layout.airsim_root()}},
+      {"airsim_roots", {layout.airsim_root(DatasetLayout::Root::kClean), layout.airsim_root(DatasetLayout::Root::kNoise)}},
   };
-}
-
-// The first key path at which two JSON values differ, for the message that refuses a folder.
-std::string first_difference(const nlohmann::json& a, const nlohmann::json& b, const std::string& path) {
-  if (a.is_object() && b.is_object()) {
-    for (const auto& [key, value] : a.items()) {
-      const std::string sub = path.empty() ? key : path + "." + key;
-      if (!b.contains(key)) return sub;
-      if (auto d = first_difference(value, b[key], sub); !d.empty()) return d;
-    }
-    for (const auto& [key, value] : b.items())
-      if (!a.contains(key)) return path.empty() ? key : path + "." + key;
-    return "";
-  }
-  return a == b ? "" : (path.empty() ? "(whole file)" : path);
-}
-
-// The temporaries of write_file_atomic: ".<name>.<pid>.tmp".
-std::optional<pid_t> temporary_owner(const std::string& name) {
-  if (name.size() < 6 || name[0] != '.' || !name.ends_with(".tmp")) return std::nullopt;
-  const std::string stem = name.substr(0, name.size() - 4);
-  const size_t dot = stem.rfind('.');
-  if (dot == std::string::npos || dot == 0) return std::nullopt;
-  pid_t pid = 0;
-  const auto [end, ec] = std::from_chars(stem.data() + dot + 1, stem.data() + stem.size(), pid);
-  if (ec != std::errc() || end != stem.data() + stem.size()) return std::nullopt;
-  return pid;
-}
-
-// Leftovers of killed writers: their process is gone (a live one, even another user's, is left alone).
-void remove_stale_temporaries(const fs::path& out) {
-  std::vector<fs::path> stale;
-  for (const auto& entry : fs::recursive_directory_iterator(out)) {
-    const auto owner = temporary_owner(entry.path().filename().string());
-    if (owner && entry.is_regular_file() && ::kill(*owner, 0) != 0 && errno == ESRCH) stale.push_back(entry.path());
-  }
-  for (const auto& path : stale) fs::remove(path);
-}
-
-enum class OutputState { kNew, kResume };
-
-// A new or empty folder is filled; one with this very dataset's meta.json is resumed; anything else is
-// refused before a file is touched.
-OutputState check_output(const fs::path& out, const std::string& meta_text) {
-  check_can_create_dir(out);
-  if (!fs::exists(out)) return OutputState::kNew;
-  bool empty = true;
-  for (const auto& entry : fs::directory_iterator(out))
-    if (!temporary_owner(entry.path().filename().string())) empty = false;
-  if (empty) return OutputState::kNew;
-  const fs::path meta_path = out / DatasetLayout::kMeta;
-  if (!fs::exists(meta_path))
-    throw_error("{}: not empty and not a MAPSim dataset (no {}); give a new or empty folder", out.string(),
-                DatasetLayout::kMeta);
-  const std::string existing = read_text(meta_path);
-  if (existing == meta_text) return OutputState::kResume;
-  nlohmann::json old_meta = nlohmann::json::parse(existing, nullptr, false);
-  if (old_meta.is_discarded() || !old_meta.is_object() || old_meta.value("format", "") != kFormat)
-    throw_error("{}: not empty and its {} is not a MAPSim dataset's; give a new or empty folder", out.string(),
-                DatasetLayout::kMeta);
-  throw_error("{}: holds a MAPSim dataset of another config ({} differs); give a new or empty folder, or the "
-              "same config to resume it",
-              out.string(), first_difference(old_meta, nlohmann::json::parse(meta_text), ""));
 }
 
 std::string pose_text(const CapturedFrame& capture, const Pose& world_from_camera) {
@@ -194,133 +127,172 @@ std::string pose_text(const CapturedFrame& capture, const Pose& world_from_camer
   return fmt::format("{}\n{}\n{}\n{}\n{}\n{}\n{}\n{}\n", timestamp_ns, t.x(), t.y(), t.z(), q.x(), q.y(), q.z(), q.w());
 }
 
-std::vector<uint8_t> bytes_of(const std::string& text) { return {text.begin(), text.end()}; }
-
-// Fault injection for the resume tests: MAPSIM_TEST_KILL_AT=N makes the process SIGKILL itself in the
-// middle of its N-th file write (unit files and records counted from 1), leaving half the bytes in the
-// temporary as a kill inside write_file_atomic would.
-void write_or_die_for_test(const fs::path& path, std::span<const uint8_t> bytes) {
-  static const long kill_at = [] {
-    const char* value = std::getenv("MAPSIM_TEST_KILL_AT");
-    return value ? std::atol(value) : 0L;
-  }();
-  static std::atomic<long> writes{0};
-  if (kill_at > 0 && ++writes >= kill_at) {
-    const auto half = bytes.first(bytes.size() / 2);
-    write_file_atomic(path.parent_path() / fmt::format(".{}.{}.tmp", path.filename().string(), ::getpid()), half);
-    ::raise(SIGKILL);
-  }
-  write_file_atomic(path, bytes);
-}
-
 struct UnitContext {
   fs::path out;
   DatasetLayout layout;
   const SwarmCase* swarm = nullptr;
+  const GenerateConfig* config = nullptr;
   const Renderer* renderer = nullptr;
   Intrinsics intrinsics;
   RenderOptions render_options;
   tbb::task_arena* arena = nullptr;
 };
 
-// Renders every agent of one unit and writes its files, then its record (the unit's line of frames.jsonl
-// and of the label file). Returns the seconds spent rendering.
+// The random streams of a unit, each a function of (seed, unit) only: the plan, and one per agent for
+// its degradation.
+constexpr uint64_t kPlanStream = 0;
+uint64_t agent_stream(size_t agent) { return agent + 1; }
+
+// Renders every agent of one unit, draws who is degraded and who holds whose view, and writes both
+// roots' files, then its record (the unit's line of frames.jsonl and of both label files). Returns the
+// seconds spent rendering.
 double write_unit(const UnitContext& ctx, const RoadEdge& edge, const CapturedFrame& capture, size_t unit) {
+  using Root = DatasetLayout::Root;
   const SwarmCase& swarm = *ctx.swarm;
+  const GenerateConfig& config = *ctx.config;
   const std::string frame = DatasetLayout::frame_id(capture.frame);
+  const size_t n = capture.world_from_camera.size();
+  std::vector<Camera> cameras;
   std::vector<RenderOutput> outputs;
   double render_s = 0;
   for (const Pose& world_from_camera : capture.world_from_camera) {
     const auto start = Clock::now();
-    outputs.push_back(ctx.renderer->render(Camera{ctx.intrinsics, world_from_camera}, ctx.render_options));
+    cameras.push_back(Camera{ctx.intrinsics, world_from_camera});
+    outputs.push_back(ctx.renderer->render(cameras.back(), ctx.render_options));
     render_s += seconds_since(start);
   }
 
+  std::mt19937_64 plan_rng = seeded_rng(mix_seed(config.seed, unit, kPlanStream));
+  const CommunicationPlan plan = swarm.plan(n, config.degraded_fraction, plan_rng);
+  std::vector<Image<Rgb8>> degraded(n);
+  std::vector<const DegradationSpec*> specs(n, nullptr);
+  for (size_t a = 0; a < n; ++a) {
+    if (!plan.degraded[a]) continue;
+    const uint64_t seed = mix_seed(config.seed, unit, agent_stream(a));
+    specs[a] = &config.degradation.pick(seed);
+    degraded[a] = degrade(outputs[a].rgb, outputs[a].depth_planar, *specs[a], seed);
+  }
+  std::vector<const Image<float>*> depths;
+  for (const RenderOutput& o : outputs) depths.push_back(&o.depth_planar);
+  const Eigen::MatrixXd overlap = view_overlap(cameras, depths);
+  const std::vector<int> best = best_supporters(overlap);
+
+  // One encode per image, written to every path that holds it: an agent's own clean files, and the
+  // noise-root files of every agent that holds its view.
   struct FileJob {
-    std::string path;
+    std::vector<std::string> paths;
     std::function<std::vector<uint8_t>()> encode;
   };
   std::vector<FileJob> jobs;
   nlohmann::json agents = nlohmann::json::array();
-  for (size_t a = 0; a < outputs.size(); ++a) {
+  for (size_t a = 0; a < n; ++a) {
     const RenderOutput& o = outputs[a];
-    const std::string& camera = swarm.cameras[a];
-    const auto airsim = [&](const char* modality, const char* ext) {
-      return ctx.layout.airsim_file(modality, edge.folder, camera, frame, ext);
+    const auto airsim = [&](size_t agent, const char* modality, const char* ext, Root root) {
+      return ctx.layout.airsim_file(modality, edge.folder, swarm.cameras[agent], frame, ext, root);
     };
-    const auto native = [&](const char* name) { return DatasetLayout::native_file(edge.folder, camera, frame, name); };
+    const auto native = [&](const char* name) {
+      return DatasetLayout::native_file(edge.folder, swarm.cameras[a], frame, name);
+    };
+    // The clean file of agent a at `modality`, and its copies in the noise root.
+    const auto holders = [&](const char* modality, const char* ext, bool rgb) {
+      std::vector<std::string> paths = {airsim(a, modality, ext, Root::kClean)};
+      for (size_t b = 0; b < n; ++b)
+        if (plan.holds[b] == static_cast<int>(a) && !(rgb && plan.degraded[b]))
+          paths.push_back(airsim(b, modality, ext, Root::kNoise));
+      return paths;
+    };
     const Pose& world_from_camera = capture.world_from_camera[a];
-    agents.push_back({{"index", a},
-                      {"name", camera},
-                      {"rgb", airsim("scene", "png")},
-                      {"depth", native("depth.npy")},
-                      {"labels", native("labels.png")},
-                      {"instances", native("instances.png")},
-                      {"segmentation", airsim("segmentation_decoded", "png")},
-                      {"depth_encoded", airsim("depth_encoded", "png")},
-                      {"pose", airsim("pose", "txt")},
-                      {"world_from_camera", rows(world_from_camera.matrix())},
-                      {"world_from_body", rows(capture.world_from_body[a].matrix())},
-                      {"degraded", false},
-                      {"link", a}});
-    jobs.push_back({airsim("scene", "png"), [&o] { return encode_png(o.rgb); }});
-    jobs.push_back({airsim("segmentation_decoded", "png"), [&o] { return encode_label_rgb_png(o.labels); }});
-    jobs.push_back({airsim("depth_encoded", "png"), [&o] { return encode_depth_rgba_png(o.depth_planar); }});
-    jobs.push_back({airsim("pose", "txt"), [&capture, world_from_camera] { return bytes_of(pose_text(capture, world_from_camera)); }});
-    jobs.push_back({native("depth.npy"), [&o] { return encode_npy(o.depth_planar); }});
-    jobs.push_back({native("labels.png"), [&o] { return encode_png(o.labels); }});
-    jobs.push_back({native("instances.png"), [&o] { return encode_png(o.instances); }});
+    const size_t held = static_cast<size_t>(plan.holds[a]);
+    nlohmann::json agent = {
+        {"index", a},
+        {"name", swarm.cameras[a]},
+        {"rgb", airsim(a, "scene", "png", Root::kClean)},
+        {"depth", native("depth.npy")},
+        {"labels", native("labels.png")},
+        {"instances", native("instances.png")},
+        {"segmentation", airsim(a, "segmentation_decoded", "png", Root::kClean)},
+        {"depth_encoded", airsim(a, "depth_encoded", "png", Root::kClean)},
+        {"pose", airsim(a, "pose", "txt", Root::kClean)},
+        {"noise",
+         {{"rgb", airsim(a, "scene", "png", Root::kNoise)},
+          {"segmentation", airsim(a, "segmentation_decoded", "png", Root::kNoise)},
+          {"depth_encoded", airsim(a, "depth_encoded", "png", Root::kNoise)},
+          {"pose", airsim(a, "pose", "txt", Root::kNoise)}}},
+        {"world_from_camera", rows(world_from_camera.matrix())},
+        {"world_from_body", rows(capture.world_from_body[a].matrix())},
+        {"degraded", static_cast<bool>(plan.degraded[a])},
+        {"link", plan.link[a]},
+        {"holds", held},
+        {"best_supporter", best[a]}};
+    if (plan.degraded[a]) {
+      agent["degradation"] = {{"name", specs[a]->name}, {"severity", specs[a]->severity}};
+      agent["rgb_degraded"] = native("rgb_degraded.png");
+      jobs.push_back({{airsim(a, "scene", "png", Root::kNoise), native("rgb_degraded.png")},
+                      [&degraded, a] { return encode_png(degraded[a]); }});
+    }
+    agents.push_back(agent);
+    jobs.push_back({holders("scene", "png", true), [&o] { return encode_png(o.rgb); }});
+    jobs.push_back({holders("segmentation_decoded", "png", false), [&o] { return encode_label_rgb_png(o.labels); }});
+    jobs.push_back({holders("depth_encoded", "png", false), [&o] { return encode_depth_rgba_png(o.depth_planar); }});
+    jobs.push_back({holders("pose", "txt", false),
+                    [&capture, world_from_camera] { return bytes_of(pose_text(capture, world_from_camera)); }});
+    jobs.push_back({{native("depth.npy")}, [&o] { return encode_npy(o.depth_planar); }});
+    jobs.push_back({{native("labels.png")}, [&o] { return encode_png(o.labels); }});
+    jobs.push_back({{native("instances.png")}, [&o] { return encode_png(o.instances); }});
   }
   std::set<fs::path> folders;
-  for (const FileJob& job : jobs) folders.insert((ctx.out / job.path).parent_path());
+  for (const FileJob& job : jobs)
+    for (const std::string& path : job.paths) folders.insert((ctx.out / path).parent_path());
   for (const fs::path& folder : folders) fs::create_directories(folder);
   ctx.arena->execute([&] {
-    tbb::parallel_for(size_t{0}, jobs.size(), [&](size_t i) { write_or_die_for_test(ctx.out / jobs[i].path, jobs[i].encode()); });
+    tbb::parallel_for(size_t{0}, jobs.size(), [&](size_t i) {
+      const std::vector<uint8_t> bytes = jobs[i].encode();
+      for (const std::string& path : jobs[i].paths) write_or_die_for_test(ctx.out / path, bytes);
+    });
   });
 
-  const nlohmann::json line = {{"index", unit},
-                               {"edge", edge.folder},
-                               {"edge_index", edge.index},
-                               {"split", edge.split},
-                               {"region", region_name(edge.region)},
-                               {"frame", frame},
-                               {"step", capture.step},
-                               {"time_s", capture.time_s},
-                               {"agents", agents}};
-  const std::string label_path = fmt::format("{}/{}/{}/{}", ctx.layout.label_prefix(), edge.folder, swarm.cameras[0], frame);
-  const nlohmann::json record = {{"frame", line}, {"label_line", swarm.clean_label_line(unit, outputs.size(), label_path)}};
+  nlohmann::json line = {{"index", unit},
+                         {"edge", edge.folder},
+                         {"edge_index", edge.index},
+                         {"split", edge.split},
+                         {"region", region_name(edge.region)},
+                         {"frame", frame},
+                         {"step", capture.step},
+                         {"time_s", capture.time_s},
+                         {"agents", agents},
+                         {"overlap", rows(overlap)},
+                         {"best_supporter", best}};
+  if (const nlohmann::json label = swarm.frame_label(plan); !label.is_null()) line.update(label);
+  const auto label_path = [&](Root root) {
+    return fmt::format("{}/{}/{}/{}", ctx.layout.label_prefix(root), edge.folder, swarm.cameras[0], frame);
+  };
+  const nlohmann::json record = {
+      {"frame", line},
+      {"label_line", swarm.label_line(unit, CommunicationPlan::clean(n), best, label_path(Root::kClean))},
+      {"noise_label_line", swarm.label_line(unit, plan, best, label_path(Root::kNoise))}};
   const fs::path record_path = ctx.out / DatasetLayout::unit_record(unit);
   fs::create_directories(record_path.parent_path());
   write_or_die_for_test(record_path, bytes_of(record.dump() + "\n"));
   return render_s;
 }
 
-bool all_units_recorded(const fs::path& out, size_t units) {
-  for (size_t u = 0; u < units; ++u)
-    if (!fs::exists(out / DatasetLayout::unit_record(u))) return false;
-  return true;
-}
-
 // frames.jsonl and the label file, in unit order; frames.jsonl last, as it marks the dataset complete.
 void assemble_dataset(const fs::path& out, const DatasetLayout& layout, const SwarmCase& swarm, size_t units) {
-  std::string frames, labels;
+  std::string frames, labels, noise_labels;
   for (size_t u = 0; u < units; ++u) {
     const fs::path path = out / DatasetLayout::unit_record(u);
     const auto record = nlohmann::json::parse(read_text(path), nullptr, false);
-    if (record.is_discarded() || !record.contains("frame") || !record.contains("label_line"))
+    if (record.is_discarded() || !record.contains("frame") || !record.contains("label_line") ||
+        !record.contains("noise_label_line"))
       throw_error("{}: not a unit record; remove it and run again to redo that frame", path.string());
     frames += record["frame"].dump() + "\n";
     labels += record["label_line"].get<std::string>() + "\n";
+    noise_labels += record["noise_label_line"].get<std::string>() + "\n";
   }
   remove_stale_temporaries(out);
-  write_text_atomic(out / layout.airsim_root() / swarm.label_file, labels);
+  write_text_atomic(out / layout.airsim_root(DatasetLayout::Root::kClean) / swarm.label_file, labels);
+  write_text_atomic(out / layout.airsim_root(DatasetLayout::Root::kNoise) / swarm.label_file, noise_labels);
   write_text_atomic(out / DatasetLayout::kFrames, frames);
-}
-
-int worker_threads(int requested, const Ranks& ranks) {
-  if (requested > 0) return requested;
-  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  return std::max(1, cores / ranks.local_size());
 }
 
 }  // namespace
@@ -341,6 +313,7 @@ Shard parse_shard(const std::string& spec) {
 }
 
 GenerateSummary generate_dataset(GenerateConfig config, const GenerateOptions& options) {
+  if (config.case_name == "shapes") return generate_shapes_dataset(config, options);
   resolve_config(config);
   const SwarmCase& swarm = swarm_case(config.case_name);
   Intrinsics intrinsics = Intrinsics::from_hfov(config.width, config.height, config.hfov_deg);
@@ -373,7 +346,7 @@ GenerateSummary generate_dataset(GenerateConfig config, const GenerateOptions& o
 
   const int threads = worker_threads(options.threads, ranks);
   tbb::task_arena arena(threads);
-  UnitContext ctx{options.out, layout, &swarm, renderer.get(), intrinsics, {}, &arena};
+  UnitContext ctx{options.out, layout, &swarm, &config, renderer.get(), intrinsics, {}, &arena};
   ctx.render_options.threads = threads;
   ctx.render_options.supersampling = config.supersampling;
   ctx.render_options.shadows = config.shadows;

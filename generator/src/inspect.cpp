@@ -69,16 +69,20 @@ void write_preview(const fs::path& dataset, size_t frame, const fs::path& out_pn
     throw_error("--frame {}: the dataset {} has frames 0..{}", frame, dataset.string(), frames.size() - 1);
   check_can_create_dir(out_png.parent_path().empty() ? fs::path(".") : out_png.parent_path());
   const auto& agents = frames[frame]["agents"];
-  std::vector<std::array<Image<Rgb8>, 3>> rows;
+  std::vector<std::vector<Image<Rgb8>>> rows;
   for (const auto& agent : agents) {
     const Image<uint8_t> labels = read_png_u8(dataset / agent["labels"].get<std::string>());
-    rows.push_back({read_png_rgb(dataset / agent["rgb"].get<std::string>()),
-                    colorize_depth(read_npy_f32(dataset / agent["depth"].get<std::string>())), colorize_labels(labels)});
+    std::vector<Image<Rgb8>> row = {read_png_rgb(dataset / agent["rgb"].get<std::string>())};
+    if (agent.contains("noise")) row.push_back(read_png_rgb(dataset / agent["noise"]["rgb"].get<std::string>()));
+    row.push_back(colorize_depth(read_npy_f32(dataset / agent["depth"].get<std::string>())));
+    row.push_back(colorize_labels(labels));
+    rows.push_back(std::move(row));
   }
   const int w = rows.front()[0].width(), h = rows.front()[0].height();
-  Image<Rgb8> sheet(3 * w, h * static_cast<int>(rows.size()));
+  const int columns = static_cast<int>(rows.front().size());
+  Image<Rgb8> sheet(columns * w, h * static_cast<int>(rows.size()));
   for (size_t r = 0; r < rows.size(); ++r)
-    for (int c = 0; c < 3; ++c) paste(sheet, rows[r][static_cast<size_t>(c)], c * w, static_cast<int>(r) * h);
+    for (int c = 0; c < columns; ++c) paste(sheet, rows[r][static_cast<size_t>(c)], c * w, static_cast<int>(r) * h);
   write_file_atomic(out_png, encode_png(sheet));
 }
 
@@ -93,6 +97,13 @@ DatasetStats dataset_stats(const fs::path& dataset) {
     ++stats.frames_per_split[f.value("split", "")];
     edges.insert(f.value("edge", ""));
     stats.agents = std::max(stats.agents, f["agents"].size());
+    for (const auto& agent : f["agents"]) {
+      if (agent.value("degraded", false)) {
+        ++stats.degraded;
+        if (agent.contains("degradation")) ++stats.degradations[agent["degradation"].value("name", "")];
+      }
+      if (agent.contains("holds") && agent["holds"] != agent["index"]) ++stats.copies;
+    }
   }
   stats.edges = edges.size();
   std::mutex mutex;
@@ -113,6 +124,9 @@ std::string format_stats(const DatasetStats& stats) {
   std::string out = fmt::format("case {}: {} frames x {} agents = {} agent-frames on {} edges\n", stats.case_name,
                                 stats.frames, stats.agents, stats.frames * stats.agents, stats.edges);
   for (const auto& [split, count] : stats.frames_per_split) out += fmt::format("  {:<6} {} frames\n", split, count);
+  out += fmt::format("noise root: {} degraded agent-frames, {} holding another agent's clean view\n", stats.degraded,
+                     stats.copies);
+  for (const auto& [name, count] : stats.degradations) out += fmt::format("  {:<16} {}\n", name, count);
   uint64_t total = 0;
   for (uint64_t n : stats.class_pixels) total += n;
   out += "class frequencies (share of all pixels):\n";

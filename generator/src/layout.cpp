@@ -4,13 +4,19 @@
 
 namespace mapsim {
 
-std::string DatasetLayout::airsim_file(const std::string& modality, const std::string& edge,
-                                       const std::string& camera, const std::string& frame,
-                                       const std::string& ext) const {
-  return fmt::format("{}/{}/{}/{}/{}/{}.{}", airsim_root(), modality, kWeather, edge, camera, frame, ext);
+std::string DatasetLayout::airsim_root(Root root) const {
+  return fmt::format("airsim-{}-{}data", case_name, root == Root::kNoise ? "noise-" : "");
 }
 
-std::string DatasetLayout::label_prefix() const { return fmt::format("{}/scene/{}", airsim_root(), kWeather); }
+std::string DatasetLayout::airsim_file(const std::string& modality, const std::string& edge,
+                                       const std::string& camera, const std::string& frame, const std::string& ext,
+                                       Root root) const {
+  return fmt::format("{}/{}/{}/{}/{}/{}.{}", airsim_root(root), modality, kWeather, edge, camera, frame, ext);
+}
+
+std::string DatasetLayout::label_prefix(Root root) const {
+  return fmt::format("{}/scene/{}", airsim_root(root), kWeather);
+}
 
 std::string DatasetLayout::native_file(const std::string& edge, const std::string& camera, const std::string& frame,
                                        const std::string& name) {

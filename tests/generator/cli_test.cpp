@@ -94,16 +94,16 @@ TEST(GenerateCli, ProgressGoesToStderrUnlessQuiet) {
   EXPECT_EQ(quiet.err, "");
 }
 
-TEST(PreviewCli, ContactSheetHasARowPerAgentOfRgbDepthAndLabels) {
+TEST(PreviewCli, ContactSheetHasARowPerAgentOfRgbNoiseRgbDepthAndLabels) {
   TempDir dir;
   test::generate(dir / "ds");
   const auto result = run_mapsim({"preview", (dir / "ds").string(), "--frame", "4", "--out", (dir / "sheet.png").string()});
   ASSERT_EQ(result.exit_code, 0) << result.err;
   const Image<Rgb8> sheet = read_png_rgb(dir / "sheet.png");
-  EXPECT_EQ(sheet.width(), 3 * 96);
+  EXPECT_EQ(sheet.width(), 4 * 96);
   EXPECT_EQ(sheet.height(), 5 * 96);
   // The labels column is drawn in the palette: its top-left pixel has a class colour.
-  const Rgb8 label_pixel = sheet(2 * 96 + 10, 10);
+  const Rgb8 label_pixel = sheet(3 * 96 + 10, 10);
   EXPECT_NE(std::find(kClassPalette.begin(), kClassPalette.end(), label_pixel), kClassPalette.end());
 }
 

@@ -43,7 +43,8 @@ TEST(GenerateConfig, ExampleConfigLoadsAndResolves) {
 
 TEST(GenerateConfig, PresetsGiveTheirSizes) {
   EXPECT_LE(preset_config("ci").width, 128);
-  EXPECT_EQ(preset_config("cpu").width, 256);
+  EXPECT_EQ(preset_config("cpu").width, 128);
+  EXPECT_EQ(preset_config("cpu").max_edges, 0);
   const GenerateConfig paper = preset_config("paper");
   EXPECT_EQ(paper.width, 512);
   EXPECT_EQ(paper.graph, "reference");

@@ -2,6 +2,7 @@
 // What the degradation files share: the kernel signature, reproducible random numbers (see
 // degradation.hpp for why not the <random> distributions) and the sRGB transfer curve.
 #include "mapsim/common/image.hpp"
+#include "../random.hpp"
 
 #include <algorithm>
 #include <array>
@@ -24,16 +25,6 @@ void low_light(Image<Rgb8>& image, const Image<float>& depth, double severity, s
 void salt_and_pepper(Image<Rgb8>& image, const Image<float>& depth, double severity, std::mt19937_64& rng);
 void jpeg(Image<Rgb8>& image, const Image<float>& depth, double severity, std::mt19937_64& rng);
 void dead_sensor(Image<Rgb8>& image, const Image<float>& depth, double severity, std::mt19937_64& rng);
-
-// Uniform in (0, 1) from the top 53 bits; never 0, so Box-Muller's log() stays finite.
-inline double uniform_open01(std::mt19937_64& rng) { return (static_cast<double>(rng() >> 11) + 0.5) * 0x1.0p-53; }
-
-// Uniform in [0, n): draws below 2^64 mod n are rejected so that every residue is equally likely.
-inline uint64_t uniform_below(std::mt19937_64& rng, uint64_t n) {
-  const uint64_t rejected = (0 - n) % n;
-  for (;;)
-    if (const uint64_t r = rng(); r >= rejected) return r % n;
-}
 
 // Standard normals by Box-Muller, both values of each pair used.
 class NormalSource {

@@ -79,7 +79,7 @@ const DegradationSpec& DegradationMix::pick(uint64_t seed) const {
   const double total = std::accumulate(weights.begin(), weights.end(), 0.0);
   MAPSIM_CHECK(total > 0);
   std::mt19937_64 rng = seeded_rng(seed, kMixStream);
-  const double target = degradations::uniform_open01(rng) * total;
+  const double target = uniform_open01(rng) * total;
   double cumulative = 0;
   for (size_t i = 0; i < options.size(); ++i) {
     cumulative += weights[i];

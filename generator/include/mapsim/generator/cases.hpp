@@ -3,19 +3,38 @@
 // and the AirSim-MAP communication label file of its roots.
 #include "mapsim/generator/config.hpp"
 
+#include <nlohmann/json.hpp>
+
+#include <cstdint>
+#include <random>
 #include <string>
 #include <vector>
 
 namespace mapsim {
+
+// Who is degraded in the noise root and who holds whose clean view (SPEC section 6), per agent.
+struct CommunicationPlan {
+  std::vector<bool> degraded;  // its own view is degraded
+  std::vector<int> link;       // the agent holding its clean view; itself when clean or when no copy exists
+  std::vector<int> holds;      // whose view it holds in the noise root; itself unless it is a supporter
+
+  static CommunicationPlan clean(size_t agents);  // nobody degraded: the clean root
+};
 
 struct SwarmCase {
   std::string name;                       // "srms", "mrms", "mrmps"
   std::vector<std::string> cameras;       // the reference loader's camera folder names, in agent order
   std::vector<AgentConfig> formation;     // offsets in units of the formation spacing
   std::string label_file;                 // gt_when_to_communicate.txt or gt_mimo_communicate.txt
-  // One label line of a frame whose agents all hold their own clean image; `path` is
-  // "<prefix>/<edge folder>/<camera>/<frame>".
-  std::string (*clean_label_line)(size_t frame_index, size_t agents, const std::string& path);
+  // Draws the frame's plan: which agents are degraded (`fraction`: see GenerateConfig) and, where the
+  // case keeps a clean copy, which agent holds it.
+  CommunicationPlan (*plan)(size_t agents, double fraction, std::mt19937_64& rng);
+  // The frame's line of `label_file`; `path` is "<prefix>/<edge folder>/<camera>/<frame>" and
+  // `best_supporters` the geometric ones (overlap.hpp), which MRMPS names as the link of a degraded agent.
+  std::string (*label_line)(size_t frame_index, const CommunicationPlan& plan, const std::vector<int>& best_supporters,
+                            const std::string& path);
+  // The frame's label in frames.jsonl beside the per-agent fields (srms: "srms_label"), or null.
+  nlohmann::json (*frame_label)(const CommunicationPlan& plan);
 };
 
 // Throws mapsim::Error listing the known cases for an unknown name.

@@ -4,6 +4,7 @@
 // YAML file (docs/dataset-format.md) overrides them key by key. Lengths in metres, angles in degrees,
 // rates per second.
 #include "mapsim/common/math.hpp"
+#include "mapsim/generator/degradation.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -20,6 +21,19 @@ struct AgentConfig {
   double across_m = 0;
   double yaw_deg = 0;       // heading relative to the edge direction at t = 0
   double yaw_rate_dps = 0;  // the camera sweeps at this rate, counter-clockwise seen from above
+};
+
+// The 3D-shape case (SPEC section 6): the MVCNN rig around each model, and trials of 3 triplets.
+struct ShapesConfig {
+  std::string source = "cad";       // "cad" (the procedural library) or a ModelNet40 folder
+  std::vector<std::string> classes;  // empty: all 40
+  int models_per_class = 100;        // cad source: models made per class (train + test), as the paper's
+  double test_fraction = 0.2;        // cad source: the last models of a class are test
+  int views = 12;                    // cameras every 360/views degrees around the up axis
+  double elevation_deg = 30;
+  int size = 224;                    // square images
+  double hfov_deg = 50;              // wide enough for the unit sphere at the rig's distance
+  int train_trials = 8000, val_trials = 1000, test_trials = 2000;  // val trials draw from the train models
 };
 
 struct GenerateConfig {
@@ -57,6 +71,14 @@ struct GenerateConfig {
 
   int supersampling = 1;
   bool shadows = true;
+
+  // Which images are degraded (SPEC section 7), and how. srms: `degraded_fraction` of the target's
+  // frames; mrms and mrmps: each agent with this probability, at most half of the swarm per frame (every
+  // degraded agent needs a clean supporter); shapes: one view per triplet, always.
+  double degraded_fraction = 0.5;
+  DegradationMix degradation = {{{"gaussian_noise", 1.0}, {"occlusion", 1.0}}, {1.0, 1.0}};
+
+  ShapesConfig shapes;
 };
 
 // The presets by name ("ci", "cpu", "paper"); throws mapsim::Error listing them for another name.

@@ -11,7 +11,7 @@
 namespace mapsim {
 
 // A contact sheet of frame `frame` (0-based line of frames.jsonl) as an RGB PNG: one row per agent, its
-// RGB, its depth in colour (near = warm, inverse depth, sky black) and its labels in the palette of
+// RGB, the image it holds in the noise root (where the dataset has one), its depth in colour (near = warm, inverse depth, sky black) and its labels in the palette of
 // SPEC section 3. Throws naming the dataset or the frame.
 void write_preview(const std::filesystem::path& dataset, size_t frame, const std::filesystem::path& out_png);
 
@@ -21,6 +21,9 @@ struct DatasetStats {
   size_t agents = 0;
   size_t edges = 0;
   std::map<std::string, size_t> frames_per_split;
+  size_t degraded = 0;      // agent-frames whose own view is degraded in the noise root
+  size_t copies = 0;        // agent-frames holding another agent's clean view there
+  std::map<std::string, size_t> degradations;  // degraded agent-frames by degradation name
   std::array<uint64_t, kNumClasses> class_pixels{};  // over every agent's labels
 };
 

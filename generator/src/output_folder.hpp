@@ -1,0 +1,38 @@
+#pragma once
+// The output folder of `mapsim generate`, shared by every case: refusing a folder that holds something
+// else, resuming this very dataset, unit records, atomic writes with the resume tests' fault injection.
+#include "mapsim/common/io.hpp"
+
+#include <cstddef>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace mapsim {
+
+class Ranks;
+
+inline constexpr const char* kDatasetFormat = "mapsim-dataset";
+
+enum class OutputState { kNew, kResume };
+
+// A new or empty folder is filled; one with this very dataset's meta.json is resumed; anything else is
+// refused before a file is touched.
+OutputState check_output(const fs::path& out, const std::string& meta_text);
+
+// Leftovers of killed writers: their process is gone (a live one, even another user's, is left alone).
+void remove_stale_temporaries(const fs::path& out);
+
+// write_file_atomic, with fault injection for the resume tests: MAPSIM_TEST_KILL_AT=N makes the process
+// SIGKILL itself in the middle of its N-th file write (unit files and records counted from 1), leaving
+// half the bytes in the temporary as a kill inside write_file_atomic would.
+void write_or_die_for_test(const fs::path& path, std::span<const uint8_t> bytes);
+
+bool all_units_recorded(const fs::path& out, size_t units);
+
+// Threads per process: `requested`, or the cores shared by the ranks of this node.
+int worker_threads(int requested, const Ranks& ranks);
+
+inline std::vector<uint8_t> bytes_of(const std::string& text) { return {text.begin(), text.end()}; }
+
+}  // namespace mapsim
