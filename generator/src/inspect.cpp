@@ -71,11 +71,12 @@ void write_preview(const fs::path& dataset, size_t frame, const fs::path& out_pn
   const auto& agents = frames[frame]["agents"];
   std::vector<std::vector<Image<Rgb8>>> rows;
   for (const auto& agent : agents) {
-    const Image<uint8_t> labels = read_png_u8(dataset / agent["labels"].get<std::string>());
     std::vector<Image<Rgb8>> row = {read_png_rgb(dataset / agent["rgb"].get<std::string>())};
     if (agent.contains("noise")) row.push_back(read_png_rgb(dataset / agent["noise"]["rgb"].get<std::string>()));
     row.push_back(colorize_depth(read_npy_f32(dataset / agent["depth"].get<std::string>())));
-    row.push_back(colorize_labels(labels));
+    // The shapes case has no label images: its labels are a class per agent.
+    if (agent.contains("labels"))
+      row.push_back(colorize_labels(read_png_u8(dataset / agent["labels"].get<std::string>())));
     rows.push_back(std::move(row));
   }
   const int w = rows.front()[0].width(), h = rows.front()[0].height();
@@ -95,7 +96,7 @@ DatasetStats dataset_stats(const fs::path& dataset) {
   std::set<std::string> edges;
   for (const auto& f : frames) {
     ++stats.frames_per_split[f.value("split", "")];
-    edges.insert(f.value("edge", ""));
+    if (f.contains("edge")) edges.insert(f["edge"].get<std::string>());
     stats.agents = std::max(stats.agents, f["agents"].size());
     for (const auto& agent : f["agents"]) {
       if (agent.value("degraded", false)) {
@@ -103,6 +104,7 @@ DatasetStats dataset_stats(const fs::path& dataset) {
         if (agent.contains("degradation")) ++stats.degradations[agent["degradation"].value("name", "")];
       }
       if (agent.contains("holds") && agent["holds"] != agent["index"]) ++stats.copies;
+      if (agent.contains("class")) ++stats.agents_per_class[agent["class"].get<std::string>()];
     }
   }
   stats.edges = edges.size();
@@ -110,6 +112,7 @@ DatasetStats dataset_stats(const fs::path& dataset) {
   tbb::parallel_for(size_t{0}, frames.size(), [&](size_t i) {
     std::array<uint64_t, kNumClasses> counts{};
     for (const auto& agent : frames[i]["agents"]) {
+      if (!agent.contains("labels")) continue;
       const Image<uint8_t> labels = read_png_u8(dataset / agent["labels"].get<std::string>());
       for (uint8_t id : labels.pixels())
         if (id < kNumClasses) ++counts[id];
@@ -121,14 +124,18 @@ DatasetStats dataset_stats(const fs::path& dataset) {
 }
 
 std::string format_stats(const DatasetStats& stats) {
-  std::string out = fmt::format("case {}: {} frames x {} agents = {} agent-frames on {} edges\n", stats.case_name,
-                                stats.frames, stats.agents, stats.frames * stats.agents, stats.edges);
+  std::string out = fmt::format("case {}: {} frames x {} agents = {} agent-frames", stats.case_name, stats.frames,
+                                stats.agents, stats.frames * stats.agents);
+  out += stats.edges > 0 ? fmt::format(" on {} edges\n", stats.edges) : "\n";
   for (const auto& [split, count] : stats.frames_per_split) out += fmt::format("  {:<6} {} frames\n", split, count);
   out += fmt::format("noise root: {} degraded agent-frames, {} holding another agent's clean view\n", stats.degraded,
                      stats.copies);
   for (const auto& [name, count] : stats.degradations) out += fmt::format("  {:<16} {}\n", name, count);
+  if (!stats.agents_per_class.empty()) out += "agent-frames per class:\n";
+  for (const auto& [name, count] : stats.agents_per_class) out += fmt::format("  {:<16} {}\n", name, count);
   uint64_t total = 0;
   for (uint64_t n : stats.class_pixels) total += n;
+  if (total == 0) return out;
   out += "class frequencies (share of all pixels):\n";
   for (int c = 0; c < kNumClasses; ++c) {
     const uint64_t n = stats.class_pixels[static_cast<size_t>(c)];

@@ -11,6 +11,7 @@
 #include "generator_fixtures.hpp"
 #include "mapsim/generator/config.hpp"
 #include "mapsim/generator/dataset.hpp"
+#include "mapsim/generator/inspect.hpp"
 #include "mapsim/generator/shapes.hpp"
 #include "mapsim/renderer/camera.hpp"
 #include "mapsim/scenes/cad_library.hpp"
@@ -199,6 +200,24 @@ TEST_F(ShapesDataset, LabelsAreTheModelsClassAndSplitsKeepTheirModels) {
     }
   }
   EXPECT_EQ(splits, (std::set<std::string>{"train", "val", "test"}));
+}
+
+TEST_F(ShapesDataset, StatsAndPreviewReadIt) {
+  const DatasetStats stats = dataset_stats(root());
+  EXPECT_EQ(stats.case_name, "shapes");
+  EXPECT_EQ(stats.frames, 12u);
+  EXPECT_EQ(stats.agents, 9u);
+  EXPECT_EQ(stats.edges, 0u);
+  EXPECT_EQ(stats.degraded, 12u * 3);
+  size_t agents = 0;
+  for (const auto& [name, count] : stats.agents_per_class) agents += count;
+  EXPECT_EQ(agents, 12u * 9);
+  EXPECT_NE(format_stats(stats).find("agent-frames per class"), std::string::npos);
+  // One row per agent: its clean view, the image it holds, its depth.
+  write_preview(root(), 0, *dir_ / "sheet.png");
+  const Image<Rgb8> sheet = read_png_rgb(*dir_ / "sheet.png");
+  EXPECT_EQ(sheet.width(), 3 * 64);
+  EXPECT_EQ(sheet.height(), 9 * 64);
 }
 
 TEST(ShapesDeterminism, OneAndTwoThreadsWriteIdenticalDatasets) {

@@ -12,7 +12,7 @@ namespace mapsim {
 
 // A contact sheet of frame `frame` (0-based line of frames.jsonl) as an RGB PNG: one row per agent, its
 // RGB, the image it holds in the noise root (where the dataset has one), its depth in colour (near = warm, inverse depth, sky black) and its labels in the palette of
-// SPEC section 3. Throws naming the dataset or the frame.
+// SPEC section 3 (where it has a label image: the shapes case has none). Throws naming the dataset or the frame.
 void write_preview(const std::filesystem::path& dataset, size_t frame, const std::filesystem::path& out_png);
 
 struct DatasetStats {
@@ -25,6 +25,7 @@ struct DatasetStats {
   size_t copies = 0;        // agent-frames holding another agent's clean view there
   std::map<std::string, size_t> degradations;  // degraded agent-frames by degradation name
   std::array<uint64_t, kNumClasses> class_pixels{};  // over every agent's labels
+  std::map<std::string, size_t> agents_per_class;     // the shapes case: agent-frames by model class
 };
 
 DatasetStats dataset_stats(const std::filesystem::path& dataset);
