@@ -4,6 +4,7 @@
 
 #include "commands.hpp"
 #include "mapsim/common/error.hpp"
+#include "mapsim/common/interrupt.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"MAPSim: multi-agent perception datasets and benchmarks, rendered headlessly on the CPU"};
@@ -28,6 +29,9 @@ int main(int argc, char** argv) {
     // One line, like every other user error.
     std::fprintf(stderr, "mapsim: error: %s (see mapsim --help)\n", e.what());
     return e.get_exit_code();
+  } catch (const mapsim::Interrupted& e) {
+    std::fprintf(stderr, "mapsim: %s\n", e.what());
+    return 130;
   } catch (const mapsim::Error& e) {
     std::fprintf(stderr, "mapsim: error: %s\n", e.what());
     return 1;

@@ -358,6 +358,8 @@ GenerateSummary generate_dataset(GenerateConfig config, const GenerateOptions& o
   size_t rendered = 0, skipped = 0;
   double render_s = 0;
   const auto loop_start = Clock::now();
+  const StopRequest stop;
+  bool stopped = false;
   for (size_t u : mine) {
     if (fs::exists(options.out / DatasetLayout::unit_record(u))) {
       ++skipped;
@@ -367,10 +369,12 @@ GenerateSummary generate_dataset(GenerateConfig config, const GenerateOptions& o
       ++rendered;
     }
     progress.advance();
+    if ((stopped = stop_after_unit(stop))) break;
   }
   progress.finish();
   const double loop_s = seconds_since(loop_start);
   ranks.barrier();
+  if (ranks.max(stopped ? 1.0 : 0.0) > 0) throw_interrupted(options.out, units.size());
 
   GenerateSummary summary;
   summary.units = units.size();

@@ -1,6 +1,7 @@
 #pragma once
 // The output folder of `mapsim generate`, shared by every case: refusing a folder that holds something
 // else, resuming this very dataset, unit records, atomic writes with the resume tests' fault injection.
+#include "mapsim/common/interrupt.hpp"
 #include "mapsim/common/io.hpp"
 
 #include <cstddef>
@@ -29,6 +30,14 @@ void remove_stale_temporaries(const fs::path& out);
 void write_or_die_for_test(const fs::path& path, std::span<const uint8_t> bytes);
 
 bool all_units_recorded(const fs::path& out, size_t units);
+
+// Checked after each unit written: the user asked to stop (Ctrl-C or SIGTERM, see interrupt.hpp). For the
+// tests, MAPSIM_TEST_SIGINT_AFTER=N makes the process send itself SIGINT after its N-th unit.
+bool stop_after_unit(const StopRequest& stop);
+
+// After the ranks' barrier, when any rank stopped early: throws Interrupted saying what is on disk and
+// how to continue.
+[[noreturn]] void throw_interrupted(const fs::path& out, size_t units);
 
 // Threads per process: `requested`, or the cores shared by the ranks of this node.
 int worker_threads(int requested, const Ranks& ranks);

@@ -461,10 +461,13 @@ GenerateSummary generate_shapes_dataset(const GenerateConfig& config, const Gene
   size_t rendered = 0, skipped = 0, renders = 0;
   double render_s = 0;
   const auto loop_start = Clock::now();
+  const StopRequest stop;
+  bool stopped = false;
   const auto run = [&](const std::vector<size_t>& mine, size_t agents, const std::string& what,
                        const std::function<double(size_t)>& write) {
     Progress progress(mine.size(), agents, quiet, what + label);
     for (size_t u : mine) {
+      if (stopped) break;
       if (fs::exists(options.out / DatasetLayout::unit_record(u))) {
         ++skipped;
       } else {
@@ -472,6 +475,7 @@ GenerateSummary generate_shapes_dataset(const GenerateConfig& config, const Gene
         ++rendered;
       }
       progress.advance();
+      stopped = stop_after_unit(stop);
     }
     progress.finish();
   };
@@ -485,6 +489,7 @@ GenerateSummary generate_shapes_dataset(const GenerateConfig& config, const Gene
   });
   const double loop_s = seconds_since(loop_start);
   ranks.barrier();
+  if (ranks.max(stopped ? 1.0 : 0.0) > 0) throw_interrupted(options.out, units);
 
   GenerateSummary summary;
   summary.units = units;

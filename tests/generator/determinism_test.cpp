@@ -51,7 +51,9 @@ void expect_resumed_run_matches(int kill_at_write) {
 }
 
 TEST(Resume, KilledInTheFirstUnitCompletesIdentically) { expect_resumed_run_matches(3); }
-TEST(Resume, KilledWritingAUnitRecordCompletesIdentically) { expect_resumed_run_matches(36); }  // 5 agents x 7 files + 1
+// Unit 0 of the ci preset: 5 agents x 11 files (7 clean and native, 4 in the noise root), the 2 degraded
+// agents' native degraded images, then the record.
+TEST(Resume, KilledWritingAUnitRecordCompletesIdentically) { expect_resumed_run_matches(58); }
 TEST(Resume, KilledInALaterUnitCompletesIdentically) { expect_resumed_run_matches(100); }
 
 TEST(Resume, KilledRunLeavesOnlyCompleteFilesUnderFinalNames) {

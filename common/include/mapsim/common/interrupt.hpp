@@ -1,0 +1,31 @@
+#pragma once
+// Ctrl-C (SIGINT) or SIGTERM during a long job (generation, training) as a request to stop after the
+// current unit of work, whose files are then complete: the job checks `requested()` between units and
+// throws Interrupted, and the same command continues where it stopped. A second signal kills at once.
+#include "mapsim/common/error.hpp"
+
+#include <csignal>
+
+namespace mapsim {
+
+// A user's stop request; main() prints its message and exits 130 (128 + SIGINT), like a shell.
+class Interrupted : public Error {
+ public:
+  using Error::Error;
+};
+
+class StopRequest {
+ public:
+  StopRequest();  // installs the handlers for SIGINT and SIGTERM
+  ~StopRequest();  // puts the previous handlers back
+  StopRequest(const StopRequest&) = delete;
+  StopRequest& operator=(const StopRequest&) = delete;
+
+  bool requested() const;
+
+ private:
+  struct sigaction previous_int_ {};
+  struct sigaction previous_term_ {};
+};
+
+}  // namespace mapsim
