@@ -11,5 +11,6 @@ void add_city_command(CLI::App& app);
 void add_generate_command(CLI::App& app);
 void add_preview_command(CLI::App& app);
 void add_stats_command(CLI::App& app);
+void add_bench_command(CLI::App& app);
 
 }  // namespace mapsim::cli

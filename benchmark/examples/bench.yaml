@@ -1,0 +1,19 @@
+# Every key of `mapsim bench --config FILE`, with the cpu preset's values. A key given here overrides
+# the preset (--preset smoke|cpu|paper); an unknown key is an error.
+input_width: 96          # network input, pixels; the dataset is resized at load (area for RGB, nearest for labels)
+input_height: 96
+width: 0.25              # channel multiplier of every layer (1 = the paper's ResNet18, 512 channels out)
+batch: 2                 # frames per step, each with all N agents
+iterations: 600          # training steps per method
+learning_rate: 0.001     # Adam
+seed: 1337
+eval_every: 200          # steps between validations; the best checkpoint by validation is tested
+checkpoint_every: 100    # steps between resumable checkpoints (last.pt)
+val_frames: 24           # validation frames used (0 = the whole split)
+test_frames: 0           # test frames used (0 = the whole split)
+eval_batch: 4
+query_size: 32           # When2com's Q
+key_size: 256            # When2com's K (the paper's is 1024)
+srms_query_size: 8       # Q in SRMS (the paper's)
+delta: 0                 # activation threshold; 0 = 1/N (the paper's)
+scale_by_sqrt_k: false   # divide matching scores by sqrt(K) (the paper does; the reference code does not)

@@ -1,0 +1,78 @@
+#pragma once
+// `mapsim bench`: train and evaluate methods on one dataset and write the run folder (SPEC section 12,
+// docs/benchmark.md). Torch-free, so the CLI does not compile against Torch.
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "mapsim/benchmark/dataset.hpp"
+
+namespace mapsim::bench {
+
+// Every setting of a run; a preset fills it, a YAML file (benchmark/examples/bench.yaml) may override keys.
+struct BenchConfig {
+  int input_width = 64, input_height = 64;  // network input, pixels (the dataset is resized at load)
+  double width = 0.25;                      // channel multiplier (1 = the paper's ResNet18)
+  int batch = 2;                            // frames per step, each with all N agents
+  int64_t iterations = 1000;                // training steps per method
+  double learning_rate = 1e-3;              // Adam
+  uint64_t seed = 1337;
+  int64_t eval_every = 250;        // steps between validations (best checkpoint by validation score)
+  int64_t checkpoint_every = 100;  // steps between resumable checkpoints
+  int64_t val_frames = 0;          // validation frames used (0 = the whole split)
+  int64_t test_frames = 0;         // test frames used (0 = the whole split)
+  int eval_batch = 4;
+  int64_t query_size = 32, key_size = 1024;  // When2com's Q and K
+  int64_t srms_query_size = 8;               // Q in SRMS (the paper's)
+  double delta = 0;                          // activation threshold; 0 = 1/N
+  bool scale_by_sqrt_k = false;
+};
+
+BenchConfig preset_config(const std::string& name);  // smoke | cpu | paper; throws naming --preset
+void apply_config_file(BenchConfig& config, const fs::path& path);  // strict: unknown keys are errors
+std::string to_yaml(const BenchConfig& config);
+
+// One method's test-split figures; nan where a figure does not apply.
+struct MethodResult {
+  std::string method;
+  double miou_noisy = 0, miou_normal = 0, miou_avg = 0;    // segmentation, 0..1
+  double accuracy = 0, accuracy_normal = 0;                 // shapes: degraded and normal agents, 0..1
+  double links = 0, mbpf = 0;                               // per agent per frame
+  double when2com_acc = 0, grouping_acc = 0;                // 0..1
+  double first_loss = 0, last_loss = 0;                     // mean training loss of the first and last tenth of steps
+  double train_images_per_s = 0, train_seconds = 0;
+  int64_t best_step = 0;
+};
+
+struct TrainControl {
+  bool resume = false;  // continue from the method folder's checkpoint
+  bool quiet = false;   // no progress bar
+  fs::path log;         // appended to when set
+};
+
+// Trains `method` on the train split, keeps the best checkpoint by validation, evaluates it on the test
+// split. Writes last.pt, best.pt and result.json into `dir`.
+MethodResult train_method(const DatasetIndex& index, const std::string& method, const BenchConfig& config,
+                          const fs::path& dir, const TrainControl& control);
+
+struct BenchOptions {
+  fs::path data;
+  std::string split;           // the dataset's case: srms | mrms | mrmps | shapes
+  std::string methods = "all"; // all, or names separated by commas
+  std::string preset = "smoke";
+  fs::path config;             // optional YAML overriding the preset
+  fs::path out;
+  int threads = 0;             // intra-op threads (0 = the cores)
+  bool resume = false;
+  bool quiet = false;
+};
+
+std::vector<MethodResult> run_benchmark(const BenchOptions& options);
+
+// results.json, results.csv and results.md in `dir` (laid out like the paper's tables).
+void write_results(const fs::path& dir, const DatasetIndex& index, const BenchConfig& config,
+                   const std::vector<MethodResult>& results);
+std::string results_markdown(const DatasetIndex& index, const std::vector<MethodResult>& results);
+
+}  // namespace mapsim::bench

@@ -1,0 +1,101 @@
+#pragma once
+// A benchmark method: the shared encoder and decoder (or classifier) around one way of fusing the
+// agents' features. Methods are chosen by name from the registry (src/registry.cpp, one line each);
+// each lives in its own file under src/methods/.
+#include <torch/torch.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "mapsim/benchmark/dataset.hpp"
+#include "mapsim/benchmark/network.hpp"
+
+namespace mapsim::bench {
+
+// How a learned selection matrix is turned into links. Training is always soft.
+enum class Selection {
+  kSoft,       // every agent weighted by its matching score (training)
+  kActivated,  // entries of M at most delta are dropped (When2com inference)
+  kArgmax,     // exactly one other agent, the best match (Who2com inference)
+};
+
+struct NetworkOptions {
+  Task task = Task::kSegmentation;
+  int64_t agents = 6;
+  int64_t classes = 11;
+  int64_t input_height = 64, input_width = 64;  // pixels
+  double width = 1.0;                           // channel multiplier of every layer
+  int64_t query_size = 32, key_size = 1024;     // When2com's Q and K
+  double delta = 0;                             // activation threshold; 0 means 1/N (the paper's)
+  bool scale_by_sqrt_k = false;                 // divide matching scores by sqrt(K) (the paper; the reference does not)
+};
+
+struct ForwardOptions {
+  Selection selection = Selection::kSoft;
+  uint64_t seed = 0;  // draws of the random methods (RandCom), so a resumed run repeats them
+};
+
+struct MethodOutput {
+  torch::Tensor logits;     // segmentation (B, N, classes, H, W); shapes (B, N, classes)
+  torch::Tensor attention;  // (B, N, N) the learned matching matrix M, rows sum to 1; undefined where none
+  torch::Tensor kept;       // (B, N, N) weight of agent j's features in agent i's fusion; off-diagonal nonzeros are links
+};
+
+// What one link and one handshake cost, for the MB-per-frame figure (docs/benchmark.md).
+struct MessageCost {
+  int rounds = 1;               // feature maps sent per link per frame
+  int64_t floats_per_link = 0;  // sent with each feature map besides it (TarMac's signature)
+  int64_t query_floats = 0;     // broadcast to each other agent before linking (When2com's query)
+  int64_t reply_floats = 0;     // sent back by each other agent (its matching score)
+};
+
+class Method : public torch::nn::Module {
+ public:
+  // The decoder reads `decoder_inputs` feature maps of the encoder's C channels, stacked.
+  Method(const NetworkOptions& options, int64_t decoder_inputs);
+
+  MethodOutput forward(const torch::Tensor& images, const ForwardOptions& options);  // images (B, N, 3, H, W)
+
+  virtual Selection inference_selection() const { return Selection::kActivated; }
+  virtual bool clean_data() const { return false; }  // trained and tested on every agent's clean view
+  virtual MessageCost message_cost() const { return {}; }
+  int64_t feature_channels() const { return encoder_->channels(); }
+  const NetworkOptions& options() const { return options_; }
+
+ protected:
+  struct Fusion {
+    torch::Tensor features;   // (B, N, decoder_inputs C, h, w)
+    torch::Tensor attention;  // (B, N, N) or undefined
+    torch::Tensor kept;       // (B, N, N)
+  };
+  // `f` are the agents' encoded features (B, N, C, h, w); `images` their inputs (B, N, 3, H, W).
+  virtual Fusion fuse(const torch::Tensor& images, const torch::Tensor& f, const ForwardOptions& options) = 0;
+
+  NetworkOptions options_;
+
+ private:
+  Encoder encoder_{nullptr};
+  SegmentationDecoder decoder_{nullptr};
+  Classifier classifier_{nullptr};
+};
+
+// Helpers for fusions.
+torch::Tensor weighted_sum(const torch::Tensor& weights, const torch::Tensor& f);  // (B, N, N) x (B, N, C, h, w)
+torch::Tensor self_mask(int64_t agents, const torch::Device& device);              // (N, N) bool, true on the diagonal
+torch::Tensor all_others(int64_t batch, int64_t agents, const torch::Device& device);  // (B, N, N) ones off the diagonal
+torch::Tensor no_links(int64_t batch, int64_t agents, const torch::Device& device);    // (B, N, N) identity
+
+struct MethodInfo {
+  std::string name;
+  std::string summary;
+  bool shapes_only = false;  // MVCNN: max over every view only makes sense for one object per agent
+  std::shared_ptr<Method> (*make)(const NetworkOptions&);
+};
+
+const std::vector<MethodInfo>& method_registry();
+// Throws mapsim::Error listing the known names.
+const MethodInfo& find_method(const std::string& name);
+std::shared_ptr<Method> make_method(const std::string& name, const NetworkOptions& options);
+
+}  // namespace mapsim::bench

@@ -1,0 +1,52 @@
+#pragma once
+// The benchmark's metrics (SPEC section 10, docs/benchmark.md): confusion-matrix mIoU and accuracy,
+// links per agent, MB per frame, and the WhenToCom and grouping accuracies of a selection matrix.
+#include <torch/torch.h>
+
+#include <cstdint>
+#include <vector>
+
+#include "mapsim/benchmark/method.hpp"
+
+namespace mapsim::bench {
+
+// Counts of (truth, prediction) pairs over a whole split; rows are the truth.
+class ConfusionMatrix {
+ public:
+  explicit ConfusionMatrix(int classes);
+  void add(int truth, int predicted, int64_t count = 1);
+  void add(const torch::Tensor& truth, const torch::Tensor& predicted);  // int64 tensors of one shape
+  // IoU_c = TP / (TP + FP + FN), averaged over the classes where that denominator is not 0; nan if none.
+  double mean_iou() const;
+  double accuracy() const;  // trace / total; nan when empty
+  int64_t total() const;
+  int64_t at(int truth, int predicted) const { return counts_[static_cast<size_t>(truth * classes_ + predicted)]; }
+
+ private:
+  int classes_;
+  std::vector<int64_t> counts_;
+};
+
+// Running sums of the communication metrics over the scored agents of a split.
+class SelectionStats {
+ public:
+  // attention (B, N, N) may be undefined (no learned selection); kept (B, N, N); degraded, link (B, N).
+  void add(const torch::Tensor& attention, const torch::Tensor& kept, const torch::Tensor& degraded,
+           const torch::Tensor& link, const std::vector<bool>& scored);
+  double links() const;         // off-diagonal nonzero entries of `kept` per agent
+  double when2com_acc() const;  // how often "argmax_j M_ij != i" equals "agent i is degraded"; nan without M
+  // Among degraded agents that communicate, how often argmax_{j != i} M_ij is the agent holding the view
+  // they need; nan without M or without such agents.
+  double grouping_acc() const;
+
+ private:
+  int64_t agents_ = 0, links_ = 0;
+  int64_t when_total_ = 0, when_correct_ = 0;
+  int64_t group_total_ = 0, group_correct_ = 0;
+};
+
+// MB (2^20 bytes) per agent per frame: links x rounds x (the feature map + floats_per_link) plus, to and
+// from each of the N - 1 others, the query and the reply; float32 throughout (docs/benchmark.md).
+double megabytes_per_frame(double links, int64_t feature_floats, const MessageCost& cost, int64_t agents);
+
+}  // namespace mapsim::bench

@@ -1,0 +1,92 @@
+#include <fmt/format.h>
+#include <yaml-cpp/yaml.h>
+
+#include "mapsim/benchmark/bench.hpp"
+#include "mapsim/common/config.hpp"
+
+namespace mapsim::bench {
+
+BenchConfig preset_config(const std::string& name) {
+  BenchConfig c;
+  if (name == "smoke") {  // seconds per method: only that every part runs
+    c.input_width = c.input_height = 32;
+    c.width = 0.125;
+    c.iterations = 4;
+    c.eval_every = 2;
+    c.checkpoint_every = 2;
+    c.val_frames = 4;
+    c.test_frames = 8;
+    c.query_size = c.srms_query_size = 8;
+    c.key_size = 32;
+  } else if (name == "cpu") {  // the whole MRMS table on 2 cores in under 45 minutes (docs/benchmark.md)
+    c.input_width = c.input_height = 96;
+    c.width = 0.25;
+    c.batch = 2;
+    c.iterations = 600;
+    c.learning_rate = 1e-3;
+    c.eval_every = 200;
+    c.checkpoint_every = 100;
+    c.val_frames = 24;
+    c.key_size = 256;
+  } else if (name == "paper") {  // SPEC section 9
+    c.input_width = c.input_height = 512;
+    c.width = 1.0;
+    c.batch = 2;
+    c.iterations = 200000;
+    c.learning_rate = 1e-5;
+    c.eval_every = 5000;
+    c.checkpoint_every = 1000;
+    c.key_size = 1024;
+  } else {
+    throw_error("--preset: '{}' is not smoke, cpu or paper", name);
+  }
+  return c;
+}
+
+void apply_config_file(BenchConfig& c, const fs::path& path) {
+  ConfigMap m = ConfigMap::load_file(path);
+  m.get("input_width", c.input_width, 32, 4096);
+  m.get("input_height", c.input_height, 32, 4096);
+  m.get("width", c.width, 0.01, 4.0);
+  m.get("batch", c.batch, 1, 1024);
+  m.get("iterations", c.iterations, int64_t{1}, int64_t{100000000});
+  m.get("learning_rate", c.learning_rate, 1e-9, 1.0);
+  m.get("seed", c.seed);
+  m.get("eval_every", c.eval_every, int64_t{1}, int64_t{100000000});
+  m.get("checkpoint_every", c.checkpoint_every, int64_t{1}, int64_t{100000000});
+  m.get("val_frames", c.val_frames, int64_t{0}, int64_t{100000000});
+  m.get("test_frames", c.test_frames, int64_t{0}, int64_t{100000000});
+  m.get("eval_batch", c.eval_batch, 1, 1024);
+  m.get("query_size", c.query_size, int64_t{1}, int64_t{65536});
+  m.get("key_size", c.key_size, int64_t{1}, int64_t{65536});
+  m.get("srms_query_size", c.srms_query_size, int64_t{1}, int64_t{65536});
+  m.get("delta", c.delta, 0.0, 1.0);
+  m.get("scale_by_sqrt_k", c.scale_by_sqrt_k);
+  m.finish();
+}
+
+std::string to_yaml(const BenchConfig& c) {
+  YAML::Emitter out;
+  out << YAML::BeginMap;
+  out << YAML::Key << "input_width" << YAML::Value << c.input_width;
+  out << YAML::Key << "input_height" << YAML::Value << c.input_height;
+  out << YAML::Key << "width" << YAML::Value << c.width;
+  out << YAML::Key << "batch" << YAML::Value << c.batch;
+  out << YAML::Key << "iterations" << YAML::Value << c.iterations;
+  out << YAML::Key << "learning_rate" << YAML::Value << c.learning_rate;
+  out << YAML::Key << "seed" << YAML::Value << c.seed;
+  out << YAML::Key << "eval_every" << YAML::Value << c.eval_every;
+  out << YAML::Key << "checkpoint_every" << YAML::Value << c.checkpoint_every;
+  out << YAML::Key << "val_frames" << YAML::Value << c.val_frames;
+  out << YAML::Key << "test_frames" << YAML::Value << c.test_frames;
+  out << YAML::Key << "eval_batch" << YAML::Value << c.eval_batch;
+  out << YAML::Key << "query_size" << YAML::Value << c.query_size;
+  out << YAML::Key << "key_size" << YAML::Value << c.key_size;
+  out << YAML::Key << "srms_query_size" << YAML::Value << c.srms_query_size;
+  out << YAML::Key << "delta" << YAML::Value << c.delta;
+  out << YAML::Key << "scale_by_sqrt_k" << YAML::Value << c.scale_by_sqrt_k;
+  out << YAML::EndMap;
+  return std::string(out.c_str()) + "\n";
+}
+
+}  // namespace mapsim::bench

@@ -1,0 +1,258 @@
+#include "mapsim/benchmark/dataset.hpp"
+
+#include <algorithm>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "mapsim/common/error.hpp"
+#include "mapsim/common/io.hpp"
+
+namespace mapsim::bench {
+
+namespace {
+
+using nlohmann::json;
+
+constexpr const char* kWeather = "async_rotate_fog_000_clear";
+
+// The swarm cases' cameras in agent order (SPEC section 6): the AirSim-MAP roots do not list them.
+const std::map<std::string, std::vector<std::string>>& case_cameras() {
+  static const std::map<std::string, std::vector<std::string>> cameras = {
+      {"srms", {"target", "normal1", "normal2", "normal3", "normal4"}},
+      {"mrms", {"agent1", "agent2", "agent3", "agent4", "agent5", "agent6"}},
+      {"mrmps", {"DroneNN_main", "DroneNP_main", "DronePN_main", "DronePP_main", "DroneZZ_main"}},
+  };
+  return cameras;
+}
+
+json parse_json(const std::string& text, const fs::path& file, size_t line) {
+  try {
+    return json::parse(text);
+  } catch (const json::exception& e) {
+    if (line > 0) throw_error("{}:{}: not valid JSON ({})", file.string(), line, e.what());
+    throw_error("{}: not valid JSON ({})", file.string(), e.what());
+  }
+}
+
+template <typename T>
+T field(const json& j, const char* key, const fs::path& file, size_t line) {
+  if (!j.is_object() || !j.contains(key)) throw_error("{}:{}: missing key '{}'", file.string(), line, key);
+  try {
+    return j.at(key).get<T>();
+  } catch (const json::exception&) {
+    throw_error("{}:{}: key '{}' has the wrong type", file.string(), line, key);
+  }
+}
+
+fs::path existing(const fs::path& path, const fs::path& listed_in, size_t line) {
+  if (!fs::is_regular_file(path)) throw_error("{}:{}: names {}, which does not exist", listed_in.string(), line, path.string());
+  return path;
+}
+
+// frames.jsonl paths start with their root folder ("airsim-mrms-noise-data/..."); a bare path is taken
+// relative to `default_root`, as a dataset written by another tool may do.
+fs::path resolve(const fs::path& dataset, const std::string& default_root, const std::string& relative) {
+  if (relative.rfind("airsim-", 0) == 0 || relative.rfind("native/", 0) == 0) return dataset / relative;
+  return dataset / default_root / relative;
+}
+
+DatasetIndex read_native(const fs::path& dir) {
+  DatasetIndex index;
+  index.root = dir;
+  const fs::path meta_path = dir / "meta.json";
+  const json meta = parse_json(read_text(meta_path), meta_path, 0);
+  index.case_name = field<std::string>(meta, "case", meta_path, 1);
+  const bool shapes = index.case_name == "shapes";
+  if (!shapes && !case_cameras().count(index.case_name))
+    throw_error("{}: case '{}' is not srms, mrms, mrmps or shapes", meta_path.string(), index.case_name);
+  index.task = shapes ? Task::kClassification : Task::kSegmentation;
+  for (const json& a : field<json>(meta, "agents", meta_path, 1)) index.agent_names.push_back(field<std::string>(a, "name", meta_path, 1));
+  index.num_classes = static_cast<int>(field<json>(meta, "classes", meta_path, 1).size());
+  const json size = field<json>(meta, "image_size", meta_path, 1);
+  index.width = field<int>(size, "width", meta_path, 1);
+  index.height = field<int>(size, "height", meta_path, 1);
+  if (index.agent_names.empty() || index.num_classes < 2)
+    throw_error("{}: needs at least one agent and two classes", meta_path.string());
+
+  const std::string clean_root = "airsim-" + index.case_name + "-data";
+  const std::string noise_root = "airsim-" + index.case_name + "-noise-data";
+  const fs::path frames_path = dir / "frames.jsonl";
+  std::istringstream lines(read_text(frames_path));
+  std::string text;
+  size_t line = 0;
+  while (std::getline(lines, text)) {
+    ++line;
+    if (text.empty()) continue;
+    const json j = parse_json(text, frames_path, line);
+    FrameFiles frame;
+    frame.index = field<int>(j, "index", frames_path, line);
+    frame.split = field<std::string>(j, "split", frames_path, line);
+    const json agents = field<json>(j, "agents", frames_path, line);
+    if (static_cast<int>(agents.size()) != index.num_agents())
+      throw_error("{}:{}: {} agents, meta.json lists {}", frames_path.string(), line, agents.size(), index.num_agents());
+    const int srms_label = j.value("srms_label", -1);
+    const std::vector<int> best = j.value("best_supporter", std::vector<int>{});
+    for (int a = 0; a < index.num_agents(); ++a) {
+      const json& aj = agents[static_cast<size_t>(a)];
+      AgentFiles files;
+      const auto path = [&](const json& holder, const char* key, const std::string& root) {
+        return existing(resolve(dir, root, field<std::string>(holder, key, frames_path, line)), frames_path, line);
+      };
+      files.clean_rgb = path(aj, "rgb", clean_root);
+      if (!shapes) files.clean_labels = path(aj, "segmentation", clean_root);
+      if (aj.contains("noise")) {
+        const json& noise = aj.at("noise");
+        files.noisy_rgb = path(noise, "rgb", noise_root);
+        if (!shapes) files.noisy_labels = path(noise, "segmentation", noise_root);
+      } else {  // a dataset without the degraded root: the noisy experiment sees the clean data
+        files.noisy_rgb = files.clean_rgb;
+        files.noisy_labels = files.clean_labels;
+      }
+      files.degraded = aj.value("degraded", false);
+      files.link = aj.value("link", a);
+      if (index.case_name == "srms") files.link = a == 0 && srms_label >= 0 ? srms_label + 1 : a;
+      if (index.case_name == "mrmps" && files.degraded) {  // the geometric best overlap, per agent or per frame
+        if (aj.contains("best_supporter")) files.link = field<int>(aj, "best_supporter", frames_path, line);
+        else if (a < static_cast<int>(best.size())) files.link = best[static_cast<size_t>(a)];
+      }
+      if (shapes) files.class_id = field<int>(aj, "class_id", frames_path, line);
+      if (files.link < 0 || files.link >= index.num_agents())
+        throw_error("{}:{}: agent {} links to {}, outside 0..{}", frames_path.string(), line, a, files.link, index.num_agents() - 1);
+      if (shapes && (files.class_id < 0 || files.class_id >= index.num_classes))
+        throw_error("{}:{}: class_id {} outside 0..{}", frames_path.string(), line, files.class_id, index.num_classes - 1);
+      frame.agents.push_back(std::move(files));
+    }
+    index.frames.push_back(std::move(frame));
+  }
+  if (index.frames.empty()) throw_error("{}: no frames", frames_path.string());
+  return index;
+}
+
+// "(0, 1, 0)" -> {0, 1, 0}
+std::vector<int> parse_tuple(const std::string& text, const fs::path& file, size_t line) {
+  if (text.size() < 2 || text.front() != '(' || text.back() != ')') throw_error("{}:{}: expected '(n, ...)', got '{}'", file.string(), line, text);
+  std::vector<int> values;
+  std::istringstream in(text.substr(1, text.size() - 2));
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    try {
+      values.push_back(std::stoi(item));
+    } catch (const std::exception&) {
+      throw_error("{}:{}: '{}' is not an integer", file.string(), line, item);
+    }
+  }
+  return values;
+}
+
+// One label line's edge and frame: the path's last three components are edge/camera/frame.
+std::pair<std::string, std::string> edge_and_frame(const std::string& path, const fs::path& file, size_t line) {
+  const fs::path p(path);
+  if (!p.has_parent_path() || !p.parent_path().has_parent_path()) throw_error("{}:{}: path '{}' has no edge/camera/frame", file.string(), line, path);
+  return {p.parent_path().parent_path().filename().string(), p.filename().replace_extension().string()};
+}
+
+DatasetIndex read_airsim(const fs::path& dir) {
+  DatasetIndex index;
+  index.root = dir;
+  for (const auto& [name, cameras] : case_cameras())
+    if (fs::is_directory(dir / ("airsim-" + name + "-data"))) {
+      index.case_name = name;
+      index.agent_names = cameras;
+    }
+  if (index.case_name.empty())
+    throw_error("{}: neither meta.json nor an airsim-<srms|mrms|mrmps>-data folder", dir.string());
+  const fs::path clean = dir / ("airsim-" + index.case_name + "-data");
+  fs::path noise = dir / ("airsim-" + index.case_name + "-noise-data");
+  if (!fs::is_directory(noise)) noise = clean;
+  const bool srms = index.case_name == "srms";
+  const fs::path gt = noise / (srms ? "gt_when_to_communicate.txt" : "gt_mimo_communicate.txt");
+  std::istringstream lines(read_text(gt));
+  std::string text;
+  size_t line = 0;
+  std::set<std::string> edges;
+  std::vector<std::string> frame_edges;
+  while (std::getline(lines, text)) {
+    ++line;
+    if (text.empty()) continue;
+    FrameFiles frame;
+    frame.index = static_cast<int>(index.frames.size());
+    std::vector<int> noisy(index.agent_names.size(), 0), links(index.agent_names.size());
+    for (size_t a = 0; a < links.size(); ++a) links[a] = static_cast<int>(a);
+    std::string path;
+    if (srms) {
+      std::istringstream in(text);
+      int unit = 0, label = 0;
+      if (!(in >> unit >> label >> path)) throw_error("{}:{}: expected '<index> <label> <path>'", gt.string(), line);
+      noisy[0] = label >= 0;
+      links[0] = label >= 0 ? label + 1 : 0;
+    } else {
+      const size_t close1 = text.find(')'), open2 = text.find('(', close1), close2 = text.find(')', open2);
+      if (close1 == std::string::npos || open2 == std::string::npos || close2 == std::string::npos)
+        throw_error("{}:{}: expected '(n_1, ...) (l_1, ...) <path>'", gt.string(), line);
+      noisy = parse_tuple(text.substr(0, close1 + 1), gt, line);
+      links = parse_tuple(text.substr(open2, close2 - open2 + 1), gt, line);
+      std::istringstream rest(text.substr(close2 + 1));
+      rest >> path;
+      if (noisy.size() != index.agent_names.size() || links.size() != index.agent_names.size())
+        throw_error("{}:{}: expected {} agents per tuple", gt.string(), line, index.agent_names.size());
+    }
+    const auto [edge, frame_id] = edge_and_frame(path, gt, line);
+    for (size_t a = 0; a < index.agent_names.size(); ++a) {
+      const auto file = [&](const fs::path& root, const char* modality) {
+        return existing(root / modality / kWeather / edge / index.agent_names[a] / (frame_id + ".png"), gt, line);
+      };
+      AgentFiles files;
+      files.clean_rgb = file(clean, "scene");
+      files.clean_labels = file(clean, "segmentation_decoded");
+      files.noisy_rgb = file(noise, "scene");
+      files.noisy_labels = file(noise, "segmentation_decoded");
+      files.degraded = noisy[a] != 0;
+      files.link = links[a];
+      if (files.link < 0 || files.link >= index.num_agents())
+        throw_error("{}:{}: link {} outside 0..{}", gt.string(), line, files.link, index.num_agents() - 1);
+      frame.agents.push_back(std::move(files));
+    }
+    edges.insert(edge);
+    frame_edges.push_back(edge);
+    index.frames.push_back(std::move(frame));
+  }
+  if (index.frames.empty()) throw_error("{}: no frames", gt.string());
+  // The roots carry no split: whole edges, in name order, go 70% / 15% / 15% to train / val / test.
+  const std::vector<std::string> ordered(edges.begin(), edges.end());
+  const size_t e = ordered.size();
+  const size_t val_start = std::max<size_t>(1, e * 70 / 100), test_start = std::max(val_start + (e > 2), e * 85 / 100);
+  for (size_t f = 0; f < index.frames.size(); ++f) {
+    const size_t k = static_cast<size_t>(std::lower_bound(ordered.begin(), ordered.end(), frame_edges[f]) - ordered.begin());
+    index.frames[f].split = k < val_start ? "train" : k < test_start ? "val" : "test";
+  }
+  const Image<Rgb8> first = read_png_rgb(index.frames[0].agents[0].clean_rgb);
+  index.width = first.width();
+  index.height = first.height();
+  return index;
+}
+
+}  // namespace
+
+std::vector<size_t> DatasetIndex::split_frames(const std::string& split) const {
+  std::vector<size_t> out;
+  for (size_t f = 0; f < frames.size(); ++f)
+    if (frames[f].split == split) out.push_back(f);
+  return out;
+}
+
+std::vector<bool> DatasetIndex::scored_agents() const {
+  std::vector<bool> scored(agent_names.size(), case_name != "srms");
+  scored[0] = true;
+  return scored;
+}
+
+DatasetIndex read_dataset(const fs::path& dir) {
+  if (!fs::is_directory(dir)) throw_error("{}: no such dataset folder", dir.string());
+  return fs::exists(dir / "meta.json") ? read_native(dir) : read_airsim(dir);
+}
+
+}  // namespace mapsim::bench

@@ -1,0 +1,29 @@
+// AuxAttend: attention over the other agents from their keys alone (no query), decoder input [aux ; own].
+#include "methods.hpp"
+
+namespace mapsim::bench {
+
+namespace {
+
+class AuxAttend : public Method {
+ public:
+  explicit AuxAttend(const NetworkOptions& o)
+      : Method(o, 2), key_(register_module("key", torch::nn::Linear(feature_channels(), 1))) {}
+
+ protected:
+  Fusion fuse(const torch::Tensor&, const torch::Tensor& f, const ForwardOptions&) override {
+    const int64_t b = f.size(0), n = f.size(1);
+    const torch::Tensor score = key_(f.mean({3, 4})).view({b, 1, n}).expand({b, n, n});  // (B, N, N): column j = key of j
+    const torch::Tensor attention = torch::softmax(score.masked_fill(self_mask(n, f.device()), -1e9), 2);
+    return {torch::cat({weighted_sum(attention, f), f}, 2), attention, all_others(b, n, f.device())};
+  }
+
+ private:
+  torch::nn::Linear key_{nullptr};
+};
+
+}  // namespace
+
+std::shared_ptr<Method> make_auxattend(const NetworkOptions& options) { return std::make_shared<AuxAttend>(options); }
+
+}  // namespace mapsim::bench

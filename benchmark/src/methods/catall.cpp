@@ -1,0 +1,26 @@
+// CatAll: every agent's features stacked, the own first, then the others in ring order from it (so
+// agent i sees agent i+1 second whatever i is).
+#include "methods.hpp"
+
+namespace mapsim::bench {
+
+namespace {
+
+class CatAll : public Method {
+ public:
+  explicit CatAll(const NetworkOptions& o) : Method(o, o.agents) {}
+
+ protected:
+  Fusion fuse(const torch::Tensor&, const torch::Tensor& f, const ForwardOptions&) override {
+    const int64_t n = f.size(1);
+    std::vector<torch::Tensor> stacked{f};
+    for (int64_t shift = 1; shift < n; ++shift) stacked.push_back(f.roll(-shift, 1));  // slot i holds agent (i + shift) % N
+    return {torch::cat(stacked, 2), {}, all_others(f.size(0), n, f.device())};  // (B, N, N C, h, w)
+  }
+};
+
+}  // namespace
+
+std::shared_ptr<Method> make_catall(const NetworkOptions& options) { return std::make_shared<CatAll>(options); }
+
+}  // namespace mapsim::bench

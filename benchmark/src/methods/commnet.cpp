@@ -1,0 +1,42 @@
+// CommNet (Sukhbaatar et al. 2016): h_i <- ReLU(H h_i + C mean_{j != i} h_j), two communication steps;
+// decoder input [f_i ; h_i].
+#include "methods.hpp"
+
+namespace mapsim::bench {
+
+namespace {
+
+constexpr int kSteps = 2;
+
+class CommNet : public Method {
+ public:
+  explicit CommNet(const NetworkOptions& o) : Method(o, 2) {
+    const int64_t c = feature_channels();
+    for (int k = 0; k < kSteps; ++k) {
+      self_.push_back(register_module("self" + std::to_string(k), torch::nn::Conv2d(torch::nn::Conv2dOptions(c, c, 1))));
+      comm_.push_back(register_module("comm" + std::to_string(k), torch::nn::Conv2d(torch::nn::Conv2dOptions(c, c, 1))));
+    }
+  }
+  MessageCost message_cost() const override { return {.rounds = kSteps}; }
+
+ protected:
+  Fusion fuse(const torch::Tensor&, const torch::Tensor& f, const ForwardOptions&) override {
+    const int64_t b = f.size(0), n = f.size(1);
+    const torch::Tensor mean_others = all_others(b, n, f.device()) / static_cast<double>(n - 1);  // (B, N, N)
+    torch::Tensor h = f;
+    for (int k = 0; k < kSteps; ++k) {
+      const torch::Tensor c = weighted_sum(mean_others, h);  // (B, N, C, h, w)
+      h = torch::relu(self_[static_cast<size_t>(k)](h.flatten(0, 1)) + comm_[static_cast<size_t>(k)](c.flatten(0, 1))).view(f.sizes());
+    }
+    return {torch::cat({f, h}, 2), {}, all_others(b, n, f.device())};
+  }
+
+ private:
+  std::vector<torch::nn::Conv2d> self_, comm_;
+};
+
+}  // namespace
+
+std::shared_ptr<Method> make_commnet(const NetworkOptions& options) { return std::make_shared<CommNet>(options); }
+
+}  // namespace mapsim::bench

@@ -1,0 +1,28 @@
+// RandCom: the own features with those of one other agent drawn at random, in training and at test.
+#include "methods.hpp"
+
+namespace mapsim::bench {
+
+namespace {
+
+class RandCom : public Method {
+ public:
+  explicit RandCom(const NetworkOptions& o) : Method(o, 2) {}
+
+ protected:
+  Fusion fuse(const torch::Tensor&, const torch::Tensor& f, const ForwardOptions& options) override {
+    const int64_t b = f.size(0), n = f.size(1);
+    // Seeded per call, so a resumed run and an evaluation repeat the same draws.
+    torch::Generator generator = at::detail::createCPUGenerator(options.seed);
+    const torch::Tensor offset = torch::randint(1, n, {b, n}, generator, torch::kInt64);  // (B, N) in 1..N-1
+    const torch::Tensor other = ((torch::arange(n, torch::kInt64).view({1, n}) + offset) % n).to(f.device());
+    const torch::Tensor kept = torch::one_hot(other, n).to(f.dtype());  // (B, N, N)
+    return {torch::cat({f, weighted_sum(kept, f)}, 2), {}, kept};
+  }
+};
+
+}  // namespace
+
+std::shared_ptr<Method> make_randcom(const NetworkOptions& options) { return std::make_shared<RandCom>(options); }
+
+}  // namespace mapsim::bench

@@ -1,0 +1,34 @@
+// VAIN (Hoshen 2017): attention over the others with the exponential kernel w_ij ~ exp(-|a_i - a_j|^2)
+// of learned attention vectors; decoder input [f_i ; sum_j w_ij f_j].
+#include "methods.hpp"
+
+namespace mapsim::bench {
+
+namespace {
+
+constexpr int64_t kAttentionSize = 32;
+
+class Vain : public Method {
+ public:
+  explicit Vain(const NetworkOptions& o)
+      : Method(o, 2), embed_(register_module("embed", torch::nn::Linear(feature_channels(), kAttentionSize))) {}
+  MessageCost message_cost() const override { return {.rounds = 1, .floats_per_link = kAttentionSize}; }
+
+ protected:
+  Fusion fuse(const torch::Tensor&, const torch::Tensor& f, const ForwardOptions&) override {
+    const int64_t b = f.size(0), n = f.size(1);
+    const torch::Tensor a = embed_(f.mean({3, 4}));                                 // (B, N, A)
+    const torch::Tensor distance2 = (a.unsqueeze(2) - a.unsqueeze(1)).pow(2).sum(3);  // (B, N, N)
+    const torch::Tensor attention = torch::softmax((-distance2).masked_fill(self_mask(n, f.device()), -1e9), 2);
+    return {torch::cat({f, weighted_sum(attention, f)}, 2), attention, all_others(b, n, f.device())};
+  }
+
+ private:
+  torch::nn::Linear embed_{nullptr};
+};
+
+}  // namespace
+
+std::shared_ptr<Method> make_vain(const NetworkOptions& options) { return std::make_shared<Vain>(options); }
+
+}  // namespace mapsim::bench

@@ -1,0 +1,30 @@
+#pragma once
+// When2com and its relatives (paper section 3): a key/query generator on every agent's observation, the
+// general attention m_ij = k_j . (W_g q_i + b), a row softmax, then soft, activated or argmax selection.
+// The decoder reads [f_i ; sum_j kept_ij f_j].
+#include "mapsim/benchmark/method.hpp"
+
+namespace mapsim::bench {
+
+struct HandshakeVariant {
+  bool exclude_self = false;  // Who2com: always links to one other agent, so self is not a candidate
+  bool local_only = false;    // w/o H-Com: agent i scores all N slots from its own observation alone
+  Selection inference = Selection::kActivated;
+};
+
+class When2com : public Method {
+ public:
+  When2com(const NetworkOptions& options, HandshakeVariant variant);
+  Selection inference_selection() const override { return variant_.inference; }
+  MessageCost message_cost() const override;
+
+ protected:
+  Fusion fuse(const torch::Tensor& images, const torch::Tensor& f, const ForwardOptions& options) override;
+
+ private:
+  HandshakeVariant variant_;
+  KeyQuery key_query_{nullptr};
+  torch::nn::Linear match_{nullptr};  // W_g, b: Q -> K; or, local only, K -> N slot scores
+};
+
+}  // namespace mapsim::bench

@@ -1,0 +1,12 @@
+// The "w/o H-Com" ablation (paper section 5.4): each agent decides both whether to communicate and with
+// whom from its own observation, with no query sent and no match computed by the supporters.
+#include "methods.hpp"
+#include "when2com.hpp"
+
+namespace mapsim::bench {
+
+std::shared_ptr<Method> make_when2com_no_hcom(const NetworkOptions& options) {
+  return std::make_shared<When2com>(options, HandshakeVariant{.exclude_self = false, .local_only = true, .inference = Selection::kActivated});
+}
+
+}  // namespace mapsim::bench

@@ -1,0 +1,117 @@
+#include "mapsim/benchmark/network.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace mapsim::bench {
+
+namespace nn = torch::nn;
+namespace F = torch::nn::functional;
+
+int64_t scaled(int64_t channels, double width) {
+  return std::max<int64_t>(4, static_cast<int64_t>(std::lround(static_cast<double>(channels) * width)));
+}
+
+namespace {
+
+nn::Conv2d conv3x3(int64_t in, int64_t out, int64_t stride, bool bias) {
+  return nn::Conv2d(nn::Conv2dOptions(in, out, 3).stride(stride).padding(1).bias(bias));
+}
+
+// Spatial size after a 3x3 (or 7x7) stride-2 conv with padding k/2, or a 3x3 stride-2 max pool.
+int64_t halved(int64_t size) { return (size - 1) / 2 + 1; }
+
+}  // namespace
+
+ConvBnReluImpl::ConvBnReluImpl(int64_t in, int64_t out, int64_t stride)
+    : conv_(register_module("conv", conv3x3(in, out, stride, false))),
+      bn_(register_module("bn", nn::BatchNorm2d(out))) {}
+
+torch::Tensor ConvBnReluImpl::forward(const torch::Tensor& x) { return torch::relu(bn_(conv_(x))); }
+
+BasicBlockImpl::BasicBlockImpl(int64_t in, int64_t out, int64_t stride)
+    : conv1_(register_module("conv1", conv3x3(in, out, stride, false))),
+      conv2_(register_module("conv2", conv3x3(out, out, 1, false))),
+      bn1_(register_module("bn1", nn::BatchNorm2d(out))),
+      bn2_(register_module("bn2", nn::BatchNorm2d(out))) {
+  if (stride != 1 || in != out)
+    downsample_ = register_module("downsample", nn::Sequential(nn::Conv2d(nn::Conv2dOptions(in, out, 1).stride(stride).bias(false)),
+                                                              nn::BatchNorm2d(out)));
+}
+
+torch::Tensor BasicBlockImpl::forward(const torch::Tensor& x) {
+  torch::Tensor y = bn2_(conv2_(torch::relu(bn1_(conv1_(x)))));
+  return torch::relu(y + (downsample_ ? downsample_->forward(x) : x));
+}
+
+ResNet18Impl::ResNet18Impl(double width) {
+  const int64_t c[4] = {scaled(64, width), scaled(128, width), scaled(256, width), scaled(512, width)};
+  stem_ = register_module("stem", nn::Sequential(nn::Conv2d(nn::Conv2dOptions(3, c[0], 7).stride(2).padding(3).bias(false)),
+                                                 nn::BatchNorm2d(c[0]), nn::ReLU(),
+                                                 nn::MaxPool2d(nn::MaxPool2dOptions(3).stride(2).padding(1))));
+  nn::Sequential layers;
+  int64_t in = c[0];
+  for (int stage = 0; stage < 4; ++stage) {
+    layers->push_back(BasicBlock(in, c[stage], stage == 0 ? 1 : 2));
+    layers->push_back(BasicBlock(c[stage], c[stage], 1));
+    in = c[stage];
+  }
+  layers_ = register_module("layers", layers);
+  out_channels_ = c[3];
+}
+
+torch::Tensor ResNet18Impl::forward(const torch::Tensor& x) { return layers_->forward(stem_->forward(x)); }
+
+EncoderImpl::EncoderImpl(double width) : trunk_(register_module("trunk", ResNet18(width))) {
+  channels_ = trunk_->out_channels();
+  squeezer_ = register_module("squeezer", ConvBnRelu(channels_, channels_));
+}
+
+torch::Tensor EncoderImpl::forward(const torch::Tensor& x) { return squeezer_(trunk_(x)); }
+
+SegmentationDecoderImpl::SegmentationDecoderImpl(int64_t in, int64_t classes, double width)
+    : conv1_(register_module("conv1", conv3x3(in, scaled(256, width), 1, true))),
+      conv2_(register_module("conv2", conv3x3(scaled(256, width), classes, 1, true))) {}
+
+torch::Tensor SegmentationDecoderImpl::forward(const torch::Tensor& features, int64_t height, int64_t width) {
+  const torch::Tensor coarse = conv2_(torch::relu(conv1_(features)));  // (M, classes, h, w)
+  return F::interpolate(coarse, F::InterpolateFuncOptions()
+                                    .size(std::vector<int64_t>{height, width})
+                                    .mode(torch::kBilinear)
+                                    .align_corners(false));  // (M, classes, H, W)
+}
+
+ClassifierImpl::ClassifierImpl(int64_t in, int64_t classes, double width)
+    : fc1_(register_module("fc1", nn::Linear(in, scaled(256, width)))),
+      fc2_(register_module("fc2", nn::Linear(scaled(256, width), classes))) {}
+
+torch::Tensor ClassifierImpl::forward(const torch::Tensor& features) {
+  const torch::Tensor pooled = features.mean({2, 3});  // (M, C)
+  return fc2_(torch::relu(fc1_(pooled)));
+}
+
+KeyQueryImpl::KeyQueryImpl(double width, int64_t input_height, int64_t input_width, int64_t query_size, int64_t key_size)
+    : trunk_(register_module("trunk", ResNet18(width))) {
+  const int64_t c = trunk_->out_channels(), half = c / 2;
+  convs_ = register_module("convs", nn::Sequential(ConvBnRelu(c, c), ConvBnRelu(c, half), ConvBnRelu(half, half, 2),
+                                                   ConvBnRelu(half, half), ConvBnRelu(half, half, 2)));
+  // The trunk divides by 32 (five stride-2 steps), the convs by 4 more.
+  int64_t h = input_height, w = input_width;
+  for (int k = 0; k < 7; ++k) {
+    h = halved(h);
+    w = halved(w);
+  }
+  const int64_t flat = half * h * w;
+  const auto mlp = [&](int64_t out) {
+    return nn::Sequential(nn::Linear(flat, 256), nn::ReLU(), nn::Linear(256, 128), nn::ReLU(), nn::Linear(128, out));
+  };
+  query_ = register_module("query", mlp(query_size));
+  key_ = register_module("key", mlp(key_size));
+}
+
+std::pair<torch::Tensor, torch::Tensor> KeyQueryImpl::forward(const torch::Tensor& x) {
+  const torch::Tensor flat = convs_->forward(trunk_(x)).flatten(1);  // (M, C/2 h w)
+  return {query_->forward(flat), key_->forward(flat)};
+}
+
+}  // namespace mapsim::bench

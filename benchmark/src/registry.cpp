@@ -1,0 +1,40 @@
+#include <fmt/format.h>
+
+#include "mapsim/common/error.hpp"
+#include "methods/methods.hpp"
+
+namespace mapsim::bench {
+
+// The order is the results table's: references first, then fully connected, then the learned groups.
+const std::vector<MethodInfo>& method_registry() {
+  static const std::vector<MethodInfo> methods = {
+      {"allnorm", "single agent on clean data (upper reference)", false, make_allnorm},
+      {"nocom", "single agent on degraded data, no communication (OccDeg, lower reference)", false, make_nocom},
+      {"catall", "concatenates every agent's features (fully connected)", false, make_catall},
+      {"auxattend", "attention over the others from their keys only, no query", false, make_auxattend},
+      {"commnet", "mean of the others' features, two communication steps", false, make_commnet},
+      {"vain", "exponential-kernel attention over the others", false, make_vain},
+      {"tarmac", "signature/query scaled dot-product attention over the others", false, make_tarmac},
+      {"mvcnn", "element-wise max over every view (3D shapes only)", true, make_mvcnn},
+      {"randcom", "own features with one random other agent's", false, make_randcom},
+      {"who2com", "handshake, argmax of exactly one other agent", false, make_who2com},
+      {"when2com_no_hcom", "When2com with keys and queries from the own observation only", false, make_when2com_no_hcom},
+      {"when2com", "handshake, general attention, activated pruning", false, make_when2com},
+  };
+  return methods;
+}
+
+const MethodInfo& find_method(const std::string& name) {
+  std::vector<std::string> names;
+  for (const MethodInfo& m : method_registry()) {
+    if (m.name == name) return m;
+    names.push_back(m.name);
+  }
+  throw_error("unknown method '{}' (known: {})", name, fmt::join(names, ", "));
+}
+
+std::shared_ptr<Method> make_method(const std::string& name, const NetworkOptions& options) {
+  return find_method(name).make(options);
+}
+
+}  // namespace mapsim::bench

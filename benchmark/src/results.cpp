@@ -1,0 +1,132 @@
+// The run's result files: results.json (one entry per method), results.csv and results.md.
+#include <cmath>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "mapsim/benchmark/bench.hpp"
+#include "mapsim/common/error.hpp"
+#include "mapsim/common/io.hpp"
+
+namespace mapsim::bench {
+
+namespace {
+
+using nlohmann::json;
+
+// NaN (a figure that does not apply) is written as null and read back as NaN.
+json number(double v) { return std::isnan(v) ? json(nullptr) : json(v); }
+double number(const json& j, const char* key) {
+  return j.contains(key) && j.at(key).is_number() ? j.at(key).get<double>() : std::nan("");
+}
+
+json to_json(const MethodResult& r, bool segmentation) {
+  json j = {{"links", number(r.links)},
+            {"mbpf", number(r.mbpf)},
+            {"when2com_acc", number(r.when2com_acc)},
+            {"grouping_acc", number(r.grouping_acc)},
+            {"first_loss", number(r.first_loss)},
+            {"last_loss", number(r.last_loss)},
+            {"train_images_per_s", number(r.train_images_per_s)},
+            {"train_seconds", number(r.train_seconds)},
+            {"best_step", r.best_step}};
+  if (segmentation) {
+    j["miou_noisy"] = number(r.miou_noisy);
+    j["miou_normal"] = number(r.miou_normal);
+    j["miou_avg"] = number(r.miou_avg);
+  } else {
+    j["accuracy"] = number(r.accuracy);
+    j["accuracy_normal"] = number(r.accuracy_normal);
+  }
+  return j;
+}
+
+std::string percent(double v) { return std::isnan(v) ? "-" : fmt::format("{:.2f}", 100 * v); }
+std::string plain(double v, int digits) { return std::isnan(v) ? "-" : fmt::format("{:.{}f}", v, digits); }
+
+}  // namespace
+
+void write_method_result(const fs::path& path, const MethodResult& r) {
+  // Every field, so that a resumed run reads back whichever applies.
+  json j = to_json(r, true);
+  j["accuracy"] = number(r.accuracy);
+  j["accuracy_normal"] = number(r.accuracy_normal);
+  j["method"] = r.method;
+  write_text_atomic(path, j.dump(2) + "\n");
+}
+
+MethodResult read_method_result(const fs::path& path) {
+  json j;
+  try {
+    j = json::parse(read_text(path));
+  } catch (const json::exception& e) {
+    throw_error("{}: not valid JSON ({}); delete it to run the method again", path.string(), e.what());
+  }
+  MethodResult r;
+  r.method = j.value("method", "");
+  r.miou_noisy = number(j, "miou_noisy");
+  r.miou_normal = number(j, "miou_normal");
+  r.miou_avg = number(j, "miou_avg");
+  r.accuracy = number(j, "accuracy");
+  r.accuracy_normal = number(j, "accuracy_normal");
+  r.links = number(j, "links");
+  r.mbpf = number(j, "mbpf");
+  r.when2com_acc = number(j, "when2com_acc");
+  r.grouping_acc = number(j, "grouping_acc");
+  r.first_loss = number(j, "first_loss");
+  r.last_loss = number(j, "last_loss");
+  r.train_images_per_s = number(j, "train_images_per_s");
+  r.train_seconds = number(j, "train_seconds");
+  r.best_step = j.value("best_step", int64_t{0});
+  return r;
+}
+
+std::string results_markdown(const DatasetIndex& index, const std::vector<MethodResult>& results) {
+  const bool segmentation = index.task == Task::kSegmentation;
+  std::string md = fmt::format("## {} ({} agents, {})\n\n", index.case_name, index.num_agents(),
+                               segmentation ? "mIoU, %" : "accuracy, %");
+  if (segmentation) {
+    md += "| Model | Bandwidth (MBpf / # of links) | Noisy | Normal | Avg. | WhenToCom | Grouping |\n";
+    md += "|---|---|---|---|---|---|---|\n";
+    for (const MethodResult& r : results)
+      md += fmt::format("| {} | {} / {} | {} | {} | {} | {} | {} |\n", r.method, plain(r.mbpf, 3), plain(r.links, 2),
+                        percent(r.miou_noisy), percent(r.miou_normal), percent(r.miou_avg), percent(r.when2com_acc),
+                        percent(r.grouping_acc));
+  } else {
+    // The paper's table 3 gives links as a fraction of full connectivity.
+    md += "| Model | Bandwidth (links / MBpf) | Degraded | Normal |\n|---|---|---|---|\n";
+    for (const MethodResult& r : results)
+      md += fmt::format("| {} | {} / {} | {} | {} |\n", r.method, plain(r.links / static_cast<double>(index.num_agents() - 1), 3),
+                        plain(r.mbpf, 3), percent(r.accuracy), percent(r.accuracy_normal));
+  }
+  return md;
+}
+
+void write_results(const fs::path& dir, const DatasetIndex& index, const BenchConfig& config,
+                   const std::vector<MethodResult>& results) {
+  const bool segmentation = index.task == Task::kSegmentation;
+  json methods = json::object();
+  for (const MethodResult& r : results) methods[r.method] = to_json(r, segmentation);
+  const json all = {{"case", index.case_name},
+                    {"dataset", index.root.string()},
+                    {"input_size", {config.input_width, config.input_height}},
+                    {"iterations", config.iterations},
+                    {"methods", methods}};
+  write_text_atomic(dir / "results.json", all.dump(2) + "\n");
+
+  std::string csv = segmentation ? "method,miou_noisy,miou_normal,miou_avg,links,mbpf,when2com_acc,grouping_acc,train_images_per_s\n"
+                                 : "method,accuracy,accuracy_normal,links,mbpf,train_images_per_s\n";
+  const auto cell = [](double v) { return std::isnan(v) ? std::string() : fmt::format("{:.6g}", v); };
+  for (const MethodResult& r : results) {
+    if (segmentation)
+      csv += fmt::format("{},{},{},{},{},{},{},{},{}\n", r.method, cell(r.miou_noisy), cell(r.miou_normal), cell(r.miou_avg),
+                         cell(r.links), cell(r.mbpf), cell(r.when2com_acc), cell(r.grouping_acc), cell(r.train_images_per_s));
+    else
+      csv += fmt::format("{},{},{},{},{},{}\n", r.method, cell(r.accuracy), cell(r.accuracy_normal), cell(r.links), cell(r.mbpf),
+                         cell(r.train_images_per_s));
+  }
+  write_text_atomic(dir / "results.csv", csv);
+  write_text_atomic(dir / "results.md", results_markdown(index, results));
+}
+
+}  // namespace mapsim::bench

@@ -1,0 +1,365 @@
+// Training, validation and test of one method, with resumable checkpoints; and the whole run.
+#include <torch/torch.h>
+
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include <fmt/format.h>
+
+#include "mapsim/benchmark/bench.hpp"
+#include "mapsim/benchmark/loader.hpp"
+#include "mapsim/benchmark/method.hpp"
+#include "mapsim/benchmark/metrics.hpp"
+#include "mapsim/common/error.hpp"
+#include "mapsim/common/io.hpp"
+
+namespace mapsim::bench {
+
+MethodResult read_method_result(const fs::path& path);  // results.cpp
+void write_method_result(const fs::path& path, const MethodResult& result);
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+
+torch::Device pick_device() { return torch::cuda::is_available() ? torch::Device(torch::kCUDA) : torch::Device(torch::kCPU); }
+
+NetworkOptions network_options(const DatasetIndex& index, const BenchConfig& c) {
+  NetworkOptions o;
+  o.task = index.task;
+  o.agents = index.num_agents();
+  o.classes = index.num_classes;
+  o.input_height = c.input_height;
+  o.input_width = c.input_width;
+  o.width = c.width;
+  o.query_size = index.case_name == "srms" ? c.srms_query_size : c.query_size;
+  o.key_size = c.key_size;
+  o.delta = c.delta;
+  o.scale_by_sqrt_k = c.scale_by_sqrt_k;
+  return o;
+}
+
+// Seeds RandCom's draws per training step and per evaluation batch, disjointly.
+uint64_t step_seed(const BenchConfig& c, int64_t step) { return c.seed * 2654435761ULL + static_cast<uint64_t>(step); }
+uint64_t eval_seed(const BenchConfig& c, size_t batch) { return ~step_seed(c, static_cast<int64_t>(batch)); }
+
+torch::Tensor scored_agents_tensor(const DatasetIndex& index, const torch::Device& device) {
+  std::vector<int64_t> agents;
+  const std::vector<bool> scored = index.scored_agents();
+  for (size_t a = 0; a < scored.size(); ++a)
+    if (scored[a]) agents.push_back(static_cast<int64_t>(a));
+  return torch::tensor(agents, torch::kInt64).to(device);
+}
+
+// Cross-entropy over the scored agents: per pixel for segmentation, per agent for shapes.
+torch::Tensor loss_of(const MethodOutput& out, const torch::Tensor& labels, const torch::Tensor& agents) {
+  const torch::Tensor logits = out.logits.index_select(1, agents).flatten(0, 1);  // (M, classes[, H, W])
+  return torch::nn::functional::cross_entropy(logits, labels.index_select(1, agents).flatten(0, 1));
+}
+
+struct Evaluation {
+  explicit Evaluation(int classes) : noisy(classes), normal(classes) {}
+  ConfusionMatrix noisy, normal;  // agents whose own view is degraded, and the others
+  SelectionStats selection;
+
+  // One number to pick the best checkpoint: the mean of the noisy and normal figures present.
+  double score(Task task) const {
+    const auto figure = [&](const ConfusionMatrix& m) { return task == Task::kSegmentation ? m.mean_iou() : m.accuracy(); };
+    const double a = figure(noisy), b = figure(normal);
+    if (std::isnan(a)) return std::isnan(b) ? 0 : b;
+    return std::isnan(b) ? a : (a + b) / 2;
+  }
+};
+
+Evaluation evaluate(Method& model, const DatasetIndex& index, const std::vector<size_t>& frames, const BenchConfig& c,
+                    const torch::Device& device) {
+  torch::NoGradGuard no_grad;
+  model.eval();
+  Evaluation e(index.num_classes);
+  const std::vector<bool> scored = index.scored_agents();
+  Prefetcher batches(index, evaluation_plan(frames, c.eval_batch),
+                     LoadOptions{c.input_width, c.input_height, !model.clean_data()});
+  size_t k = 0;
+  while (std::optional<Batch> b = batches.next()) {
+    const MethodOutput out = model.forward(b->images.to(device), {model.inference_selection(), eval_seed(c, k++)});
+    const torch::Tensor predicted = out.logits.argmax(2).cpu();  // (B, N, H, W) or (B, N)
+    const int64_t batch = predicted.size(0), agents = predicted.size(1);
+    for (int64_t i = 0; i < batch; ++i)
+      for (int64_t a = 0; a < agents; ++a) {
+        if (!scored[static_cast<size_t>(a)]) continue;
+        ConfusionMatrix& m = b->degraded[i][a].item<bool>() ? e.noisy : e.normal;
+        m.add(b->labels[i][a], predicted[i][a]);
+      }
+    e.selection.add(out.attention, out.kept, b->degraded, b->link, scored);
+  }
+  model.train();
+  return e;
+}
+
+// Everything a resumed run needs besides the weights and the optimiser.
+struct TrainState {
+  int64_t step = 0;
+  double best_score = -1;
+  int64_t best_step = 0;
+  std::vector<double> losses;  // one per step
+  double timed_seconds = 0;    // training steps after the warm-up, for images/s
+  int64_t timed_images = 0;
+};
+
+void save_checkpoint(const fs::path& path, const std::string& method, const std::string& config, Method& model,
+                     torch::optim::Adam& optimizer, const TrainState& s) {
+  torch::serialize::OutputArchive archive, weights, adam;
+  archive.write("method", c10::IValue(method));
+  archive.write("config", c10::IValue(config));
+  archive.write("step", c10::IValue(s.step));
+  archive.write("best_score", c10::IValue(s.best_score));
+  archive.write("best_step", c10::IValue(s.best_step));
+  archive.write("losses", torch::tensor(s.losses, torch::kDouble));
+  archive.write("timed_seconds", c10::IValue(s.timed_seconds));
+  archive.write("timed_images", c10::IValue(s.timed_images));
+  model.save(weights);
+  optimizer.save(adam);
+  archive.write("model", weights);
+  archive.write("optimizer", adam);
+  const fs::path tmp = path.string() + ".tmp";
+  archive.save_to(tmp.string());
+  fs::rename(tmp, path);
+}
+
+// Restores the weights (and, given `optimizer` and `state`, the rest); every mismatch names the file.
+void load_checkpoint(const fs::path& path, const std::string& method, const std::string& config, Method& model,
+                     const torch::Device& device, torch::optim::Adam* optimizer, TrainState* state) {
+  torch::serialize::InputArchive archive;
+  try {
+    archive.load_from(path.string(), device);
+  } catch (const c10::Error&) {
+    throw_error("{}: not a readable checkpoint (truncated or corrupt); delete it to start the method again", path.string());
+  }
+  try {
+    c10::IValue value;
+    archive.read("method", value);
+    if (value.toStringRef() != method)
+      throw_error("{}: a checkpoint of method '{}', not '{}'", path.string(), value.toStringRef(), method);
+    archive.read("config", value);
+    if (value.toStringRef() != config) throw_error("{}: written with another configuration than this run's", path.string());
+    torch::serialize::InputArchive weights;
+    archive.read("model", weights);
+    model.load(weights);
+    if (!optimizer) return;
+    torch::serialize::InputArchive adam;
+    archive.read("optimizer", adam);
+    optimizer->load(adam);
+    archive.read("step", value);
+    state->step = value.toInt();
+    archive.read("best_score", value);
+    state->best_score = value.toDouble();
+    archive.read("best_step", value);
+    state->best_step = value.toInt();
+    archive.read("timed_seconds", value);
+    state->timed_seconds = value.toDouble();
+    archive.read("timed_images", value);
+    state->timed_images = value.toInt();
+    torch::Tensor losses;
+    archive.read("losses", losses);
+    losses = losses.cpu().contiguous();
+    state->losses.assign(losses.data_ptr<double>(), losses.data_ptr<double>() + losses.numel());
+  } catch (const c10::Error& e) {
+    throw_error("{}: not a checkpoint of this method ({})", path.string(), e.what_without_backtrace());
+  }
+}
+
+// Test-only fault injection (like the generator's): MAPSIM_TEST_KILL_AT=K kills the process with SIGKILL
+// right after training step K, counted over the whole process.
+void maybe_kill_for_test() {
+  static const long kill_at = [] {
+    const char* value = std::getenv("MAPSIM_TEST_KILL_AT");
+    return value ? std::atol(value) : 0L;
+  }();
+  static long steps = 0;
+  if (kill_at > 0 && ++steps >= kill_at) std::raise(SIGKILL);
+}
+
+void append_log(const TrainControl& control, const std::string& line) {
+  if (control.log.empty()) return;
+  std::ofstream log(control.log, std::ios::app);
+  log << line << "\n";
+  if (!log) throw_error("{}: cannot append to the log", control.log.string());
+}
+
+std::vector<size_t> first(std::vector<size_t> frames, int64_t count) {
+  if (count > 0 && static_cast<int64_t>(frames.size()) > count) frames.resize(static_cast<size_t>(count));
+  return frames;
+}
+
+double mean_of(const std::vector<double>& v, size_t begin, size_t end) {
+  double sum = 0;
+  for (size_t k = begin; k < end; ++k) sum += v[k];
+  return end > begin ? sum / static_cast<double>(end - begin) : std::nan("");
+}
+
+}  // namespace
+
+MethodResult train_method(const DatasetIndex& index, const std::string& name, const BenchConfig& c, const fs::path& dir,
+                          const TrainControl& control) {
+  const MethodInfo& info = find_method(name);
+  if (info.shapes_only && index.task != Task::kClassification)
+    throw_error("--methods: '{}' is for the 3D-shape case only, not {}", name, index.case_name);
+  const std::vector<size_t> train = index.split_frames("train");
+  const std::vector<size_t> val = first(index.split_frames("val"), c.val_frames);
+  std::vector<size_t> test = first(index.split_frames("test"), c.test_frames);
+  if (train.empty()) throw_error("{}: no frames in the train split", index.root.string());
+  if (test.empty()) {  // a tiny dataset (a CI one) may fly train edges only: the figures say so in the log
+    test = first(train, c.test_frames);
+    append_log(control, fmt::format("{}: no test frames, {} is tested on the train split", index.root.string(), name));
+  }
+
+  const torch::Device device = pick_device();
+  torch::manual_seed(c.seed);
+  const std::shared_ptr<Method> model = info.make(network_options(index, c));
+  model->to(device);
+  torch::optim::Adam optimizer(model->parameters(), torch::optim::AdamOptions(c.learning_rate));
+  const std::string config = to_yaml(c) + "case: " + index.case_name + "\n";
+  fs::create_directories(dir);
+  const fs::path last = dir / "last.pt", best = dir / "best.pt";
+  TrainState s;
+  if (control.resume && fs::exists(last)) load_checkpoint(last, name, config, *model, device, &optimizer, &s);
+
+  const torch::Tensor agents = scored_agents_tensor(index, device);
+  const int64_t images_per_step = static_cast<int64_t>(c.batch) * index.num_agents();
+  if (s.step < c.iterations) {
+    model->train();
+    Prefetcher batches(index, training_plan(train, c.batch, s.step, c.iterations, c.seed),
+                       LoadOptions{c.input_width, c.input_height, !model->clean_data()});
+    double recent_images_per_s = 0;
+    while (std::optional<Batch> b = batches.next()) {
+      const auto start = Clock::now();
+      const MethodOutput out = model->forward(b->images.to(device), {Selection::kSoft, step_seed(c, s.step)});
+      const torch::Tensor loss = loss_of(out, b->labels.to(device), agents);
+      optimizer.zero_grad();
+      loss.backward();
+      optimizer.step();
+      s.losses.push_back(loss.item<double>());
+      ++s.step;
+      const double step_s = seconds_since(start);
+      recent_images_per_s = static_cast<double>(images_per_step) / step_s;
+      if (s.step > 2) {  // the first steps allocate and tune
+        s.timed_seconds += step_s;
+        s.timed_images += images_per_step;
+      }
+      if (!control.quiet)
+        std::fprintf(stderr, "\r%-16s %7lld/%lld  loss %.4f  %.1f images/s   ", name.c_str(), static_cast<long long>(s.step),
+                     static_cast<long long>(c.iterations), s.losses.back(), recent_images_per_s);
+      if (s.step % c.eval_every == 0 || s.step == c.iterations) {
+        double score = s.best_score;
+        if (!val.empty()) score = evaluate(*model, index, val, c, device).score(index.task);
+        const bool better = val.empty() || score > s.best_score;
+        if (better) {
+          s.best_score = score;
+          s.best_step = s.step;
+          save_checkpoint(best, name, config, *model, optimizer, s);
+        }
+        append_log(control, fmt::format("{} step {}/{} loss {:.4f} val {:.4f}{} {:.1f} images/s", name, s.step, c.iterations,
+                                        s.losses.back(), score, better ? " (best)" : "", recent_images_per_s));
+      }
+      if (s.step % c.checkpoint_every == 0 || s.step == c.iterations) save_checkpoint(last, name, config, *model, optimizer, s);
+      maybe_kill_for_test();
+    }
+    if (!control.quiet) std::fprintf(stderr, "\n");
+  }
+
+  load_checkpoint(best, name, config, *model, device, nullptr, nullptr);
+  const Evaluation e = evaluate(*model, index, test, c, device);
+  MethodResult r;
+  r.method = name;
+  r.miou_noisy = e.noisy.mean_iou();
+  r.miou_normal = e.normal.mean_iou();
+  r.miou_avg = (r.miou_noisy + r.miou_normal) / 2;
+  r.accuracy = e.noisy.accuracy();
+  r.accuracy_normal = e.normal.accuracy();
+  if (index.task == Task::kSegmentation) r.accuracy = r.accuracy_normal = std::nan("");
+  else r.miou_noisy = r.miou_normal = r.miou_avg = std::nan("");
+  r.links = e.selection.links();
+  const int64_t feature_floats = model->feature_channels() * ((c.input_height - 1) / 32 + 1) * ((c.input_width - 1) / 32 + 1);
+  r.mbpf = megabytes_per_frame(r.links, feature_floats, model->message_cost(), index.num_agents());
+  r.when2com_acc = e.selection.when2com_acc();
+  r.grouping_acc = e.selection.grouping_acc();
+  const size_t tenth = std::max<size_t>(1, s.losses.size() / 10);
+  r.first_loss = mean_of(s.losses, 0, tenth);
+  r.last_loss = mean_of(s.losses, s.losses.size() - tenth, s.losses.size());
+  r.train_images_per_s = s.timed_seconds > 0 ? static_cast<double>(s.timed_images) / s.timed_seconds : std::nan("");
+  r.train_seconds = s.timed_seconds;
+  r.best_step = s.best_step;
+  append_log(control, fmt::format("{} test: best step {}, {:.1f} training images/s", name, r.best_step, r.train_images_per_s));
+  write_method_result(dir / "result.json", r);
+  return r;
+}
+
+std::vector<MethodResult> run_benchmark(const BenchOptions& o) {
+  // Everything that can be refused is checked before the run folder is touched.
+  BenchConfig c = preset_config(o.preset);
+  if (!o.config.empty()) apply_config_file(c, o.config);
+  const DatasetIndex index = read_dataset(o.data);
+  if (o.split != index.case_name)
+    throw_error("--split {}: {} holds the '{}' case", o.split, o.data.string(), index.case_name);
+  std::vector<std::string> methods;
+  if (o.methods == "all") {
+    for (const MethodInfo& m : method_registry())
+      if (!m.shapes_only || index.task == Task::kClassification) methods.push_back(m.name);
+  } else {
+    std::string name;
+    std::istringstream list(o.methods);
+    while (std::getline(list, name, ',')) {
+      try {
+        const MethodInfo& m = find_method(name);
+        if (m.shapes_only && index.task != Task::kClassification)
+          throw_error("'{}' is for the 3D-shape case only, not {}", name, index.case_name);
+      } catch (const Error& e) {
+        throw_error("--methods: {}", e.what());
+      }
+      methods.push_back(name);
+    }
+    if (methods.empty()) throw_error("--methods: no method named");
+  }
+  const std::string header = fmt::format("# mapsim bench --data {} --split {} --methods {} --preset {}{}\n", o.data.string(),
+                                         o.split, o.methods, o.preset, o.config.empty() ? "" : " --config " + o.config.string());
+  const std::string config_text = header + to_yaml(c);
+  const fs::path config_path = o.out / "config.yaml";
+  if (o.resume) {
+    if (!fs::exists(config_path)) throw_error("--resume: {} has no config.yaml (not a run folder)", o.out.string());
+    if (read_text(config_path) != config_text)
+      throw_error("--resume: {} was written by another command or configuration", config_path.string());
+  } else if (fs::exists(o.out) && !(fs::is_directory(o.out) && fs::is_empty(o.out))) {
+    throw_error("--out: {} is not empty (give --resume to continue the run in it)", o.out.string());
+  }
+
+  at::set_num_threads(o.threads > 0 ? o.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
+  ensure_writable_dir(o.out);
+  if (!o.resume) write_text_atomic(config_path, config_text);
+  const TrainControl control{o.resume, o.quiet, o.out / "log.txt"};
+  append_log(control, fmt::format("{} on {}, {} thread(s){}", pick_device().is_cuda() ? "CUDA" : "CPU", o.data.string(),
+                                  at::get_num_threads(), o.resume ? ", resumed" : ""));
+  std::vector<MethodResult> results;
+  try {
+    for (const std::string& name : methods) {
+      const fs::path dir = o.out / name;
+      if (o.resume && fs::exists(dir / "result.json"))
+        results.push_back(read_method_result(dir / "result.json"));
+      else
+        results.push_back(train_method(index, name, c, dir, control));
+    }
+  } catch (const c10::Error& e) {
+    throw_error("torch: {}", e.what_without_backtrace());
+  }
+  write_results(o.out, index, c, results);
+  return results;
+}
+
+}  // namespace mapsim::bench

@@ -1,0 +1,49 @@
+// The run configuration: presets, the example file, strict keys.
+#include <gtest/gtest.h>
+
+#include "mapsim/benchmark/bench.hpp"
+#include "mapsim/common/error.hpp"
+#include "mapsim/common/io.hpp"
+#include "test_support.hpp"
+
+namespace mapsim::bench {
+namespace {
+
+TEST(BenchConfig, ExampleFileHoldsTheCpuPreset) {
+  BenchConfig c = preset_config("smoke");
+  apply_config_file(c, mapsim::test::source_dir() / "benchmark/examples/bench.yaml");
+  EXPECT_EQ(to_yaml(c), to_yaml(preset_config("cpu")));
+}
+
+TEST(BenchConfig, PaperPresetIsSpecSectionNine) {
+  const BenchConfig c = preset_config("paper");
+  EXPECT_EQ(c.input_width, 512);
+  EXPECT_EQ(c.width, 1.0);
+  EXPECT_EQ(c.batch, 2);
+  EXPECT_EQ(c.iterations, 200000);
+  EXPECT_EQ(c.learning_rate, 1e-5);
+  EXPECT_EQ(c.seed, 1337u);
+  EXPECT_EQ(c.query_size, 32);
+  EXPECT_EQ(c.key_size, 1024);
+  EXPECT_EQ(c.srms_query_size, 8);
+}
+
+TEST(BenchConfig, UnknownKeyNamesFileAndKey) {
+  mapsim::test::TempDir dir;
+  write_text_atomic(dir / "bad.yaml", "iterations: 5\nlearning_rat: 0.1\n");
+  BenchConfig c;
+  try {
+    apply_config_file(c, dir / "bad.yaml");
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("bad.yaml"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("learning_rat"), std::string::npos) << e.what();
+  }
+}
+
+TEST(BenchConfig, UnknownPresetNamesTheFlag) {
+  EXPECT_THROW(preset_config("fast"), Error);
+}
+
+}  // namespace
+}  // namespace mapsim::bench

@@ -1,0 +1,176 @@
+// Training learns and is reproducible; `mapsim bench` resumes a killed run to the same result and
+// refuses bad input with one line naming the culprit, overwriting nothing.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <csignal>
+#include <cstdlib>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+#include "bench_fixtures.hpp"
+#include "mapsim/benchmark/bench.hpp"
+#include "mapsim/common/io.hpp"
+#include "test_support.hpp"
+
+namespace mapsim::bench {
+namespace {
+
+using mapsim::test::run_mapsim;
+using mapsim::test::TempDir;
+
+BenchConfig tiny_config() {
+  BenchConfig c = preset_config("smoke");
+  c.iterations = 30;
+  c.learning_rate = 3e-3;
+  c.eval_every = 10;
+  c.checkpoint_every = 10;
+  c.val_frames = 0;
+  c.test_frames = 0;
+  return c;
+}
+
+TEST(Training, FixedSeedRunLearnsAndBeatsChance) {
+  TempDir dir;
+  test::write_fixture(dir / "data");
+  const DatasetIndex index = read_dataset(dir / "data");
+  const MethodResult r = train_method(index, "nocom", tiny_config(), dir / "run", {.quiet = true, .log = {}});
+  EXPECT_LT(r.last_loss, 0.5 * r.first_loss);
+  // Four equally likely flat classes: a constant guess has mIoU of at most 1/4 on clean agents.
+  EXPECT_GT(r.miou_normal, 0.6);
+  EXPECT_TRUE(std::isnan(r.accuracy));
+  EXPECT_DOUBLE_EQ(r.links, 0.0);
+  EXPECT_TRUE(fs::exists(dir / "run/best.pt") && fs::exists(dir / "run/last.pt") && fs::exists(dir / "run/result.json"));
+}
+
+TEST(Training, SameSeedGivesTheSameResult) {
+  TempDir dir;
+  test::write_fixture(dir / "data");
+  const DatasetIndex index = read_dataset(dir / "data");
+  const MethodResult a = train_method(index, "randcom", tiny_config(), dir / "a", {.quiet = true, .log = {}});
+  const MethodResult b = train_method(index, "randcom", tiny_config(), dir / "b", {.quiet = true, .log = {}});
+  EXPECT_EQ(a.last_loss, b.last_loss);
+  EXPECT_EQ(a.miou_noisy, b.miou_noisy);
+  EXPECT_EQ(a.miou_normal, b.miou_normal);
+  EXPECT_EQ(a.links, 1.0);
+}
+
+TEST(Training, ShapesClassifierLearns) {
+  TempDir dir;
+  test::write_fixture(dir / "data", {.case_name = "shapes"});
+  const DatasetIndex index = read_dataset(dir / "data");
+  const MethodResult r = train_method(index, "allnorm", tiny_config(), dir / "run", {.quiet = true, .log = {}});
+  EXPECT_GT(r.accuracy_normal, 0.5);  // chance is 1/4
+  EXPECT_TRUE(std::isnan(r.miou_avg));
+}
+
+// The CLI runs below share one fixture and config.
+class BenchCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    test::write_fixture(dir_ / "data");
+    write_text_atomic(dir_ / "bench.yaml", "iterations: 6\neval_every: 3\ncheckpoint_every: 2\n");
+  }
+  std::vector<std::string> args(const std::string& out, const std::string& methods = "when2com") const {
+    return {"bench", "--data", (dir_ / "data").string(), "--split", "mrms", "--methods", methods, "--preset", "smoke",
+            "--config", (dir_ / "bench.yaml").string(), "--out", (dir_ / out).string(), "--threads", "1", "--quiet"};
+  }
+  static nlohmann::json metrics(const fs::path& results) {
+    nlohmann::json j = nlohmann::json::parse(read_text(results));
+    for (auto& [name, m] : j["methods"].items())
+      for (const char* timing : {"train_images_per_s", "train_seconds"}) m.erase(timing);
+    return j["methods"];
+  }
+  TempDir dir_;
+};
+
+TEST_F(BenchCli, ResumedAfterAKillGivesTheSameMetrics) {
+  const auto whole = run_mapsim(args("whole"));
+  ASSERT_EQ(whole.exit_code, 0) << whole.err;
+  for (const char* file : {"config.yaml", "log.txt", "results.json", "results.csv", "results.md", "when2com/best.pt"})
+    EXPECT_TRUE(fs::exists(dir_ / "whole" / file)) << file;
+
+  setenv("MAPSIM_TEST_KILL_AT", "5", 1);  // after step 5: the last checkpoint is step 4's
+  const auto killed = run_mapsim(args("resumed"));
+  unsetenv("MAPSIM_TEST_KILL_AT");
+  ASSERT_EQ(killed.signal, SIGKILL) << killed.err;
+  EXPECT_FALSE(fs::exists(dir_ / "resumed/results.json"));
+  std::vector<std::string> resume = args("resumed");
+  resume.push_back("--resume");
+  const auto resumed = run_mapsim(resume);
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+  EXPECT_EQ(metrics(dir_ / "resumed/results.json"), metrics(dir_ / "whole/results.json"));
+}
+
+TEST_F(BenchCli, UnknownMethodIsRefusedBeforeAnythingIsWritten) {
+  const auto r = run_mapsim(args("run", "nocom,when3com"));
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("--methods: unknown method 'when3com'"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir_ / "run"));
+}
+
+TEST_F(BenchCli, MissingDatasetFileIsNamed) {
+  fs::remove(dir_ / "data/meta.json");
+  fs::remove_all(dir_ / "data/airsim-mrms-data");
+  const auto r = run_mapsim(args("run"));
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("neither meta.json nor"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir_ / "run"));
+}
+
+TEST_F(BenchCli, CorruptDatasetFileIsNamed) {
+  write_text_atomic(dir_ / "data/meta.json", "{\"case\": ");
+  const auto r = run_mapsim(args("run"));
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("meta.json: not valid JSON"), std::string::npos) << r.err;
+}
+
+TEST_F(BenchCli, NonEmptyRunFolderIsNotOverwritten) {
+  fs::create_directories(dir_ / "run");
+  write_text_atomic(dir_ / "run/notes.txt", "mine");
+  const auto r = run_mapsim(args("run"));
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("is not empty (give --resume"), std::string::npos) << r.err;
+  EXPECT_EQ(mapsim::test::list_files(dir_ / "run"), std::vector<std::string>{"notes.txt"});
+}
+
+TEST_F(BenchCli, CheckpointOfAnotherMethodIsRefused) {
+  ASSERT_EQ(run_mapsim(args("run", "nocom")).exit_code, 0);
+  // A killed when2com run whose checkpoint is nocom's.
+  fs::remove(dir_ / "run/nocom/result.json");
+  fs::create_directories(dir_ / "run/when2com");
+  fs::copy_file(dir_ / "run/nocom/last.pt", dir_ / "run/when2com/last.pt");
+  std::string config = read_text(dir_ / "run/config.yaml");
+  config.replace(config.find("--methods nocom"), 15, "--methods when2com");
+  write_text_atomic(dir_ / "run/config.yaml", config);
+  std::vector<std::string> resume = args("run");
+  resume.push_back("--resume");
+  const auto r = run_mapsim(resume);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("when2com/last.pt: a checkpoint of method 'nocom', not 'when2com'"), std::string::npos) << r.err;
+}
+
+TEST_F(BenchCli, TruncatedCheckpointIsRefused) {
+  ASSERT_EQ(run_mapsim(args("run", "nocom")).exit_code, 0);
+  fs::remove(dir_ / "run/nocom/result.json");
+  const std::vector<uint8_t> bytes = read_file(dir_ / "run/nocom/last.pt");
+  write_file_atomic(dir_ / "run/nocom/last.pt", std::span(bytes).first(bytes.size() / 2));
+  std::vector<std::string> resume = args("run", "nocom");
+  resume.push_back("--resume");
+  const auto r = run_mapsim(resume);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("nocom/last.pt: not a readable checkpoint (truncated or corrupt)"), std::string::npos) << r.err;
+  EXPECT_TRUE(fs::exists(dir_ / "run/nocom/best.pt"));
+}
+
+TEST_F(BenchCli, WrongCaseNamesTheSplitFlag) {
+  std::vector<std::string> a = args("run");
+  a[4] = "srms";
+  const auto r = run_mapsim(a);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("--split srms:"), std::string::npos) << r.err;
+}
+
+}  // namespace
+}  // namespace mapsim::bench
