@@ -1,4 +1,5 @@
 // mapsim generate: the swarm flights rendered into a dataset (SPEC sections 8 and 12).
+#include <algorithm>
 #include <cstdio>
 #include <memory>
 
@@ -6,6 +7,8 @@
 #include "mapsim/common/error.hpp"
 #include "mapsim/generator/cases.hpp"
 #include "mapsim/generator/dataset.hpp"
+
+#include <fmt/ranges.h>
 
 namespace mapsim::cli {
 
@@ -24,7 +27,10 @@ void run_generate(const GenerateFlags& f) {
   GenerateConfig config = preset_config(f.preset.empty() ? "paper" : f.preset);
   if (!f.config.empty()) apply_config_file(config, f.config);
   if (!f.case_name.empty()) {
-    if (f.case_name != "shapes") swarm_case(f.case_name);  // an unknown name fails here, naming the known ones
+    std::vector<std::string> known = swarm_case_names();
+    known.push_back("shapes");
+    if (std::find(known.begin(), known.end(), f.case_name) == known.end())
+      throw_error("--case {}: unknown (known: {})", f.case_name, fmt::join(known, ", "));
     if (f.case_name != config.case_name) config.agents.clear();  // the new case's own formation
     config.case_name = f.case_name;
   }

@@ -44,6 +44,7 @@ void run_render(const RenderFlags& f) {
   // Check everything the user gave before the (possibly long) scene build, and write nothing on error.
   Camera camera;
   if (f.K.empty()) {
+    if (!(f.fov_deg > 0 && f.fov_deg < 180)) throw_error("--fov {}: the horizontal field of view must be in (0, 180) degrees", f.fov_deg);
     camera.intrinsics = Intrinsics::from_hfov(f.width, f.height, f.fov_deg);
   } else {
     if (f.K.size() != 4) throw_error("--K: expected fx,fy,cx,cy, got {} value(s)", f.K.size());
