@@ -266,8 +266,9 @@ MethodResult train_method(const DatasetIndex& index, const std::string& name, co
           s.best_step = s.step;
           save_checkpoint(best, name, config, *model, optimizer, s);
         }
-        append_log(control, fmt::format("{} step {}/{} loss {:.4f} val {:.4f}{} {:.1f} images/s", name, s.step, c.iterations,
-                                        s.losses.back(), score, better ? " (best)" : "", recent_images_per_s));
+        const std::string val_text = val.empty() ? "no val split, the last is kept" : fmt::format("val {:.4f}{}", score, better ? " (best)" : "");
+        append_log(control, fmt::format("{} step {}/{} loss {:.4f} {} {:.1f} images/s", name, s.step, c.iterations,
+                                        s.losses.back(), val_text, recent_images_per_s));
       }
       if (s.step % c.checkpoint_every == 0 || s.step == c.iterations) save_checkpoint(last, name, config, *model, optimizer, s);
       maybe_kill_for_test();

@@ -174,3 +174,28 @@ TEST_F(BenchCli, WrongCaseNamesTheSplitFlag) {
 
 }  // namespace
 }  // namespace mapsim::bench
+
+namespace mapsim::bench {
+namespace {
+
+TEST(BenchEndToEnd, GeneratedCiDatasetRunsEveryMethodAtTheSmokePreset) {
+  mapsim::test::TempDir dir;
+  const auto generated = mapsim::test::run_mapsim(
+      {"generate", "--preset", "ci", "--case", "mrms", "--out", (dir / "data").string(), "--quiet", "--threads", "2"});
+  ASSERT_EQ(generated.exit_code, 0) << generated.err;
+  const auto bench = mapsim::test::run_mapsim({"bench", "--data", (dir / "data").string(), "--split", "mrms", "--methods", "all",
+                                               "--preset", "smoke", "--out", (dir / "run").string(), "--threads", "2", "--quiet"});
+  ASSERT_EQ(bench.exit_code, 0) << bench.err;
+  const nlohmann::json results = nlohmann::json::parse(read_text(dir / "run/results.json"));
+  EXPECT_EQ(results["case"], "mrms");
+  EXPECT_EQ(results["methods"].size(), 11u);  // every method but the shapes-only MVCNN
+  for (const auto& [name, m] : results["methods"].items()) {
+    EXPECT_TRUE(m["miou_avg"].is_number()) << name;
+    EXPECT_TRUE(m["mbpf"].is_number()) << name;
+  }
+  EXPECT_TRUE(results["methods"]["when2com"]["when2com_acc"].is_number());
+  EXPECT_NE(bench.out.find("| when2com |"), std::string::npos) << bench.out;
+}
+
+}  // namespace
+}  // namespace mapsim::bench

@@ -15,7 +15,8 @@ class AuxAttend : public Method {
     const int64_t b = f.size(0), n = f.size(1);
     const torch::Tensor score = key_(f.mean({3, 4})).view({b, 1, n}).expand({b, n, n});  // (B, N, N): column j = key of j
     const torch::Tensor attention = torch::softmax(score.masked_fill(self_mask(n, f.device()), -1e9), 2);
-    return {torch::cat({weighted_sum(attention, f), f}, 2), attention, all_others(b, n, f.device())};
+    // Every agent sends to every other: no selection, so no WhenToCom or grouping figure.
+    return {torch::cat({weighted_sum(attention, f), f}, 2), {}, all_others(b, n, f.device())};
   }
 
  private:

@@ -25,7 +25,8 @@ class TarMac : public Method {
     const torch::Tensor scores = torch::bmm(query_(pooled), signature_(pooled).transpose(1, 2)) /
                                  std::sqrt(static_cast<double>(kSignatureSize));  // (B, N, N)
     const torch::Tensor attention = torch::softmax(scores.masked_fill(self_mask(n, f.device()), -1e9), 2);
-    return {torch::cat({f, weighted_sum(attention, f)}, 2), attention, all_others(b, n, f.device())};
+    // Every agent sends to every other: no selection, so no WhenToCom or grouping figure.
+    return {torch::cat({f, weighted_sum(attention, f)}, 2), {}, all_others(b, n, f.device())};
   }
 
  private:

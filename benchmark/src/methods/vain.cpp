@@ -20,7 +20,8 @@ class Vain : public Method {
     const torch::Tensor a = embed_(f.mean({3, 4}));                                 // (B, N, A)
     const torch::Tensor distance2 = (a.unsqueeze(2) - a.unsqueeze(1)).pow(2).sum(3);  // (B, N, N)
     const torch::Tensor attention = torch::softmax((-distance2).masked_fill(self_mask(n, f.device()), -1e9), 2);
-    return {torch::cat({f, weighted_sum(attention, f)}, 2), attention, all_others(b, n, f.device())};
+    // Every agent sends to every other: no selection, so no WhenToCom or grouping figure.
+    return {torch::cat({f, weighted_sum(attention, f)}, 2), {}, all_others(b, n, f.device())};
   }
 
  private:
