@@ -63,6 +63,8 @@ void add_generate_command(CLI::App& app) {
   cmd->add_option("--threads", flags->options.threads, "Threads per process (0 = the cores, shared by the ranks of a node)")
       ->capture_default_str()
       ->check(CLI::Range(0, 1024));
+  cmd->add_flag("--force", flags->options.force,
+                "Write into a non-empty folder that is not a MAPSim dataset (its files are left alone)");
   cmd->add_option("--shard", flags->shard, "I/K: generate only frames with index % K == I (without MPI, e.g. Slurm arrays)");
   cmd->add_option("--seed", flags->seed, "Seed of the procedural city (default: the config's)");
   cmd->add_flag("--quiet", flags->options.quiet, "No progress output");

@@ -57,7 +57,7 @@ void remove_stale_temporaries(const fs::path& out) {
   for (const auto& path : stale) fs::remove(path);
 }
 
-OutputState check_output(const fs::path& out, const std::string& meta_text) {
+OutputState check_output(const fs::path& out, const std::string& meta_text, bool force) {
   check_can_create_dir(out);
   if (!fs::exists(out)) return OutputState::kNew;
   bool empty = true;
@@ -65,15 +65,17 @@ OutputState check_output(const fs::path& out, const std::string& meta_text) {
     if (!temporary_owner(entry.path().filename().string())) empty = false;
   if (empty) return OutputState::kNew;
   const fs::path meta_path = out / DatasetLayout::kMeta;
-  if (!fs::exists(meta_path))
-    throw_error("{}: not empty and not a MAPSim dataset (no {}); give a new or empty folder", out.string(),
-                DatasetLayout::kMeta);
+  if (!fs::exists(meta_path)) {
+    if (force) return OutputState::kNew;
+    throw_error("{}: not empty and not a MAPSim dataset (no {}); give a new or empty folder, or --force to write "
+                "the dataset beside what is there", out.string(), DatasetLayout::kMeta);
+  }
   const std::string existing = read_text(meta_path);
   if (existing == meta_text) return OutputState::kResume;
   nlohmann::json old_meta = nlohmann::json::parse(existing, nullptr, false);
   if (old_meta.is_discarded() || !old_meta.is_object() || old_meta.value("format", "") != kDatasetFormat)
-    throw_error("{}: not empty and its {} is not a MAPSim dataset's; give a new or empty folder", out.string(),
-                DatasetLayout::kMeta);
+    throw_error("{}: not empty and its {} is not a MAPSim dataset's; give a new or empty folder (--force never "
+                "overwrites a file)", out.string(), DatasetLayout::kMeta);
   throw_error("{}: holds a MAPSim dataset of another config ({} differs); give a new or empty folder, or the "
               "same config to resume it",
               out.string(), first_difference(old_meta, nlohmann::json::parse(meta_text), ""));

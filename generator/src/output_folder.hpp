@@ -18,8 +18,9 @@ inline constexpr const char* kDatasetFormat = "mapsim-dataset";
 enum class OutputState { kNew, kResume };
 
 // A new or empty folder is filled; one with this very dataset's meta.json is resumed; anything else is
-// refused before a file is touched.
-OutputState check_output(const fs::path& out, const std::string& meta_text);
+// refused before a file is touched, except that `force` fills a folder of other files (never one with a
+// meta.json of its own, which would be overwritten).
+OutputState check_output(const fs::path& out, const std::string& meta_text, bool force);
 
 // Leftovers of killed writers: their process is gone (a live one, even another user's, is left alone).
 void remove_stale_temporaries(const fs::path& out);

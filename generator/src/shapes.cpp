@@ -436,7 +436,7 @@ GenerateSummary generate_shapes_dataset(const GenerateConfig& config, const Gene
   Ranks ranks;
   if (options.shard && ranks.size() > 1) throw_error("--shard: not under mpirun, whose ranks already split the units");
   const Shard shard = options.shard.value_or(Shard{ranks.rank(), ranks.size()});
-  const bool resume = check_output(options.out, meta_text) == OutputState::kResume;
+  const bool resume = check_output(options.out, meta_text, options.force) == OutputState::kResume;
   // Every rank has checked the folder before any rank writes to it.
   ranks.barrier();
   if (ranks.rank() == 0 && !resume) {

@@ -165,7 +165,13 @@ const BadInput kCases[] = {
        write(d / "out" / "thesis.tex", "precious");
        return std::vector<std::string>{"generate", "--preset", "ci", "--quiet", "--out", (d / "out").string()};
      },
-     {"{dir}/out", "not a MAPSim dataset"}},
+     {"{dir}/out", "not a MAPSim dataset", "--force"}},
+    {"ForceDoesNotOverwriteAForeignMetaJson",
+     [](const fs::path& d) {
+       write(d / "out" / "meta.json", "{\"mine\": true}");
+       return std::vector<std::string>{"generate", "--preset", "ci", "--quiet", "--force", "--out", (d / "out").string()};
+     },
+     {"{dir}/out", "meta.json", "not a MAPSim dataset's"}},
     {"PreviewOfACorruptFramesJsonl",
      [](const fs::path& d) {
        write(d / "ds" / "meta.json", "{}");

@@ -60,6 +60,19 @@ TEST(GenerateCli, DatasetOfAnotherConfigIsRefusedNamingTheDifference) {
   EXPECT_EQ(read_text(dir / "ds" / "frames.jsonl"), frames);
 }
 
+TEST(GenerateCli, ForceWritesBesideForeignFilesAndLeavesThemAlone) {
+  TempDir dir;
+  fs::create_directories(dir / "ds");
+  write_text_atomic(dir / "ds" / "notes.txt", "mine");
+  ASSERT_NE(run_mapsim(generate_args(dir / "ds")).exit_code, 0);
+  const auto forced = run_mapsim(generate_args(dir / "ds", {"--force"}));
+  ASSERT_EQ(forced.exit_code, 0) << forced.err;
+  EXPECT_EQ(read_text(dir / "ds" / "notes.txt"), "mine");
+  EXPECT_TRUE(fs::exists(dir / "ds" / "frames.jsonl"));
+  // Once it holds the dataset, the same command resumes it without --force.
+  EXPECT_EQ(run_mapsim(generate_args(dir / "ds")).exit_code, 0);
+}
+
 TEST(GenerateCli, UnwritableOutputFolderIsRefused) {
   expect_user_error(run_mapsim(generate_args("/proc/mapsim-dataset")), "/proc/mapsim-dataset");
 }

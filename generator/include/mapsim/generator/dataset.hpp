@@ -26,6 +26,7 @@ struct GenerateOptions {
   int threads = 0;  // render and encode threads per process; 0 = the cores, shared by the ranks of a node
   std::optional<Shard> shard;
   bool quiet = false;  // no progress output
+  bool force = false;  // write into a non-empty folder that is not a dataset (its files are left alone)
 };
 
 struct GenerateSummary {
