@@ -53,11 +53,13 @@ fs::path existing(const fs::path& path, const fs::path& listed_in, size_t line) 
   return path;
 }
 
-// frames.jsonl paths start with their root folder ("airsim-mrms-noise-data/..."); a bare path is taken
-// relative to `default_root`, as a dataset written by another tool may do.
+// frames.jsonl paths are relative to the dataset ("airsim-mrms-noise-data/...", "views/..."); one that
+// is not there is looked for under `default_root`, as a dataset written by another tool may name them.
 fs::path resolve(const fs::path& dataset, const std::string& default_root, const std::string& relative) {
-  if (relative.rfind("airsim-", 0) == 0 || relative.rfind("native/", 0) == 0) return dataset / relative;
-  return dataset / default_root / relative;
+  const fs::path direct = dataset / relative;
+  if (fs::exists(direct)) return direct;
+  const fs::path in_root = dataset / default_root / relative;
+  return fs::exists(in_root) ? in_root : direct;
 }
 
 DatasetIndex read_native(const fs::path& dir) {
@@ -71,7 +73,12 @@ DatasetIndex read_native(const fs::path& dir) {
     throw_error("{}: case '{}' is not srms, mrms, mrmps or shapes", meta_path.string(), index.case_name);
   index.task = shapes ? Task::kClassification : Task::kSegmentation;
   for (const json& a : field<json>(meta, "agents", meta_path, 1)) index.agent_names.push_back(field<std::string>(a, "name", meta_path, 1));
-  index.num_classes = static_cast<int>(field<json>(meta, "classes", meta_path, 1).size());
+  // Class ids index the logits; a dataset may list only the classes it uses (a ci shapes set names 6 of
+  // ModelNet40's 40 by their ModelNet40 ids), so the largest id sets the count.
+  const json classes = field<json>(meta, "classes", meta_path, 1);
+  index.num_classes = static_cast<int>(classes.size());
+  for (const json& c : classes)
+    if (c.is_object() && c.contains("id")) index.num_classes = std::max(index.num_classes, field<int>(c, "id", meta_path, 1) + 1);
   const json size = field<json>(meta, "image_size", meta_path, 1);
   index.width = field<int>(size, "width", meta_path, 1);
   index.height = field<int>(size, "height", meta_path, 1);

@@ -4,6 +4,7 @@
 #include <numeric>
 #include <random>
 
+#include <opencv2/core/utility.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -114,7 +115,11 @@ std::vector<std::vector<size_t>> evaluation_plan(const std::vector<size_t>& fram
 }
 
 Prefetcher::Prefetcher(const DatasetIndex& index, std::vector<std::vector<size_t>> plan, LoadOptions options, size_t depth)
-    : index_(index), plan_(std::move(plan)), options_(options), depth_(depth), thread_([this] { run(); }) {}
+    : index_(index), plan_(std::move(plan)), options_(options), depth_(depth) {
+  // Loading runs beside training on one thread: OpenCV's own worker pool would take LibTorch's cores.
+  cv::setNumThreads(1);
+  thread_ = std::thread([this] { run(); });
+}
 
 Prefetcher::~Prefetcher() {
   {
