@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <malloc.h>
 #include <sstream>
 #include <thread>
 
@@ -205,6 +206,15 @@ double mean_of(const std::vector<double>& v, size_t begin, size_t end) {
   return end > begin ? sum / static_cast<double>(end - begin) : std::nan("");
 }
 
+// glibc hands every freed block above 128 KiB back to the OS and faults it in again on the next step;
+// keeping them in the heap more than doubles CPU training speed (docs/benchmark.md, measured).
+void keep_freed_tensors_in_the_heap() {
+#ifdef __GLIBC__
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);  // glibc's largest
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
+#endif
+}
+
 }  // namespace
 
 MethodResult train_method(const DatasetIndex& index, const std::string& name, const BenchConfig& c, const fs::path& dir,
@@ -341,6 +351,7 @@ std::vector<MethodResult> run_benchmark(const BenchOptions& o) {
     throw_error("--out: {} is not empty (give --resume to continue the run in it)", o.out.string());
   }
 
+  keep_freed_tensors_in_the_heap();
   at::set_num_threads(o.threads > 0 ? o.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
   ensure_writable_dir(o.out);
   if (!o.resume) write_text_atomic(config_path, config_text);
