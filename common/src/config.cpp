@@ -72,6 +72,10 @@ void ConfigMap::finish() const {
   if (!node_.IsMap()) return;
   std::vector<std::string> known(read_.begin(), read_.end());
   for (const auto& entry : node_) {
+    // as<std::string>() would throw YAML's own exception for a list or mapping used as a key.
+    if (entry.first.IsSequence() || entry.first.IsMap())
+      throw_error("{}: line {}: a key must be a name, not a list or mapping",
+                  key_path_.empty() ? file_ : file_ + ": " + key_path_, entry.first.Mark().line + 1);
     const auto key = entry.first.as<std::string>();
     if (!read_.contains(key)) fail(key, fmt::format("unknown key (known here: {})", fmt::join(known, ", ")));
   }

@@ -95,8 +95,10 @@ void apply_config_file(GenerateConfig& c, const std::filesystem::path& path) {
   if (world.has("grid")) {
     std::vector<double> grid;
     world.get("grid", grid);
-    if (grid.size() != 3 || grid[0] != std::floor(grid[0]) || grid[1] != std::floor(grid[1]))
-      world.fail("grid", "expected [NX, NY, SPACING_M] with integer NX and NY");
+    // Range-checked before the int casts below (as the grid graph's own 2..100 limit).
+    const auto count = [](double n) { return n == std::floor(n) && n >= 2 && n <= 100; };
+    if (grid.size() != 3 || !count(grid[0]) || !count(grid[1]))
+      world.fail("grid", "expected [NX, NY, SPACING_M] with integer NX and NY in 2..100");
     c.grid_nx = static_cast<int>(grid[0]);
     c.grid_ny = static_cast<int>(grid[1]);
     c.grid_spacing_m = grid[2];
@@ -106,8 +108,12 @@ void apply_config_file(GenerateConfig& c, const std::filesystem::path& path) {
   world.finish();
   // Files named in a config are found next to it, wherever the command runs.
   const auto beside_config = [&](std::string& file) {
-    if (!file.empty() && std::filesystem::path(file).is_relative())
-      file = std::filesystem::weakly_canonical(path.parent_path() / file).string();
+    if (!file.empty() && std::filesystem::path(file).is_relative()) {
+      // A name the system refuses (too long, ...) stays as written: opening it later names it in an Error.
+      std::error_code ec;
+      const auto full = std::filesystem::weakly_canonical(path.parent_path() / file, ec);
+      file = (ec ? (path.parent_path() / file).lexically_normal() : full).string();
+    }
   };
   if (world.has("graph") && c.graph != "reference" && c.graph != "grid") beside_config(c.graph);
   if (world.has("scene")) beside_config(c.scene);

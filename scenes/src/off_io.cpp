@@ -40,7 +40,7 @@ std::vector<std::string_view> split_tokens(std::string_view s) {
 // The meaningful lines of an OFF text: comments cut, blank lines skipped, numbered from 1.
 class OffLines {
  public:
-  OffLines(std::string_view text, const fs::path& path) : text_(text), path_(path) {}
+  OffLines(std::string_view text, const std::string& source) : text_(text), source_(source) {}
 
   // The next non-blank line, or false at the end of the text.
   bool next(std::string_view& line) {
@@ -60,7 +60,7 @@ class OffLines {
 
   template <typename... Args>
   [[noreturn]] void fail(fmt::format_string<Args...> format, Args&&... args) const {
-    throw_error("{}:{}: {}", path_.string(), number_, fmt::format(format, std::forward<Args>(args)...));
+    throw_error("{}:{}: {}", source_, number_, fmt::format(format, std::forward<Args>(args)...));
   }
 
   long long integer(std::string_view token, const char* what) const {
@@ -83,7 +83,7 @@ class OffLines {
 
  private:
   std::string_view text_;
-  const fs::path& path_;
+  const std::string& source_;
   size_t pos_ = 0;
   int number_ = 0;
 };
@@ -107,10 +107,13 @@ OffMesh read_off(const fs::path& path) {
   std::error_code ec;
   if (!fs::exists(path, ec)) throw_error("{}: no such file", path.string());
   if (!fs::is_regular_file(path, ec)) throw_error("{}: not a regular file", path.string());
-  const std::string text = read_text(path);
-  OffLines lines(text, path);
+  return parse_off(read_text(path), path.string());
+}
+
+OffMesh parse_off(std::string_view text, const std::string& source) {
+  OffLines lines(text, source);
   std::string_view line;
-  if (!lines.next(line)) throw_error("{}: empty file (expected an OFF header)", path.string());
+  if (!lines.next(line)) throw_error("{}: empty file (expected an OFF header)", source);
 
   // Header: [C][N]OFF, with the counts on the next line or, as in many ModelNet files, glued to it.
   const size_t keyword_end = std::min(line.find_first_not_of("CNOF"), line.size());
@@ -119,7 +122,7 @@ OffMesh read_off(const fs::path& path) {
     lines.fail("expected an OFF header, got '{}'", line.substr(0, 40));
   std::string_view counts_line = trim(line.substr(keyword_end));
   if (counts_line.empty() && !lines.next(counts_line))
-    throw_error("{}: truncated after the header (expected '<vertices> <faces> <edges>')", path.string());
+    throw_error("{}: truncated after the header (expected '<vertices> <faces> <edges>')", source);
   const auto counts = split_tokens(counts_line);
   if (counts.size() < 2 || counts.size() > 3)
     lines.fail("bad counts '{}': expected '<vertices> <faces> <edges>'", counts_line);
@@ -132,7 +135,7 @@ OffMesh read_off(const fs::path& path) {
       static_cast<size_t>(std::min<long long>(nv, static_cast<long long>(text.size() / 6))));
   for (long long i = 0; i < nv; ++i) {
     if (!lines.next(line))
-      throw_error("{}: truncated: {} of {} vertices, then the end of the file", path.string(), i, nv);
+      throw_error("{}: truncated: {} of {} vertices, then the end of the file", source, i, nv);
     const auto t = split_tokens(line);
     if (t.size() < 3) lines.fail("vertex {}: expected 3 coordinates, got {}", i, t.size());
     mesh.positions.emplace_back(lines.coordinate(t[0]), lines.coordinate(t[1]), lines.coordinate(t[2]));
@@ -142,7 +145,7 @@ OffMesh read_off(const fs::path& path) {
   std::vector<uint32_t> face;
   for (long long f = 0; f < nf; ++f) {
     if (!lines.next(line))
-      throw_error("{}: truncated: {} of {} faces, then the end of the file", path.string(), f, nf);
+      throw_error("{}: truncated: {} of {} faces, then the end of the file", source, f, nf);
     const auto t = split_tokens(line);
     const long long n = lines.integer(t[0], "face size");
     if (n < 3) lines.fail("face {}: a face needs at least 3 vertices, got {}", f, n);

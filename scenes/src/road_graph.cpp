@@ -22,8 +22,9 @@ Region reference_region(const Vec2d& from, const Vec2d& to) {
   return Region::kSkyscraper;
 }
 
+// Whole numbers print without a decimal point; from 2^53 on every double is whole and may not fit a long long.
 std::string number(double v) {
-  return v == std::round(v) ? fmt::format("{}", static_cast<long long>(v)) : fmt::format("{}", v);
+  return v == std::round(v) && std::abs(v) < 0x1p53 ? fmt::format("{}", static_cast<long long>(v)) : fmt::format("{}", v);
 }
 
 std::string reference_folder(const Vec2d& from, const Vec2d& to) {

@@ -39,6 +39,16 @@ TEST(Config, UnknownKeyNamesFileAndKeyPath) {
   EXPECT_NE(message.find("unknown key"), std::string::npos) << message;
 }
 
+// Found with tests/fuzz/config_fuzz: a list as a key escaped as YAML::TypedBadConversion.
+TEST(Config, ListOrMappingAsAKeyIsAnError) {
+  for (const char* text : {"sun:\n  [a, b]: 1\n", "sun:\n  {a: 1}: 2\n"}) {
+    auto map = parse(text);
+    auto sun = map.map("sun");
+    const std::string message = error_of([&] { sun.finish(); });
+    EXPECT_NE(message.find("test.yaml: sun: line 2: a key must be a name"), std::string::npos) << message;
+  }
+}
+
 TEST(Config, WrongTypeNamesTheKey) {
   auto map = parse("count: many\n");
   int count = 0;

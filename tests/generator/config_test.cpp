@@ -82,6 +82,26 @@ TEST(GenerateConfig, OutOfRangeValueNamesTheKey) {
             std::string::npos);
 }
 
+// Found by tests/fuzz/config_fuzz: a huge grid count was cast to int (UB under UBSan).
+TEST(GenerateConfig, HugeGridCountIsAnErrorNamingTheKey) {
+  TempDir dir;
+  GenerateConfig config;
+  for (const char* grid : {"[1e300, 2, 80]", "[3, .inf, 80]", "[1, 2, 80]"})
+    EXPECT_NE(error_of([&] { apply_config_file(config, write_yaml(dir, fmt::format("world:\n  grid: {}\n", grid))); })
+                  .find("world.grid"),
+              std::string::npos)
+        << grid;
+}
+
+// Found by tests/fuzz/config_fuzz: a scene name longer than the system allows threw filesystem_error.
+TEST(GenerateConfig, OverlongSceneNameIsKeptForTheReaderToName) {
+  TempDir dir;
+  GenerateConfig config;
+  const std::string name(5000, 's');
+  apply_config_file(config, write_yaml(dir, "world:\n  scene: " + name + "\n"));
+  EXPECT_NE(config.scene.find(name), std::string::npos);
+}
+
 TEST(GenerateConfig, FormationOfTheWrongSizeIsAnError) {
   TempDir dir;
   GenerateConfig config;

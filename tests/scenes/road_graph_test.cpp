@@ -90,6 +90,13 @@ TEST(RoadGraph, UnknownKeyWrongRegionAndBadJsonAreErrors) {
   EXPECT_NE(parse_error(R"({"edges": []})").find("no edges"), std::string::npos);
 }
 
+// Found by tests/fuzz/road_graph_fuzz: the folder name cast 3.3e123 to long long (UB under UBSan).
+TEST(RoadGraph, HugeCoordinateGivesAFolderName) {
+  const RoadGraph graph = parse_road_graph(R"({"edges": [{"from": [0, 0], "to": [1, 3.3e123]}]})", "g.json");
+  ASSERT_EQ(graph.edges.size(), 1u);
+  EXPECT_EQ(graph.edges[0].folder, "0_0__1_-3.3e+123");
+}
+
 TEST(RoadGraph, MissingFileIsNamed) {
   try {
     load_road_graph("/nonexistent/graph.json");

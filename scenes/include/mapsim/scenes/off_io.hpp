@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "mapsim/common/math.hpp"
@@ -27,6 +28,8 @@ void write_off(const std::filesystem::path& path, std::span<const Vec3f> positio
 // there is one) for a missing or empty file, bad counts, truncated data, out-of-range indices, or
 // non-finite coordinates.
 OffMesh read_off(const std::filesystem::path& path);
+// read_off on text already in memory; `source` names it in errors.
+OffMesh parse_off(std::string_view text, const std::string& source);
 
 struct ModelNetEntry {
   std::string class_name;

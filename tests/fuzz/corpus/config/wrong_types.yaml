@@ -1,0 +1,2 @@
+generate: 3
+unknown: 1
