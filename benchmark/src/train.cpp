@@ -241,6 +241,7 @@ MethodResult train_method(const DatasetIndex& index, const std::string& name, co
   const fs::path last = dir / "last.pt", best = dir / "best.pt";
   TrainState s;
   if (control.resume && fs::exists(last)) load_checkpoint(last, name, config, *model, device, &optimizer, &s);
+  append_log(control, fmt::format("{}: {}; from step {} of {}", name, info.summary, s.step, c.iterations));
 
   const torch::Tensor agents = scored_agents_tensor(index, device);
   const int64_t images_per_step = static_cast<int64_t>(c.batch) * index.num_agents();
