@@ -48,8 +48,14 @@ T field(const json& j, const char* key, const fs::path& file, size_t line) {
   }
 }
 
+// The error_code overloads: a name the system refuses (too long, say) is a missing file, not an exception.
+bool is_file(const fs::path& path) {
+  std::error_code ec;
+  return fs::is_regular_file(path, ec);
+}
+
 fs::path existing(const fs::path& path, const fs::path& listed_in, size_t line) {
-  if (!fs::is_regular_file(path)) throw_error("{}:{}: names {}, which does not exist", listed_in.string(), line, path.string());
+  if (!is_file(path)) throw_error("{}:{}: names {}, which does not exist", listed_in.string(), line, path.string());
   return path;
 }
 
@@ -57,9 +63,9 @@ fs::path existing(const fs::path& path, const fs::path& listed_in, size_t line) 
 // is not there is looked for under `default_root`, as a dataset written by another tool may name them.
 fs::path resolve(const fs::path& dataset, const std::string& default_root, const std::string& relative) {
   const fs::path direct = dataset / relative;
-  if (fs::exists(direct)) return direct;
+  if (is_file(direct)) return direct;
   const fs::path in_root = dataset / default_root / relative;
-  return fs::exists(in_root) ? in_root : direct;
+  return is_file(in_root) ? in_root : direct;
 }
 
 DatasetIndex read_native(const fs::path& dir) {
