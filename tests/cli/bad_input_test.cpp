@@ -182,6 +182,9 @@ const BadInput kCases[] = {
      {"{dir}/ds/frames.jsonl:1"}},
 };
 
+// gtest prints a parameter in test listings (and so in CTest's names): the case's name, not its bytes.
+void PrintTo(const BadInput& c, std::ostream* os) { *os << c.name; }
+
 class BadInputTest : public testing::TestWithParam<BadInput> {};
 
 std::string replace_dir(std::string text, const fs::path& dir) {
