@@ -71,16 +71,6 @@ Scene build_scene(const GenerateConfig& c, const RoadGraph& graph) {
   return scene;
 }
 
-nlohmann::json rows(const Eigen::MatrixXd& m) {
-  nlohmann::json out = nlohmann::json::array();
-  for (int r = 0; r < m.rows(); ++r) {
-    nlohmann::json row = nlohmann::json::array();
-    for (int col = 0; col < m.cols(); ++col) row.push_back(m(r, col));
-    out.push_back(row);
-  }
-  return out;
-}
-
 nlohmann::json make_meta(const GenerateConfig& c, const SwarmCase& swarm, const Intrinsics& intrinsics,
                          const std::vector<RoadEdge>& edges, size_t units, const DatasetLayout& layout) {
   nlohmann::json classes = nlohmann::json::array(), agents = nlohmann::json::array(),

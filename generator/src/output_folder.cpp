@@ -125,4 +125,14 @@ void throw_interrupted(const fs::path& out, size_t units) {
                                 done, units, out.string()));
 }
 
+nlohmann::json rows(const Eigen::MatrixXd& m) {
+  nlohmann::json out = nlohmann::json::array();
+  for (int r = 0; r < m.rows(); ++r) {
+    nlohmann::json row = nlohmann::json::array();
+    for (int col = 0; col < m.cols(); ++col) row.push_back(m(r, col));
+    out.push_back(row);
+  }
+  return out;
+}
+
 }  // namespace mapsim

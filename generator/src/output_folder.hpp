@@ -4,6 +4,9 @@
 #include "mapsim/common/interrupt.hpp"
 #include "mapsim/common/io.hpp"
 
+#include <Eigen/Core>
+#include <nlohmann/json.hpp>
+
 #include <cstddef>
 #include <span>
 #include <string>
@@ -44,5 +47,8 @@ bool stop_after_unit(const StopRequest& stop);
 int worker_threads(int requested, const Ranks& ranks);
 
 inline std::vector<uint8_t> bytes_of(const std::string& text) { return {text.begin(), text.end()}; }
+
+// A matrix (K, a pose, the overlap) as meta.json and frames.jsonl write it: a list of rows.
+nlohmann::json rows(const Eigen::MatrixXd& m);
 
 }  // namespace mapsim

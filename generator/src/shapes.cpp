@@ -206,16 +206,6 @@ std::string view_file(const ShapeModel& model, int view, const char* name) {
   return fmt::format("views/{}/{}/{:02}_{}", class_name(model.class_id), model.name, view, name);
 }
 
-nlohmann::json rows(const Eigen::MatrixXd& m) {
-  nlohmann::json out = nlohmann::json::array();
-  for (int r = 0; r < m.rows(); ++r) {
-    nlohmann::json row = nlohmann::json::array();
-    for (int col = 0; col < m.cols(); ++col) row.push_back(m(r, col));
-    out.push_back(row);
-  }
-  return out;
-}
-
 struct Trial {
   size_t index = 0;  // over all splits: the line of frames.jsonl
   int split = 0;     // into kSplits

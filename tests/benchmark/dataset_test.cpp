@@ -17,15 +17,7 @@ namespace mapsim::bench {
 namespace {
 
 using mapsim::test::TempDir;
-
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
-}
+using mapsim::test::error_of;
 
 TEST(Dataset, NativeIndexHoldsSplitsAgentsAndLinks) {
   TempDir dir;

@@ -1,20 +1,14 @@
 #include <gtest/gtest.h>
 
 #include "mapsim/common/config.hpp"
+#include "test_support.hpp"
 
 namespace mapsim {
 namespace {
 
-ConfigMap parse(const std::string& text) { return ConfigMap(YAML::Load(text), "test.yaml"); }
+using test::error_of;
 
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
-}
+ConfigMap parse(const std::string& text) { return ConfigMap(YAML::Load(text), "test.yaml"); }
 
 TEST(Config, ReadsValuesAndKeepsDefaultsForAbsentKeys) {
   auto map = parse("a: 3\nb: 2.5\n");

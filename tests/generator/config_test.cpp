@@ -14,15 +14,7 @@ namespace mapsim {
 namespace {
 
 using test::TempDir;
-
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
-}
+using test::error_of;
 
 fs::path write_yaml(const TempDir& dir, const std::string& text) {
   const fs::path path = dir / "config.yaml";

@@ -9,20 +9,14 @@
 
 #include "mapsim/common/error.hpp"
 #include "mapsim/generator/degradation.hpp"
+#include "test_support.hpp"
 
 namespace mapsim {
 namespace {
 
-constexpr float kSky = std::numeric_limits<float>::infinity();
+using test::error_of;
 
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
-}
+constexpr float kSky = std::numeric_limits<float>::infinity();
 
 Image<Rgb8> grey(int width, int height, uint8_t level) { return Image<Rgb8>(width, height, Rgb8{level, level, level}); }
 

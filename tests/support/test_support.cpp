@@ -1,5 +1,7 @@
 #include "test_support.hpp"
 
+#include "mapsim/common/error.hpp"
+
 #include <fcntl.h>
 #include <spawn.h>
 #include <sys/wait.h>
@@ -72,5 +74,14 @@ std::vector<std::string> list_files(const fs::path& dir) {
 }
 
 fs::path source_dir() { return MAPSIM_SOURCE_DIR; }
+
+std::string error_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "";
+}
 
 }  // namespace mapsim::test

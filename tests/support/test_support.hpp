@@ -1,6 +1,7 @@
 #pragma once
 // Helpers shared by the test suites: temporary folders and running the mapsim binary.
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -34,5 +35,8 @@ RunResult run_mapsim(const std::vector<std::string>& args);
 std::vector<std::string> list_files(const std::filesystem::path& dir);
 
 std::filesystem::path source_dir();
+
+// The message of the mapsim::Error that `f` throws, or "" when it throws none.
+std::string error_of(const std::function<void()>& f);
 
 }  // namespace mapsim::test
