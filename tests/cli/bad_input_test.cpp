@@ -209,7 +209,7 @@ TEST_P(BadInputTest, OneLineNamingTheCulpritNonZeroExitNothingWritten) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Cli, BadInputTest, testing::ValuesIn(kCases),
-                         [](const testing::TestParamInfo<BadInput>& info) { return std::string(info.param.name); });
+                         [](const testing::TestParamInfo<BadInput>& param_info) { return std::string(param_info.param.name); });
 
 }  // namespace
 }  // namespace mapsim

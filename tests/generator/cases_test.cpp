@@ -44,7 +44,9 @@ void expect_consistent(const CommunicationPlan& plan) {
     EXPECT_EQ(plan.holds[link], static_cast<int>(a));
   }
   for (size_t b = 0; b < n; ++b)
-    if (plan.holds[b] != static_cast<int>(b)) EXPECT_EQ(plan.link[static_cast<size_t>(plan.holds[b])], static_cast<int>(b));
+    if (plan.holds[b] != static_cast<int>(b)) {
+      EXPECT_EQ(plan.link[static_cast<size_t>(plan.holds[b])], static_cast<int>(b));
+    }
 }
 
 TEST(CommunicationPlan, SrmsDegradesTheTargetAtTheConfiguredRateAndMovesItsCleanViewToOneNormalAgent) {
@@ -90,7 +92,9 @@ TEST(CommunicationPlan, MrmsGivesEveryDegradedAgentADistinctCleanSupporter) {
     const auto degraded = std::count(plan.degraded.begin(), plan.degraded.end(), true);
     EXPECT_LE(degraded, 3);
     for (size_t a = 0; a < 6; ++a)
-      if (plan.degraded[a]) EXPECT_NE(plan.link[a], static_cast<int>(a));
+      if (plan.degraded[a]) {
+        EXPECT_NE(plan.link[a], static_cast<int>(a));
+      }
   }
 }
 
@@ -181,7 +185,9 @@ void expect_noise_root_follows_the_labels(const std::string& case_name) {
       for (const char* modality : {"segmentation", "depth_encoded", "pose"})
         EXPECT_EQ(read_file(ds / agent["noise"][modality]), read_file(ds / source[modality])) << modality;
       const size_t link = agent["link"];
-      if (link != agent["index"]) EXPECT_EQ(agents[link]["holds"], agent["index"]);
+      if (link != agent["index"]) {
+        EXPECT_EQ(agents[link]["holds"], agent["index"]);
+      }
     }
   }
   EXPECT_GT(degraded, 0);
@@ -207,11 +213,15 @@ TEST(NoiseRoot, MrmpsDegradesWithoutCopiesAndLinksToTheBestOverlap) {
       EXPECT_EQ(overlap[a][a], 1.0);
       const int best = agent["best_supporter"];
       for (size_t j = 0; j < overlap.size(); ++j)
-        if (j != a) EXPECT_LE(overlap[a][j].get<double>(), overlap[a][static_cast<size_t>(best)].get<double>());
+        if (j != a) {
+          EXPECT_LE(overlap[a][j].get<double>(), overlap[a][static_cast<size_t>(best)].get<double>());
+        }
       EXPECT_EQ(agent["holds"], a);
       const bool is_degraded = agent["degraded"];
       degraded += is_degraded;
-      if (!is_degraded) EXPECT_TRUE(same_pixels(ds / agent["noise"]["rgb"], ds / agent["rgb"]));
+      if (!is_degraded) {
+        EXPECT_TRUE(same_pixels(ds / agent["noise"]["rgb"], ds / agent["rgb"]));
+      }
       flags += (flags.empty() ? "" : ", ") + std::to_string(is_degraded);
       links += (links.empty() ? "" : ", ") + std::to_string(is_degraded ? best : static_cast<int>(a));
     }
