@@ -3,6 +3,7 @@
 input_width: 96          # network input, pixels; the dataset is resized at load (area for RGB, nearest for labels)
 input_height: 96
 width: 0.25              # channel multiplier of every layer (1 = the paper's ResNet18, 512 channels out)
+output_stride: 32        # the encoder's: 32 (ResNet18, the paper's), 16 or 8 (last stages dilated)
 batch: 2                 # frames per step, each with all N agents
 iterations: 600          # training steps per method
 learning_rate: 0.001     # Adam

@@ -48,6 +48,9 @@ void apply_config_file(BenchConfig& c, const fs::path& path) {
   m.get("input_width", c.input_width, 32, 4096);
   m.get("input_height", c.input_height, 32, 4096);
   m.get("width", c.width, 0.01, 4.0);
+  m.get("output_stride", c.output_stride, 8, 32);
+  if (c.output_stride != 8 && c.output_stride != 16 && c.output_stride != 32)
+    throw_error("{}: output_stride: {} is not 8, 16 or 32", path.string(), c.output_stride);
   m.get("batch", c.batch, 1, 1024);
   m.get("iterations", c.iterations, int64_t{1}, int64_t{100000000});
   m.get("learning_rate", c.learning_rate, 1e-9, 1.0);
@@ -71,6 +74,7 @@ std::string to_yaml(const BenchConfig& c) {
   out << YAML::Key << "input_width" << YAML::Value << c.input_width;
   out << YAML::Key << "input_height" << YAML::Value << c.input_height;
   out << YAML::Key << "width" << YAML::Value << c.width;
+  out << YAML::Key << "output_stride" << YAML::Value << c.output_stride;
   out << YAML::Key << "batch" << YAML::Value << c.batch;
   out << YAML::Key << "iterations" << YAML::Value << c.iterations;
   out << YAML::Key << "learning_rate" << YAML::Value << c.learning_rate;

@@ -5,7 +5,7 @@
 namespace mapsim::bench {
 
 Method::Method(const NetworkOptions& options, int64_t decoder_inputs)
-    : options_(options), encoder_(register_module("encoder", Encoder(options.width))) {
+    : options_(options), encoder_(register_module("encoder", Encoder(options.width, options.output_stride))) {
   MAPSIM_CHECK(options.agents >= 2);
   const int64_t in = decoder_inputs * encoder_->channels();
   if (options.task == Task::kSegmentation)

@@ -31,18 +31,24 @@ void ConfusionMatrix::add(const torch::Tensor& truth, const torch::Tensor& predi
   for (size_t k = 0; k < counts_.size(); ++k) counts_[k] += b[k];
 }
 
+double ConfusionMatrix::iou(int c) const {
+  MAPSIM_CHECK(c >= 0 && c < classes_);
+  int64_t row = 0, column = 0;
+  for (int k = 0; k < classes_; ++k) {
+    row += at(c, k);
+    column += at(k, c);
+  }
+  const int64_t union_ = row + column - at(c, c);
+  return union_ == 0 ? kNan : static_cast<double>(at(c, c)) / static_cast<double>(union_);
+}
+
 double ConfusionMatrix::mean_iou() const {
   double sum = 0;
   int present = 0;
   for (int c = 0; c < classes_; ++c) {
-    int64_t row = 0, column = 0;
-    for (int k = 0; k < classes_; ++k) {
-      row += at(c, k);
-      column += at(k, c);
-    }
-    const int64_t union_ = row + column - at(c, c);
-    if (union_ == 0) continue;
-    sum += static_cast<double>(at(c, c)) / static_cast<double>(union_);
+    const double v = iou(c);
+    if (std::isnan(v)) continue;
+    sum += v;
     ++present;
   }
   return present == 0 ? kNan : sum / present;

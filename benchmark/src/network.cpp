@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "mapsim/common/error.hpp"
+
 namespace mapsim::bench {
 
 namespace nn = torch::nn;
@@ -14,8 +16,8 @@ int64_t scaled(int64_t channels, double width) {
 
 namespace {
 
-nn::Conv2d conv3x3(int64_t in, int64_t out, int64_t stride, bool bias) {
-  return nn::Conv2d(nn::Conv2dOptions(in, out, 3).stride(stride).padding(1).bias(bias));
+nn::Conv2d conv3x3(int64_t in, int64_t out, int64_t stride, bool bias, int64_t dilation = 1) {
+  return nn::Conv2d(nn::Conv2dOptions(in, out, 3).stride(stride).padding(dilation).dilation(dilation).bias(bias));
 }
 
 // Spatial size after a 3x3 (or 7x7) stride-2 conv with padding k/2, or a 3x3 stride-2 max pool.
@@ -23,15 +25,17 @@ int64_t halved(int64_t size) { return (size - 1) / 2 + 1; }
 
 }  // namespace
 
+int64_t feature_size(int64_t input, int64_t output_stride) { return (input - 1) / output_stride + 1; }
+
 ConvBnReluImpl::ConvBnReluImpl(int64_t in, int64_t out, int64_t stride)
     : conv_(register_module("conv", conv3x3(in, out, stride, false))),
       bn_(register_module("bn", nn::BatchNorm2d(out))) {}
 
 torch::Tensor ConvBnReluImpl::forward(const torch::Tensor& x) { return torch::relu(bn_(conv_(x))); }
 
-BasicBlockImpl::BasicBlockImpl(int64_t in, int64_t out, int64_t stride)
-    : conv1_(register_module("conv1", conv3x3(in, out, stride, false))),
-      conv2_(register_module("conv2", conv3x3(out, out, 1, false))),
+BasicBlockImpl::BasicBlockImpl(int64_t in, int64_t out, int64_t stride, int64_t dilation)
+    : conv1_(register_module("conv1", conv3x3(in, out, stride, false, dilation))),
+      conv2_(register_module("conv2", conv3x3(out, out, 1, false, dilation))),
       bn1_(register_module("bn1", nn::BatchNorm2d(out))),
       bn2_(register_module("bn2", nn::BatchNorm2d(out))) {
   if (stride != 1 || in != out)
@@ -44,16 +48,26 @@ torch::Tensor BasicBlockImpl::forward(const torch::Tensor& x) {
   return torch::relu(y + (downsample_ ? downsample_->forward(x) : x));
 }
 
-ResNet18Impl::ResNet18Impl(double width) {
+ResNet18Impl::ResNet18Impl(double width, int64_t output_stride) {
+  MAPSIM_CHECK(output_stride == 8 || output_stride == 16 || output_stride == 32);
   const int64_t c[4] = {scaled(64, width), scaled(128, width), scaled(256, width), scaled(512, width)};
   stem_ = register_module("stem", nn::Sequential(nn::Conv2d(nn::Conv2dOptions(3, c[0], 7).stride(2).padding(3).bias(false)),
                                                  nn::BatchNorm2d(c[0]), nn::ReLU(),
                                                  nn::MaxPool2d(nn::MaxPool2dOptions(3).stride(2).padding(1))));
   nn::Sequential layers;
-  int64_t in = c[0];
+  int64_t in = c[0], stride = 4, dilation = 1;  // the stem divides by 4
   for (int stage = 0; stage < 4; ++stage) {
-    layers->push_back(BasicBlock(in, c[stage], stage == 0 ? 1 : 2));
-    layers->push_back(BasicBlock(c[stage], c[stage], 1));
+    int64_t step = stage == 0 ? 1 : 2;
+    // The first block of a dilated stage keeps the previous stage's dilation (DeepLab's multi-grid
+    // off), so the receptive field grows as in the strided network.
+    const int64_t first_dilation = dilation;
+    if (step == 2 && stride == output_stride) {
+      dilation *= 2;
+      step = 1;
+    }
+    stride *= step;
+    layers->push_back(BasicBlock(in, c[stage], step, first_dilation));
+    layers->push_back(BasicBlock(c[stage], c[stage], 1, dilation));
     in = c[stage];
   }
   layers_ = register_module("layers", layers);
@@ -62,7 +76,8 @@ ResNet18Impl::ResNet18Impl(double width) {
 
 torch::Tensor ResNet18Impl::forward(const torch::Tensor& x) { return layers_->forward(stem_->forward(x)); }
 
-EncoderImpl::EncoderImpl(double width) : trunk_(register_module("trunk", ResNet18(width))) {
+EncoderImpl::EncoderImpl(double width, int64_t output_stride)
+    : trunk_(register_module("trunk", ResNet18(width, output_stride))) {
   channels_ = trunk_->out_channels();
   squeezer_ = register_module("squeezer", ConvBnRelu(channels_, channels_));
 }

@@ -7,6 +7,7 @@
 #include "mapsim/benchmark/bench.hpp"
 #include "mapsim/common/error.hpp"
 #include "mapsim/common/io.hpp"
+#include "mapsim/common/labels.hpp"
 
 namespace mapsim::bench {
 
@@ -18,6 +19,17 @@ using nlohmann::json;
 json number(double v) { return std::isnan(v) ? json(nullptr) : json(v); }
 double number(const json& j, const char* key) {
   return j.contains(key) && j.at(key).is_number() ? j.at(key).get<double>() : std::nan("");
+}
+json numbers(const std::vector<double>& v) {
+  json a = json::array();
+  for (double x : v) a.push_back(number(x));
+  return a;
+}
+std::vector<double> numbers(const json& j, const char* key) {
+  std::vector<double> v;
+  if (!j.contains(key) || !j.at(key).is_array()) return v;
+  for (const json& x : j.at(key)) v.push_back(x.is_number() ? x.get<double>() : std::nan(""));
+  return v;
 }
 
 json to_json(const MethodResult& r, bool segmentation) {
@@ -34,6 +46,8 @@ json to_json(const MethodResult& r, bool segmentation) {
     j["miou_noisy"] = number(r.miou_noisy);
     j["miou_normal"] = number(r.miou_normal);
     j["miou_avg"] = number(r.miou_avg);
+    j["class_iou_noisy"] = numbers(r.class_iou_noisy);
+    j["class_iou_normal"] = numbers(r.class_iou_normal);
   } else {
     j["accuracy"] = number(r.accuracy);
     j["accuracy_normal"] = number(r.accuracy_normal);
@@ -67,6 +81,8 @@ MethodResult read_method_result(const fs::path& path) {
   r.miou_noisy = number(j, "miou_noisy");
   r.miou_normal = number(j, "miou_normal");
   r.miou_avg = number(j, "miou_avg");
+  r.class_iou_noisy = numbers(j, "class_iou_noisy");
+  r.class_iou_normal = numbers(j, "class_iou_normal");
   r.accuracy = number(j, "accuracy");
   r.accuracy_normal = number(j, "accuracy_normal");
   r.links = number(j, "links");
@@ -107,11 +123,12 @@ void write_results(const fs::path& dir, const DatasetIndex& index, const BenchCo
   const bool segmentation = index.task == Task::kSegmentation;
   json methods = json::object();
   for (const MethodResult& r : results) methods[r.method] = to_json(r, segmentation);
-  const json all = {{"case", index.case_name},
+  json all = {{"case", index.case_name},
                     {"dataset", index.root.string()},
                     {"input_size", {config.input_width, config.input_height}},
                     {"iterations", config.iterations},
                     {"methods", methods}};
+  if (segmentation) all["classes"] = kClassNames;  // the order of every class_iou list
   write_text_atomic(dir / "results.json", all.dump(2) + "\n");
 
   std::string csv = segmentation ? "method,miou_noisy,miou_normal,miou_avg,links,mbpf,when2com_acc,grouping_acc,train_images_per_s\n"

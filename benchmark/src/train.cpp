@@ -41,6 +41,7 @@ NetworkOptions network_options(const DatasetIndex& index, const BenchConfig& c) 
   o.input_height = c.input_height;
   o.input_width = c.input_width;
   o.width = c.width;
+  o.output_stride = c.output_stride;
   o.query_size = index.case_name == "srms" ? c.srms_query_size : c.query_size;
   o.key_size = c.key_size;
   o.delta = c.delta;
@@ -281,8 +282,17 @@ MethodResult train_method(const DatasetIndex& index, const std::string& name, co
         append_log(control, fmt::format("{} step {}/{} loss {:.4f} {} {:.1f} images/s", name, s.step, c.iterations,
                                         s.losses.back(), val_text, recent_images_per_s));
       }
-      if (s.step % c.checkpoint_every == 0 || s.step == c.iterations) save_checkpoint(last, name, config, *model, optimizer, s);
+      const bool stopping = control.stop && control.stop->after_unit();
+      if (stopping || s.step % c.checkpoint_every == 0 || s.step == c.iterations)
+        save_checkpoint(last, name, config, *model, optimizer, s);
       maybe_kill_for_test();
+      if (stopping) {
+        if (!control.quiet) std::fprintf(stderr, "\n");
+        append_log(control, fmt::format("{} interrupted at step {}", name, s.step));
+        throw Interrupted(fmt::format("interrupted: {} stopped after step {} of {} (saved in {}); run the same command "
+                                      "with --resume to continue",
+                                      name, s.step, c.iterations, last.string()));
+      }
     }
     if (!control.quiet) std::fprintf(stderr, "\n");
   }
@@ -294,12 +304,19 @@ MethodResult train_method(const DatasetIndex& index, const std::string& name, co
   r.miou_noisy = e.noisy.mean_iou();
   r.miou_normal = e.normal.mean_iou();
   r.miou_avg = (r.miou_noisy + r.miou_normal) / 2;
+  if (index.task == Task::kSegmentation) {
+    for (int k = 0; k < e.noisy.classes(); ++k) {
+      r.class_iou_noisy.push_back(e.noisy.iou(k));
+      r.class_iou_normal.push_back(e.normal.iou(k));
+    }
+  }
   r.accuracy = e.noisy.accuracy();
   r.accuracy_normal = e.normal.accuracy();
   if (index.task == Task::kSegmentation) r.accuracy = r.accuracy_normal = std::nan("");
   else r.miou_noisy = r.miou_normal = r.miou_avg = std::nan("");
   r.links = e.selection.links();
-  const int64_t feature_floats = model->feature_channels() * ((c.input_height - 1) / 32 + 1) * ((c.input_width - 1) / 32 + 1);
+  const int64_t feature_floats = model->feature_channels() * feature_size(c.input_height, c.output_stride) *
+                                 feature_size(c.input_width, c.output_stride);
   r.mbpf = megabytes_per_frame(r.links, feature_floats, model->message_cost(), index.num_agents());
   r.when2com_acc = e.selection.when2com_acc();
   r.grouping_acc = e.selection.grouping_acc();
@@ -344,24 +361,29 @@ std::vector<MethodResult> run_benchmark(const BenchOptions& o) {
                                          o.split, o.methods, o.preset, o.config.empty() ? "" : " --config " + o.config.string());
   const std::string config_text = header + to_yaml(c);
   const fs::path config_path = o.out / "config.yaml";
-  if (o.resume) {
+  // --resume on a run that had not started yet (killed before its config was written) starts it.
+  const bool fresh = !fs::exists(o.out) || (fs::is_directory(o.out) && fs::is_empty(o.out));
+  if (o.resume && !fresh) {
     if (!fs::exists(config_path)) throw_error("--resume: {} has no config.yaml (not a run folder)", o.out.string());
     if (read_text(config_path) != config_text)
       throw_error("--resume: {} was written by another command or configuration", config_path.string());
-  } else if (fs::exists(o.out) && !(fs::is_directory(o.out) && fs::is_empty(o.out))) {
+  } else if (!fresh) {
     throw_error("--out: {} is not empty (give --resume to continue the run in it)", o.out.string());
   }
 
   keep_freed_tensors_in_the_heap();
   at::set_num_threads(o.threads > 0 ? o.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
   ensure_writable_dir(o.out);
-  if (!o.resume) write_text_atomic(config_path, config_text);
-  const TrainControl control{o.resume, o.quiet, o.out / "log.txt"};
+  if (fresh) write_text_atomic(config_path, config_text);
+  const StopRequest stop;
+  const TrainControl control{o.resume, o.quiet, o.out / "log.txt", &stop};
   append_log(control, fmt::format("{} on {}, {} thread(s){}", pick_device().is_cuda() ? "CUDA" : "CPU", o.data.string(),
                                   at::get_num_threads(), o.resume ? ", resumed" : ""));
   std::vector<MethodResult> results;
   try {
     for (const std::string& name : methods) {
+      if (stop.requested())
+        throw Interrupted(fmt::format("interrupted before {}; run the same command with --resume to continue", name));
       const fs::path dir = o.out / name;
       if (o.resume && fs::exists(dir / "result.json"))
         results.push_back(read_method_result(dir / "result.json"));

@@ -1,5 +1,7 @@
 #include "mapsim/common/interrupt.hpp"
 
+#include <cstdlib>
+
 namespace mapsim {
 
 namespace {
@@ -27,5 +29,15 @@ StopRequest::~StopRequest() {
 }
 
 bool StopRequest::requested() const { return g_stop != 0; }
+
+bool StopRequest::after_unit() const {
+  static const long sigint_after = [] {
+    const char* value = std::getenv("MAPSIM_TEST_SIGINT_AFTER");
+    return value ? std::atol(value) : 0L;
+  }();
+  static long units = 0;
+  if (sigint_after > 0 && ++units == sigint_after) ::raise(SIGINT);
+  return requested();
+}
 
 }  // namespace mapsim

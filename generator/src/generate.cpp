@@ -359,7 +359,7 @@ GenerateSummary generate_dataset(GenerateConfig config, const GenerateOptions& o
       ++rendered;
     }
     progress.advance();
-    if ((stopped = stop_after_unit(stop))) break;
+    if ((stopped = stop.after_unit())) break;
   }
   progress.finish();
   const double loop_s = seconds_since(loop_start);

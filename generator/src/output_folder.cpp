@@ -107,16 +107,6 @@ int worker_threads(int requested, const Ranks& ranks) {
   return std::max(1, cores / ranks.local_size());
 }
 
-bool stop_after_unit(const StopRequest& stop) {
-  static const long sigint_after = [] {
-    const char* value = std::getenv("MAPSIM_TEST_SIGINT_AFTER");
-    return value ? std::atol(value) : 0L;
-  }();
-  static long units = 0;
-  if (sigint_after > 0 && ++units == sigint_after) ::raise(SIGINT);
-  return stop.requested();
-}
-
 void throw_interrupted(const fs::path& out, size_t units) {
   size_t done = 0;
   for (size_t u = 0; u < units; ++u) done += fs::exists(out / DatasetLayout::unit_record(u));

@@ -35,10 +35,6 @@ void write_or_die_for_test(const fs::path& path, std::span<const uint8_t> bytes)
 
 bool all_units_recorded(const fs::path& out, size_t units);
 
-// Checked after each unit written: the user asked to stop (Ctrl-C or SIGTERM, see interrupt.hpp). For the
-// tests, MAPSIM_TEST_SIGINT_AFTER=N makes the process send itself SIGINT after its N-th unit.
-bool stop_after_unit(const StopRequest& stop);
-
 // After the ranks' barrier, when any rank stopped early: throws Interrupted saying what is on disk and
 // how to continue.
 [[noreturn]] void throw_interrupted(const fs::path& out, size_t units);

@@ -465,7 +465,7 @@ GenerateSummary generate_shapes_dataset(const GenerateConfig& config, const Gene
         ++rendered;
       }
       progress.advance();
-      stopped = stop_after_unit(stop);
+      stopped = stop.after_unit();
     }
     progress.finish();
   };

@@ -18,6 +18,10 @@ TEST(ConfusionMatrix, MeanIouOfAHandMadeMatrix) {
   m.add(1, 2, 1);
   // IoU0 = 3 / (4 + 3 - 3) = 3/4; IoU1 = 2 / (3 + 3 - 2) = 1/2; IoU2 = 0 / (0 + 1 - 0) = 0; class 3 absent.
   EXPECT_NEAR(m.mean_iou(), (0.75 + 0.5 + 0.0) / 3, 1e-12);
+  EXPECT_DOUBLE_EQ(m.iou(0), 0.75);
+  EXPECT_DOUBLE_EQ(m.iou(1), 0.5);
+  EXPECT_DOUBLE_EQ(m.iou(2), 0.0);
+  EXPECT_TRUE(std::isnan(m.iou(3)));
   EXPECT_NEAR(m.accuracy(), 5.0 / 7.0, 1e-12);
   EXPECT_EQ(m.total(), 7);
 }

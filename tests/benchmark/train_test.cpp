@@ -103,6 +103,29 @@ TEST_F(BenchCli, ResumedAfterAKillGivesTheSameMetrics) {
   EXPECT_EQ(metrics(dir_ / "resumed/results.json"), metrics(dir_ / "whole/results.json"));
 }
 
+TEST_F(BenchCli, CtrlCStopsAfterTheStepAndResumesToTheSameMetrics) {
+  const auto whole = run_mapsim(args("whole", "when2com,randcom"));
+  ASSERT_EQ(whole.exit_code, 0) << whole.err;
+
+  setenv("MAPSIM_TEST_SIGINT_AFTER", "3", 1);  // a real SIGINT after step 3, between checkpoints
+  const auto stopped = run_mapsim(args("resumed", "when2com,randcom"));
+  unsetenv("MAPSIM_TEST_SIGINT_AFTER");
+  EXPECT_EQ(stopped.exit_code, 130) << stopped.err;
+  EXPECT_NE(stopped.err.find("when2com stopped after step 3 of 6"), std::string::npos) << stopped.err;
+  EXPECT_NE(stopped.err.find("--resume"), std::string::npos) << stopped.err;
+  EXPECT_TRUE(fs::exists(dir_ / "resumed/when2com/last.pt"));
+  EXPECT_FALSE(fs::exists(dir_ / "resumed/randcom"));
+  EXPECT_FALSE(fs::exists(dir_ / "resumed/results.json"));
+  for (const auto& entry : fs::recursive_directory_iterator(dir_ / "resumed"))
+    EXPECT_NE(entry.path().extension(), ".tmp") << entry.path();
+
+  std::vector<std::string> resume = args("resumed", "when2com,randcom");
+  resume.push_back("--resume");
+  const auto resumed = run_mapsim(resume);
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+  EXPECT_EQ(metrics(dir_ / "resumed/results.json"), metrics(dir_ / "whole/results.json"));
+}
+
 TEST_F(BenchCli, UnknownMethodIsRefusedBeforeAnythingIsWritten) {
   const auto r = run_mapsim(args("run", "nocom,when3com"));
   EXPECT_EQ(r.exit_code, 1);

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "mapsim/benchmark/dataset.hpp"
+#include "mapsim/common/interrupt.hpp"
 
 namespace mapsim::bench {
 
@@ -14,6 +15,7 @@ namespace mapsim::bench {
 struct BenchConfig {
   int input_width = 64, input_height = 64;  // network input, pixels (the dataset is resized at load)
   double width = 0.25;                      // channel multiplier (1 = the paper's ResNet18)
+  int output_stride = 32;                   // encoder output stride: 32 (the paper's), 16 or 8 (dilated)
   int batch = 2;                            // frames per step, each with all N agents
   int64_t iterations = 1000;                // training steps per method
   double learning_rate = 1e-3;              // Adam
@@ -37,6 +39,7 @@ std::string to_yaml(const BenchConfig& config);
 struct MethodResult {
   std::string method;
   double miou_noisy = 0, miou_normal = 0, miou_avg = 0;    // segmentation, 0..1
+  std::vector<double> class_iou_noisy, class_iou_normal;   // segmentation: IoU per class id, nan if absent
   double accuracy = 0, accuracy_normal = 0;                 // shapes: degraded and normal agents, 0..1
   double links = 0, mbpf = 0;                               // per agent per frame
   double when2com_acc = 0, grouping_acc = 0;                // 0..1
@@ -49,6 +52,7 @@ struct TrainControl {
   bool resume = false;  // continue from the method folder's checkpoint
   bool quiet = false;   // no progress bar
   fs::path log;         // appended to when set
+  const StopRequest* stop = nullptr;  // checked after every step: save, then throw Interrupted
 };
 
 // Trains `method` on the train split, keeps the best checkpoint by validation, evaluates it on the test

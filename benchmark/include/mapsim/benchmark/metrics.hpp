@@ -16,8 +16,10 @@ class ConfusionMatrix {
   explicit ConfusionMatrix(int classes);
   void add(int truth, int predicted, int64_t count = 1);
   void add(const torch::Tensor& truth, const torch::Tensor& predicted);  // int64 tensors of one shape
-  // IoU_c = TP / (TP + FP + FN), averaged over the classes where that denominator is not 0; nan if none.
-  double mean_iou() const;
+  // IoU_c = TP / (TP + FP + FN); nan where that denominator is 0 (the class is absent).
+  double iou(int c) const;
+  double mean_iou() const;  // the nan-mean of iou(c); nan if every class is absent
+  int classes() const { return classes_; }
   double accuracy() const;  // trace / total; nan when empty
   int64_t total() const;
   int64_t at(int truth, int predicted) const { return counts_[static_cast<size_t>(truth * classes_ + predicted)]; }

@@ -23,7 +23,7 @@ TORCH_MODULE(ConvBnRelu);
 
 class BasicBlockImpl : public torch::nn::Module {
  public:
-  BasicBlockImpl(int64_t in, int64_t out, int64_t stride);
+  BasicBlockImpl(int64_t in, int64_t out, int64_t stride, int64_t dilation = 1);
   torch::Tensor forward(const torch::Tensor& x);
 
  private:
@@ -33,10 +33,13 @@ class BasicBlockImpl : public torch::nn::Module {
 };
 TORCH_MODULE(BasicBlock);
 
-// ResNet18 trunk, randomly initialised: (M, 3, H, W) -> (M, 512 w, H/32, W/32).
+// ResNet18 trunk, randomly initialised: (M, 3, H, W) -> (M, 512 w, H/s, W/s) for output stride s.
+// s = 32 is ResNet18 itself; 16 and 8 replace the strides of the last one or two stages by dilation
+// (DeepLab), which keeps every weight's shape and gives the small inputs of the CPU presets a finer
+// feature grid.
 class ResNet18Impl : public torch::nn::Module {
  public:
-  explicit ResNet18Impl(double width);
+  explicit ResNet18Impl(double width, int64_t output_stride = 32);
   torch::Tensor forward(const torch::Tensor& x);
   int64_t out_channels() const { return out_channels_; }
 
@@ -46,11 +49,14 @@ class ResNet18Impl : public torch::nn::Module {
 };
 TORCH_MODULE(ResNet18);
 
+// Side of the feature grid for an input side and an output stride (every stride-2 step rounds up).
+int64_t feature_size(int64_t input, int64_t output_stride);
+
 // The encoder E: ResNet18 then the squeezer (3x3 conv C -> C + BN + ReLU).
 class EncoderImpl : public torch::nn::Module {
  public:
-  explicit EncoderImpl(double width);
-  torch::Tensor forward(const torch::Tensor& x);  // (M, 3, H, W) -> (M, C, H/32, W/32)
+  EncoderImpl(double width, int64_t output_stride);
+  torch::Tensor forward(const torch::Tensor& x);  // (M, 3, H, W) -> (M, C, H/s, W/s)
   int64_t channels() const { return channels_; }
 
  private:
@@ -61,7 +67,7 @@ class EncoderImpl : public torch::nn::Module {
 TORCH_MODULE(Encoder);
 
 // The segmentation decoder D: 3x3 conv -> 256 w, ReLU, 3x3 conv -> classes, bilinear upsampling to the
-// input size (x32).
+// input size (x output stride).
 class SegmentationDecoderImpl : public torch::nn::Module {
  public:
   SegmentationDecoderImpl(int64_t in, int64_t classes, double width);

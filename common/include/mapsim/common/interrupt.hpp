@@ -22,6 +22,9 @@ class StopRequest {
   StopRequest& operator=(const StopRequest&) = delete;
 
   bool requested() const;
+  // Called after each unit of work (a frame, a training step): requested(). For tests,
+  // MAPSIM_TEST_SIGINT_AFTER=N makes the process send itself SIGINT after its N-th unit.
+  bool after_unit() const;
 
  private:
   struct sigaction previous_int_ {};
