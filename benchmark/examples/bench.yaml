@@ -1,14 +1,14 @@
 # Every key of `mapsim bench --config FILE`, with the cpu preset's values. A key given here overrides
 # the preset (--preset smoke|cpu|paper); an unknown key is an error.
-input_width: 96          # network input, pixels; the dataset is resized at load (area for RGB, nearest for labels)
-input_height: 96
-width: 0.25              # channel multiplier of every layer (1 = the paper's ResNet18, 512 channels out)
-output_stride: 32        # the encoder's: 32 (ResNet18, the paper's), 16 or 8 (last stages dilated)
+input_width: 128         # network input, pixels; the dataset is resized at load (area for RGB, nearest for labels)
+input_height: 128
+width: 0.125             # channel multiplier of every layer (1 = the paper's ResNet18, 512 channels out)
+output_stride: 8         # the encoder's: 32 (ResNet18, the paper's), 16 or 8 (last stages dilated)
 batch: 2                 # frames per step, each with all N agents
-iterations: 600          # training steps per method
+iterations: 2000         # training steps per method
 learning_rate: 0.001     # Adam
 seed: 1337
-eval_every: 200          # steps between validations; the best checkpoint by validation is tested
+eval_every: 500          # steps between validations; the best checkpoint by validation is tested
 checkpoint_every: 100    # steps between resumable checkpoints (last.pt)
 val_frames: 24           # validation frames used (0 = the whole split)
 test_frames: 0           # test frames used (0 = the whole split)

@@ -19,12 +19,13 @@ BenchConfig preset_config(const std::string& name) {
     c.query_size = c.srms_query_size = 8;
     c.key_size = 32;
   } else if (name == "cpu") {  // the whole MRMS table on 2 cores in under 45 minutes (docs/benchmark.md)
-    c.input_width = c.input_height = 96;
-    c.width = 0.25;
+    c.input_width = c.input_height = 128;
+    c.width = 0.125;
+    c.output_stride = 8;  // a 16 x 16 feature grid, the paper's at 512 x 512
     c.batch = 2;
-    c.iterations = 600;
+    c.iterations = 2000;
     c.learning_rate = 1e-3;
-    c.eval_every = 200;
+    c.eval_every = 500;
     c.checkpoint_every = 100;
     c.val_frames = 24;
     c.key_size = 256;

@@ -127,6 +127,10 @@ void write_results(const fs::path& dir, const DatasetIndex& index, const BenchCo
                     {"dataset", index.root.string()},
                     {"input_size", {config.input_width, config.input_height}},
                     {"iterations", config.iterations},
+                    {"width", config.width},
+                    {"output_stride", config.output_stride},
+                    {"query_size", index.case_name == "srms" ? config.srms_query_size : config.query_size},
+                    {"key_size", config.key_size},
                     {"methods", methods}};
   if (segmentation) all["classes"] = kClassNames;  // the order of every class_iou list
   write_text_atomic(dir / "results.json", all.dump(2) + "\n");

@@ -12,6 +12,7 @@
 #include <thread>
 
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
 #include "mapsim/benchmark/bench.hpp"
 #include "mapsim/benchmark/loader.hpp"
@@ -67,10 +68,18 @@ torch::Tensor loss_of(const MethodOutput& out, const torch::Tensor& labels, cons
   return torch::nn::functional::cross_entropy(logits, labels.index_select(1, agents).flatten(0, 1));
 }
 
+// One test frame's communication, kept for the report's pictures of the learned graph.
+struct SelectionSample {
+  size_t frame = 0;            // index into DatasetIndex::frames
+  torch::Tensor attention;     // (N, N) the learned matrix M; undefined for methods without one
+  torch::Tensor kept;          // (N, N) the entries used at inference
+};
+
 struct Evaluation {
   explicit Evaluation(int classes) : noisy(classes), normal(classes) {}
   ConfusionMatrix noisy, normal;  // agents whose own view is degraded, and the others
   SelectionStats selection;
+  std::vector<SelectionSample> samples;  // the first frames with a degraded agent, up to the asked number
 
   // One number to pick the best checkpoint: the mean of the noisy and normal figures present.
   double score(Task task) const {
@@ -82,7 +91,7 @@ struct Evaluation {
 };
 
 Evaluation evaluate(Method& model, const DatasetIndex& index, const std::vector<size_t>& frames, const BenchConfig& c,
-                    const torch::Device& device) {
+                    const torch::Device& device, size_t samples = 0) {
   torch::NoGradGuard no_grad;
   model.eval();
   Evaluation e(index.num_classes);
@@ -101,6 +110,10 @@ Evaluation evaluate(Method& model, const DatasetIndex& index, const std::vector<
         m.add(b->labels[i][a], predicted[i][a]);
       }
     e.selection.add(out.attention, out.kept, b->degraded, b->link, scored);
+    for (int64_t i = 0; i < batch && e.samples.size() < samples; ++i)
+      if (b->degraded[i].any().item<bool>())
+        e.samples.push_back({b->frames[static_cast<size_t>(i)],
+                             out.attention.defined() ? out.attention[i].cpu() : torch::Tensor(), out.kept[i].cpu()});
   }
   model.train();
   return e;
@@ -201,6 +214,41 @@ std::vector<size_t> first(std::vector<size_t> frames, int64_t count) {
   return frames;
 }
 
+constexpr size_t kSelectionSamples = 4;
+
+nlohmann::json matrix_rows(const torch::Tensor& m) {  // (N, N) -> [[...], ...]
+  if (!m.defined()) return nullptr;
+  const torch::Tensor d = m.to(torch::kFloat64).contiguous();
+  nlohmann::json rows = nlohmann::json::array();
+  for (int64_t i = 0; i < d.size(0); ++i) {
+    const double* row = d[i].data_ptr<double>();
+    rows.push_back(std::vector<double>(row, row + d.size(1)));
+  }
+  return rows;
+}
+
+// RUNDIR/<method>/selections.json (docs/benchmark.md): the test frames' images, their communication
+// labels and the matrices the method used, paths relative to the dataset.
+void write_selections(const fs::path& path, const DatasetIndex& index, const std::string& method,
+                      const std::vector<SelectionSample>& samples) {
+  nlohmann::json frames = nlohmann::json::array();
+  for (const SelectionSample& s : samples) {
+    const FrameFiles& f = index.frames[s.frame];
+    nlohmann::json images = nlohmann::json::array(), clean = nlohmann::json::array(), degraded = nlohmann::json::array(),
+                   link = nlohmann::json::array();
+    for (const AgentFiles& a : f.agents) {
+      images.push_back(fs::relative(a.noisy_rgb, index.root).generic_string());
+      clean.push_back(fs::relative(a.clean_rgb, index.root).generic_string());
+      degraded.push_back(a.degraded);
+      link.push_back(a.link);
+    }
+    frames.push_back({{"frame", f.index}, {"images", images}, {"clean_images", clean}, {"degraded", degraded},
+                      {"link", link}, {"attention", matrix_rows(s.attention)}, {"kept", matrix_rows(s.kept)}});
+  }
+  const nlohmann::json j = {{"method", method}, {"case", index.case_name}, {"agents", index.agent_names}, {"frames", frames}};
+  write_text_atomic(path, j.dump(1) + "\n");
+}
+
 double mean_of(const std::vector<double>& v, size_t begin, size_t end) {
   double sum = 0;
   for (size_t k = begin; k < end; ++k) sum += v[k];
@@ -298,7 +346,8 @@ MethodResult train_method(const DatasetIndex& index, const std::string& name, co
   }
 
   load_checkpoint(best, name, config, *model, device, nullptr, nullptr);
-  const Evaluation e = evaluate(*model, index, test, c, device);
+  const Evaluation e = evaluate(*model, index, test, c, device, kSelectionSamples);
+  write_selections(dir / "selections.json", index, name, e.samples);
   MethodResult r;
   r.method = name;
   r.miou_noisy = e.noisy.mean_iou();

@@ -19,6 +19,7 @@ TEST(BenchConfig, PaperPresetIsSpecSectionNine) {
   const BenchConfig c = preset_config("paper");
   EXPECT_EQ(c.input_width, 512);
   EXPECT_EQ(c.width, 1.0);
+  EXPECT_EQ(c.output_stride, 32);  // ResNet18 undilated: 512 x 16 x 16
   EXPECT_EQ(c.batch, 2);
   EXPECT_EQ(c.iterations, 200000);
   EXPECT_EQ(c.learning_rate, 1e-5);
