@@ -39,6 +39,7 @@ add_subdirectory(renderer)
 add_subdirectory(scenes)
 add_subdirectory(generator)
 add_subdirectory(benchmark)
+add_subdirectory(report)
 add_subdirectory(apps/mapsim)
 
 if(MAPSIM_BUILD_TESTS)

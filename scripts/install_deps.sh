@@ -8,6 +8,7 @@ packages=(
   libtorch-dev libtbb-dev libcli11-dev nlohmann-json3-dev libyaml-cpp-dev libfmt-dev libspdlog-dev
   libgtest-dev libgmock-dev libbenchmark-dev libopenmpi-dev openmpi-bin libopenblas0-openmp
   python3-numpy python3-torch
+  chromium
 )
 
 missing=()

@@ -1,3 +1,4 @@
 add_executable(mapsim main.cpp render_command.cpp compare_command.cpp shapes_command.cpp city_command.cpp
-  generate_command.cpp preview_command.cpp stats_command.cpp bench_command.cpp)
-target_link_libraries(mapsim PRIVATE mapsim_benchmark mapsim_generator mapsim_scenes mapsim_renderer mapsim_common mapsim_options CLI11::CLI11)
+  generate_command.cpp preview_command.cpp stats_command.cpp bench_command.cpp
+  report_command.cpp)
+target_link_libraries(mapsim PRIVATE mapsim_benchmark mapsim_report mapsim_generator mapsim_scenes mapsim_renderer mapsim_common mapsim_options CLI11::CLI11)

@@ -12,5 +12,6 @@ void add_generate_command(CLI::App& app);
 void add_preview_command(CLI::App& app);
 void add_stats_command(CLI::App& app);
 void add_bench_command(CLI::App& app);
+void add_report_command(CLI::App& app);
 
 }  // namespace mapsim::cli

@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   mapsim::cli::add_preview_command(app);
   mapsim::cli::add_stats_command(app);
   mapsim::cli::add_bench_command(app);
+  mapsim::cli::add_report_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

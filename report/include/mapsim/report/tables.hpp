@@ -1,0 +1,44 @@
+#pragma once
+// The report's tables, laid out like the paper's: MRMS and MRMPS side by side, the 3D-shape table and
+// SRMS. One Table model, written as Markdown (tables.md) and as HTML (index.html).
+#include <string>
+#include <vector>
+
+#include "mapsim/report/run.hpp"
+#include "mapsim/report/sweep.hpp"
+
+namespace mapsim::report {
+
+struct Table {
+  std::string title;    // a heading
+  std::string caption;  // one line under it: units, source
+  std::vector<std::string> header;
+  std::vector<std::vector<std::string>> rows;  // each as long as header
+};
+
+// MRMS and MRMPS side by side (either may be null, not both): Model, then per case its bandwidth
+// (MBpf / links), mIoU % Noisy, Normal, Avg, and WhenToCom and Grouping % where a method reports them.
+Table segmentation_table(const BenchRun* mrms, const BenchRun* mrmps, const std::string& title);
+// Model | Bandwidth (links as a fraction of full connectivity / MBpf) | Degraded | Normal (accuracy %),
+// plus WhenToCom and Grouping where a method reports them.
+Table shapes_table(const BenchRun& run, const std::string& title);
+// Model | MBpf | Noisy | Normal | Avg | WhenToCom | Grouping.
+Table srms_table(const BenchRun& run, const std::string& title);
+
+// The input runs, one row each: folder, case, input size, iterations, width, stride, Q, K, methods.
+Table runs_table(const std::vector<BenchRun>& runs);
+// When2com's figures against the swept setting, one row per run of the sweep.
+Table sweep_table(const std::vector<BenchRun>& runs, const Sweep& sweep);
+
+// For each case present, our table (of the first run of that case) then the paper's in the same layout;
+// then one table for each further run.
+std::vector<Table> result_tables(const std::vector<BenchRun>& runs);
+
+std::string to_markdown(const Table& table);
+std::string to_html(const Table& table);
+
+// Cell formats shared with the plots: "-" for NaN.
+std::string percent_cell(double fraction);  // 0.5785 -> "57.85"
+std::string mbpf_cell(double mbpf);         // three significant digits: "2.5", "0.385", "0.000123"
+
+}  // namespace mapsim::report

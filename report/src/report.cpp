@@ -1,0 +1,244 @@
+#include "mapsim/report/report.hpp"
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include <algorithm>
+#include <functional>
+#include <nlohmann/json.hpp>
+
+#include "html.hpp"
+#include "mapsim/common/error.hpp"
+#include "mapsim/report/graph_figure.hpp"
+#include "mapsim/report/paper.hpp"
+#include "mapsim/report/plots.hpp"
+#include "mapsim/report/run.hpp"
+#include "mapsim/report/svg.hpp"
+#include "mapsim/report/sweep.hpp"
+#include "mapsim/report/tables.hpp"
+#include "output_dir.hpp"
+
+namespace mapsim::report {
+
+namespace {
+
+// A method name as a file name part: letters, digits, '-' and '_' only.
+std::string file_part(std::string s) {
+  for (char& c : s)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-' && c != '_') c = '_';
+  return s;
+}
+
+std::vector<uint8_t> bytes_of(const std::string& text) { return {text.begin(), text.end()}; }
+
+// Collects the report's files, its page and its Markdown tables while the sections are made.
+class Builder {
+ public:
+  explicit Builder(const std::vector<BenchRun>& runs) : runs_(runs), primary_(primary_runs(runs)) {}
+
+  void tables() {
+    add_table(runs_table(runs_));
+    html_ += "<h2>Results</h2>\n";
+    markdown_ += "## Results\n\n";
+    for (const Table& t : result_tables(runs_)) add_table(t);
+  }
+
+  void bandwidth_plots() {
+    case_plots("Bandwidth against accuracy", "bandwidth", bandwidth_plot, [](const BenchRun& r) {
+      return fmt::format("{}: MBpf (log scale) against {}; methods without communication as dashed levels",
+                         case_label(r.case_name), r.segmentation() ? "mIoU" : "accuracy");
+    });
+  }
+
+  void selection_plots() {
+    case_plots("WhenToCom and grouping accuracy", "selection", selection_plot, [](const BenchRun& r) {
+      return fmt::format(
+          "{}: how often a method communicates exactly when its agent is degraded (WhenToCom), and "
+          "picks the agent holding the needed view (Grouping)",
+          case_label(r.case_name));
+    });
+  }
+
+  void sweeps() {
+    html_ += "<h2>Query and key size</h2>\n";
+    markdown_ += "## Query and key size\n\n";
+    for (SweptSetting setting : {SweptSetting::kQuerySize, SweptSetting::kKeySize}) {
+      const std::string name = setting == SweptSetting::kQuerySize ? "query-size" : "key-size";
+      const std::vector<Sweep> found = find_sweeps(runs_, setting);
+      if (found.empty()) {
+        add_note(
+            runs_.size() == 1
+                ? fmt::format(
+                      "Only one run folder was given: a {} curve needs two or more runs of one case that "
+                      "differ only in it",
+                      setting_name(setting))
+                : fmt::format("No two runs of one case differ only in the {}: no {} curve",
+                              setting_name(setting), setting_name(setting)));
+        continue;
+      }
+      std::map<std::string, int> per_case;
+      for (const Sweep& sweep : found) {
+        add_table(sweep_table(runs_, sweep));
+        std::string note;
+        const std::string svg = sweep_plot(runs_, sweep, note);
+        const int k = ++per_case[sweep.case_name];
+        if (svg.empty())
+          add_note(note);
+        else
+          add_figure(
+              fmt::format("plots/{}-{}{}.svg", sweep.case_name, name, k > 1 ? fmt::format("-{}", k) : ""),
+              svg,
+              fmt::format("{}: When2com against the {}, {} runs", case_label(sweep.case_name),
+                          setting_name(setting), sweep.runs.size()));
+      }
+    }
+  }
+
+  void graphs() {
+    html_ += "<h2>Learned communication graphs</h2>\n";
+    for (size_t i : primary_) {
+      const BenchRun& run = runs_[i];
+      std::vector<std::string> without_file, without_matrix;
+      std::string missing_image;
+      for (const MethodFigures* m : methods_in_paper_order(run)) {
+        const auto it = run.selections.find(m->name);
+        if (it == run.selections.end()) {
+          without_file.push_back(paper_name(m->name));
+          continue;
+        }
+        const Selections& s = it->second;
+        int k = 0;
+        for (const SelectionFrame& frame : s.frames) {
+          if (frame.attention.empty()) continue;
+          const GraphFigure figure =
+              draw_graph_figure(frame, s.agents, run.dataset,
+                                fmt::format("{} {}, test frame {}", case_label(run.case_name),
+                                            paper_name(m->name), frame.frame));
+          if (!figure.images_read && missing_image.empty()) missing_image = figure.missing;
+          add_figure(fmt::format("graphs/{}-{}-{}.png", run.case_name, file_part(m->name), ++k), figure.png,
+                     fmt::format("{} {}, test frame {}{}", case_label(run.case_name), paper_name(m->name),
+                                 frame.frame, figure.images_read ? "" : " (matrix only)"));
+        }
+        if (k == 0) without_matrix.push_back(paper_name(m->name));
+      }
+      const auto names = [](const std::vector<std::string>& v) {
+        return fmt::format("{}", fmt::join(v, ", "));
+      };
+      if (!missing_image.empty())
+        add_note(fmt::format(
+            "{}: the dataset's images could not be read (first: {}); the pictures show the matrix only",
+            run.dir.string(), missing_image));
+      if (!without_file.empty())
+        add_note(fmt::format(
+            "{}: no selections.json for {} (a run from before they were written): no graph picture",
+            run.dir.string(), names(without_file)));
+      if (!without_matrix.empty())
+        add_note(fmt::format("{}: no learned attention matrix in the selections of {}", run.dir.string(),
+                             names(without_matrix)));
+    }
+  }
+
+  std::vector<OutputFile> finish(const fs::path& out, ReportSummary& summary) {
+    if (!notes_.empty()) {
+      html_ += "<h2>Notes</h2>\n<ul>\n";
+      for (const std::string& n : notes_) html_ += "<li>" + xml_escape(n) + "</li>\n";
+      html_ += "</ul>\n";
+    }
+    files_.insert(files_.begin(), {"tables.md", bytes_of("# MAPSim report: tables\n\n" + markdown_)});
+    files_.push_back({"index.html", bytes_of(html_page("MAPSim report", html_, images_))});
+
+    nlohmann::json inputs = nlohmann::json::array();
+    for (const BenchRun& r : runs_) {
+      nlohmann::json methods = nlohmann::json::array(), selections = nlohmann::json::array();
+      for (const MethodFigures& m : r.methods) methods.push_back(m.name);
+      for (const auto& [name, s] : r.selections)
+        selections.push_back((fs::path(name) / "selections.json").generic_string());
+      inputs.push_back({{"dir", r.dir.string()},
+                        {"absolute", fs::absolute(r.dir).lexically_normal().string()},
+                        {"case", r.case_name},
+                        {"dataset", r.dataset.string()},
+                        {"query_size", r.query_size},
+                        {"key_size", r.key_size},
+                        {"methods", methods},
+                        {"selections", selections}});
+    }
+    nlohmann::json written = nlohmann::json::array();
+    for (const OutputFile& f : files_) written.push_back(f.path);
+    written.push_back("report.json");
+    const nlohmann::json report = {{"generator", kReportGenerator},
+                                   {"out", out.string()},
+                                   {"inputs", inputs},
+                                   {"files", written},
+                                   {"notes", notes_}};
+    files_.push_back({"report.json", bytes_of(report.dump(2) + "\n")});
+
+    summary.out = out;
+    for (const OutputFile& f : files_) summary.files.push_back(f.path);
+    summary.notes = notes_;
+    return std::move(files_);
+  }
+
+ private:
+  // One plot per case, of its first run: `plot` gives the SVG, or "" and a note.
+  void case_plots(const char* heading, const char* file, std::string (*plot)(const BenchRun&, std::string&),
+                  const std::function<std::string(const BenchRun&)>& caption) {
+    html_ += fmt::format("<h2>{}</h2>\n", heading);
+    for (size_t i : primary_) {
+      std::string note;
+      const std::string svg = plot(runs_[i], note);
+      if (svg.empty())
+        add_note(note);
+      else
+        add_figure(fmt::format("plots/{}-{}.svg", runs_[i].case_name, file), svg, caption(runs_[i]));
+    }
+  }
+
+  void add_table(const Table& t) {
+    html_ += to_html(t);
+    markdown_ += to_markdown(t);
+  }
+  void add_note(const std::string& note) {
+    html_ += html_note(note);
+    notes_.push_back(note);
+  }
+  void add_figure(const std::string& path, const std::string& text, const std::string& caption) {
+    add_figure(path, bytes_of(text), caption);
+  }
+  void add_figure(const std::string& path, std::vector<uint8_t> bytes, const std::string& caption) {
+    files_.push_back({path, std::move(bytes)});
+    html_ += html_figure(path, caption);
+    ++images_;
+  }
+
+  const std::vector<BenchRun>& runs_;
+  std::vector<size_t> primary_;
+  std::vector<OutputFile> files_;
+  std::string html_, markdown_;
+  std::vector<std::string> notes_;
+  int images_ = 0;
+};
+
+}  // namespace
+
+ReportSummary write_report(const ReportOptions& options) {
+  if (options.runs.empty()) throw_error("RUNDIR: give at least one mapsim bench run folder");
+  if (options.out.empty()) throw_error("--out: give the report's folder");
+  fs::path out = options.out.lexically_normal();
+  if (out.filename().empty()) out = out.parent_path();  // "OUT/"
+
+  std::vector<BenchRun> runs;
+  for (const fs::path& dir : options.runs) runs.push_back(load_run(dir));
+  check_report_dir(out);
+
+  Builder builder(runs);
+  builder.tables();
+  builder.bandwidth_plots();
+  builder.selection_plots();
+  builder.sweeps();
+  builder.graphs();
+  ReportSummary summary;
+  install_report(out, builder.finish(out, summary));
+  return summary;
+}
+
+}  // namespace mapsim::report

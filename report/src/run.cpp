@@ -1,0 +1,296 @@
+#include "mapsim/report/run.hpp"
+
+#include <fmt/format.h>
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <utility>
+
+#include "mapsim/common/error.hpp"
+#include "mapsim/common/io.hpp"
+
+namespace mapsim::report {
+
+namespace {
+
+using nlohmann::json;
+
+const char* const kCases[] = {"srms", "mrms", "mrmps", "shapes"};
+
+json parse_json(const fs::path& path) {
+  try {
+    return json::parse(read_text(path));
+  } catch (const json::exception& e) {
+    throw_error("{}: not valid JSON ({})", path.string(), e.what());
+  }
+}
+
+// Typed reads of one object; every message names the file and the key path.
+class Fields {
+ public:
+  Fields(const json& j, const fs::path& file, std::string where)
+      : j_(j), file_(file), where_(std::move(where)) {
+    if (!j_.is_object()) fail("", "expected an object");
+  }
+
+  [[noreturn]] void fail(const std::string& key, const std::string& what) const {
+    std::string at = where_;
+    if (!key.empty()) at += (at.empty() ? "" : ".") + key;
+    throw_error("{}: {}{}{}", file_.string(), at, at.empty() ? "" : ": ", what);
+  }
+  bool has(const char* key) const { return j_.contains(key) && !j_.at(key).is_null(); }
+  const json& at(const char* key) const { return j_.at(key); }
+
+  double number(const char* key) const {
+    if (!has(key)) return kUnknown;
+    if (!j_.at(key).is_number()) fail(key, "expected a number or null");
+    return j_.at(key).get<double>();
+  }
+  long long integer(const char* key) const {
+    if (!has(key)) return 0;
+    if (!j_.at(key).is_number_integer()) fail(key, "expected an integer");
+    return j_.at(key).get<long long>();
+  }
+  std::string text(const char* key, bool required) const {
+    if (!has(key)) {
+      if (required) fail(key, "is required");
+      return "";
+    }
+    if (!j_.at(key).is_string()) fail(key, "expected a string");
+    return j_.at(key).get<std::string>();
+  }
+  const json& array(const char* key, bool required) const {
+    static const json kEmpty = json::array();
+    if (!has(key)) {
+      if (required) fail(key, "is required");
+      return kEmpty;
+    }
+    if (!j_.at(key).is_array()) fail(key, "expected a list");
+    return j_.at(key);
+  }
+  std::vector<double> numbers(const char* key) const {
+    std::vector<double> v;
+    for (const json& x : array(key, false)) {
+      if (!x.is_null() && !x.is_number()) fail(key, "expected a list of numbers or nulls");
+      v.push_back(x.is_number() ? x.get<double>() : kUnknown);
+    }
+    return v;
+  }
+  std::vector<std::string> texts(const char* key, bool required) const {
+    std::vector<std::string> v;
+    for (const json& x : array(key, required)) {
+      if (!x.is_string()) fail(key, "expected a list of strings");
+      v.push_back(x.get<std::string>());
+    }
+    return v;
+  }
+  // An N x N matrix of numbers; empty when null and `nullable`.
+  std::vector<std::vector<double>> matrix(const char* key, size_t n, bool nullable) const {
+    std::vector<std::vector<double>> m;
+    if (!has(key)) {
+      if (!nullable) fail(key, "is required");
+      return m;
+    }
+    const json& rows = array(key, true);
+    if (rows.size() != n)
+      fail(key, fmt::format("expected {} rows (one per agent), found {}", n, rows.size()));
+    for (const json& row : rows) {
+      if (!row.is_array() || row.size() != n) fail(key, fmt::format("expected rows of {} numbers", n));
+      std::vector<double>& r = m.emplace_back();
+      for (const json& x : row) {
+        if (!x.is_number()) fail(key, "expected rows of numbers");
+        r.push_back(x.get<double>());
+      }
+    }
+    return m;
+  }
+
+ private:
+  const json& j_;
+  const fs::path& file_;
+  std::string where_;
+};
+
+// results.json's figures of a method, by key.
+constexpr std::pair<const char*, double MethodFigures::*> kFigures[] = {
+    {"miou_noisy", &MethodFigures::miou_noisy},
+    {"miou_normal", &MethodFigures::miou_normal},
+    {"miou_avg", &MethodFigures::miou_avg},
+    {"accuracy", &MethodFigures::accuracy},
+    {"accuracy_normal", &MethodFigures::accuracy_normal},
+    {"links", &MethodFigures::links},
+    {"mbpf", &MethodFigures::mbpf},
+    {"when2com_acc", &MethodFigures::when2com_acc},
+    {"grouping_acc", &MethodFigures::grouping_acc},
+    {"train_images_per_s", &MethodFigures::train_images_per_s},
+    {"train_seconds", &MethodFigures::train_seconds}};
+
+MethodFigures read_method(const std::string& name, const json& j, const fs::path& file) {
+  const Fields f(j, file, "methods." + name);
+  MethodFigures m;
+  m.name = name;
+  for (const auto& [key, field] : kFigures) m.*field = f.number(key);
+  m.class_iou_noisy = f.numbers("class_iou_noisy");
+  m.class_iou_normal = f.numbers("class_iou_normal");
+  return m;
+}
+
+Selections read_selections(const fs::path& path) {
+  const json j = parse_json(path);
+  const Fields top(j, path, "");
+  Selections s;
+  s.path = path;
+  s.agents = top.texts("agents", true);
+  const size_t n = s.agents.size();
+  if (n == 0) top.fail("agents", "is empty");
+  const json& frames = top.array("frames", true);
+  for (size_t k = 0; k < frames.size(); ++k) {
+    const Fields f(frames[k], path, fmt::format("frames[{}]", k));
+    SelectionFrame frame;
+    frame.frame = f.has("frame")
+                      ? (f.at("frame").is_string() ? f.at("frame").get<std::string>() : f.at("frame").dump())
+                      : std::to_string(k);
+    frame.images = f.texts("images", true);
+    if (frame.images.size() != n) f.fail("images", fmt::format("expected {} paths (one per agent)", n));
+    const json& degraded = f.array("degraded", true);
+    if (degraded.size() != n) f.fail("degraded", fmt::format("expected {} flags (one per agent)", n));
+    for (const json& d : degraded) {
+      if (!d.is_boolean()) f.fail("degraded", "expected a list of true/false");
+      frame.degraded.push_back(d.get<bool>());
+    }
+    const json& link = f.array("link", true);
+    if (link.size() != n) f.fail("link", fmt::format("expected {} agent indices", n));
+    for (const json& l : link) {
+      if (!l.is_number_integer() || l.get<long long>() < 0 || l.get<long long>() >= static_cast<long long>(n))
+        f.fail("link", fmt::format("expected agent indices in [0, {}]", n - 1));
+      frame.link.push_back(l.get<int>());
+    }
+    frame.attention = f.matrix("attention", n, true);
+    frame.kept = f.matrix("kept", n, false);
+    s.frames.push_back(std::move(frame));
+  }
+  return s;
+}
+
+// config.yaml is a flat map of scalars (mapsim bench's resolved configuration).
+void read_settings(const fs::path& path, std::map<std::string, std::string>& settings) {
+  YAML::Node node;
+  try {
+    node = YAML::LoadFile(path.string());
+  } catch (const YAML::Exception& e) {
+    throw_error("{}: not valid YAML ({})", path.string(), e.msg);
+  }
+  if (!node.IsMap()) throw_error("{}: expected a mapping of settings", path.string());
+  for (const auto& kv : node) {
+    if (!kv.second.IsScalar())
+      throw_error("{}: {}: expected a single value", path.string(), kv.first.as<std::string>());
+    settings[kv.first.as<std::string>()] = kv.second.as<std::string>();
+  }
+}
+
+// A number written by YAML or by JSON as the same text ("0.125", "32").
+std::string canonical(const std::string& value) {
+  size_t used = 0;
+  try {
+    const double v = std::stod(value, &used);
+    if (used == value.size()) return fmt::format("{:.10g}", v);
+  } catch (const std::exception&) {
+  }
+  return value;
+}
+
+int agents_in_dataset(const fs::path& dataset) {
+  const fs::path meta = dataset / "meta.json";
+  std::error_code ec;
+  if (dataset.empty() || !fs::is_regular_file(meta, ec)) return 0;
+  const json j = json::parse(read_text(meta), nullptr, false);
+  if (j.is_discarded() || !j.is_object() || !j.contains("agents") || !j["agents"].is_array()) return 0;
+  return static_cast<int>(j["agents"].size());
+}
+
+}  // namespace
+
+const MethodFigures* BenchRun::method(const std::string& name) const {
+  for (const MethodFigures& m : methods)
+    if (m.name == name) return &m;
+  return nullptr;
+}
+
+BenchRun load_run(const fs::path& dir) {
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) throw_error("{}: no such run folder", dir.string());
+  const fs::path results = dir / "results.json";
+  if (!fs::is_regular_file(results, ec))
+    throw_error("{}: no such file (not a finished mapsim bench run folder)", results.string());
+  const json j = parse_json(results);
+  const Fields f(j, results, "");
+
+  BenchRun run;
+  run.dir = dir;
+  run.case_name = f.text("case", true);
+  if (std::find(std::begin(kCases), std::end(kCases), run.case_name) == std::end(kCases))
+    f.fail("case", fmt::format("'{}' is not srms, mrms, mrmps or shapes", run.case_name));
+  run.dataset = f.text("dataset", false);
+  if (f.has("input_size")) {
+    const json& size = f.array("input_size", true);
+    if (size.size() != 2 || !size[0].is_number_integer() || !size[1].is_number_integer())
+      f.fail("input_size", "expected [width, height]");
+    run.input_width = size[0].get<int>();
+    run.input_height = size[1].get<int>();
+  }
+  run.iterations = f.integer("iterations");
+  run.query_size = f.integer("query_size");
+  run.key_size = f.integer("key_size");
+  run.output_stride = f.integer("output_stride");
+  run.width = f.number("width");
+  run.classes = f.texts("classes", false);
+  if (!f.has("methods") || !f.at("methods").is_object()) f.fail("methods", "expected an object of methods");
+  for (const auto& [name, m] : f.at("methods").items()) run.methods.push_back(read_method(name, m, results));
+
+  // Settings: config.yaml's, else what results.json says of them.
+  const fs::path config = dir / "config.yaml";
+  if (fs::is_regular_file(config, ec)) read_settings(config, run.settings);
+  const auto fill = [&](const char* key, bool known, const std::string& value) {
+    if (known && !run.settings.count(key)) run.settings[key] = value;
+  };
+  fill("input_width", run.input_width > 0, std::to_string(run.input_width));
+  fill("input_height", run.input_height > 0, std::to_string(run.input_height));
+  fill("iterations", run.iterations > 0, std::to_string(run.iterations));
+  fill("width", !std::isnan(run.width), fmt::format("{}", run.width));
+  fill("output_stride", run.output_stride > 0, std::to_string(run.output_stride));
+  fill(run.case_name == "srms" ? "srms_query_size" : "query_size", run.query_size > 0,
+       std::to_string(run.query_size));
+  fill("key_size", run.key_size > 0, std::to_string(run.key_size));
+  for (auto& [key, value] : run.settings) value = canonical(value);
+  // An older results.json without query_size/key_size: config.yaml knows them.
+  const auto setting = [&](const char* key) -> long long {
+    const auto it = run.settings.find(key);
+    if (it == run.settings.end()) return 0;
+    try {
+      return std::stoll(it->second);
+    } catch (const std::exception&) {
+      throw_error("{}: {}: '{}' is not an integer", config.string(), key, it->second);
+    }
+  };
+  if (run.query_size == 0)
+    run.query_size = setting(run.case_name == "srms" ? "srms_query_size" : "query_size");
+  if (run.key_size == 0) run.key_size = setting("key_size");
+  if (run.output_stride == 0) run.output_stride = setting("output_stride");
+
+  for (const MethodFigures& m : run.methods) {
+    const fs::path path = dir / m.name / "selections.json";
+    if (fs::is_regular_file(path, ec)) run.selections.emplace(m.name, read_selections(path));
+  }
+
+  // N: from any selections.json, else the dataset's meta.json, else a fully connected method's links.
+  for (const auto& [name, s] : run.selections) run.num_agents = static_cast<int>(s.agents.size());
+  if (run.num_agents == 0) run.num_agents = agents_in_dataset(run.dataset);
+  if (run.num_agents == 0)
+    if (const MethodFigures* catall = run.method("catall"); catall && !std::isnan(catall->links))
+      run.num_agents = static_cast<int>(std::lround(catall->links)) + 1;
+  return run;
+}
+
+}  // namespace mapsim::report

@@ -1,0 +1,126 @@
+// The report's tables from hand-made results.json files: layout, row order and exact cells.
+#include "mapsim/report/tables.hpp"
+
+#include <gtest/gtest.h>
+
+#include "mapsim/report/paper.hpp"
+#include "mapsim/report/run.hpp"
+#include "report_fixtures.hpp"
+#include "test_support.hpp"
+
+namespace mapsim::report {
+namespace {
+
+using fixtures::json;
+using Row = std::vector<std::string>;
+
+BenchRun load(const test::TempDir& dir, const std::string& name, const json& results) {
+  fixtures::write_run(dir / name, results);
+  return load_run(dir / name);
+}
+
+TEST(ReportTables, MrmsRowsInThePaperOrderWithExactCells) {
+  test::TempDir dir;
+  const BenchRun run = load(dir, "run", fixtures::mrms_results());
+  const Table t = segmentation_table(&run, nullptr, "MRMS");
+  EXPECT_EQ(t.header, (Row{"Model", "MRMS MBpf / links", "MRMS Noisy", "MRMS Normal", "MRMS Avg",
+                           "MRMS WhenToCom", "MRMS Grouping"}));
+  ASSERT_EQ(t.rows.size(), 4u);
+  EXPECT_EQ(t.rows[0], (Row{"AllNorm", "0 / 0.00", "57.85", "57.74", "57.80", "-", "-"}));
+  EXPECT_EQ(t.rows[1], (Row{"OccDeg", "0 / 0.00", "30.06", "56.31", "43.19", "-", "-"}));
+  EXPECT_EQ(t.rows[2], (Row{"CatAll", "2.5 / 5.00", "29.07", "51.83", "40.45", "-", "-"}));
+  EXPECT_EQ(t.rows[3], (Row{"When2com", "0.385 / 0.77", "56.52", "58.04", "57.28", "90.00", "80.00"}));
+}
+
+TEST(ReportTables, MrmsAndMrmpsSideBySideWithDashesWhereAMethodIsAbsent) {
+  test::TempDir dir;
+  const BenchRun mrms = load(dir, "mrms", fixtures::mrms_results());
+  json mrmps_results = fixtures::mrms_results();
+  mrmps_results["case"] = "mrmps";
+  mrmps_results["methods"] = {{"tarmac", fixtures::segmentation_method(0.2978, 0.5139, 0.4059, 4, 2.0)}};
+  const BenchRun mrmps = load(dir, "mrmps", mrmps_results);
+  const Table t = segmentation_table(&mrms, &mrmps, "MRMS and MRMPS");
+  EXPECT_EQ(t.header,
+            (Row{"Model", "MRMS MBpf / links", "MRMS Noisy", "MRMS Normal", "MRMS Avg", "MRMS WhenToCom",
+                 "MRMS Grouping", "MRMPS MBpf / links", "MRMPS Noisy", "MRMPS Normal", "MRMPS Avg"}));
+  ASSERT_EQ(t.rows.size(), 5u);
+  EXPECT_EQ(t.rows[3], (Row{"TarMac", "-", "-", "-", "-", "-", "-", "2 / 4.00", "29.78", "51.39", "40.59"}));
+  EXPECT_EQ(t.rows[4], (Row{"When2com", "0.385 / 0.77", "56.52", "58.04", "57.28", "90.00", "80.00", "-", "-",
+                            "-", "-"}));
+}
+
+TEST(ReportTables, PaperTableFollowsOursWithTheSameLayout) {
+  test::TempDir dir;
+  const std::vector<BenchRun> runs = {load(dir, "run", fixtures::mrms_results())};
+  const std::vector<Table> tables = result_tables(runs);
+  ASSERT_EQ(tables.size(), 2u);
+  EXPECT_EQ(tables[1].title, "MRMS: the paper");
+  EXPECT_EQ(tables[1].header, (Row{"Model", "MRMS MBpf / links", "MRMS Noisy", "MRMS Normal", "MRMS Avg"}));
+  ASSERT_EQ(tables[1].rows.size(), 9u);
+  EXPECT_EQ(tables[1].rows.front(), (Row{"AllNorm", "-", "57.85", "57.74", "57.80"}));
+  EXPECT_EQ(tables[1].rows[1], (Row{"OccDeg", "-", "30.06", "56.31", "43.19"}));
+  EXPECT_EQ(tables[1].rows.back(), (Row{"When2com", "0.385 / 0.77", "56.52", "58.04", "57.28"}));
+}
+
+TEST(ReportTables, ShapesGivesLinksAsAFractionOfFullConnectivity) {
+  test::TempDir dir;
+  json results = {{"case", "shapes"}, {"dataset", "/nonexistent"}};
+  results["methods"] = {
+      {"when2com",
+       {{"accuracy", 0.8072},
+        {"accuracy_normal", 0.9},
+        {"links", 0.88},
+        {"mbpf", 1.32},
+        {"when2com_acc", 0.75},
+        {"grouping_acc", nullptr}}},
+      {"catall", {{"accuracy", 0.7382}, {"accuracy_normal", nullptr}, {"links", 5}, {"mbpf", 8}}},
+      {"nocom", {{"accuracy", 0.5502}, {"accuracy_normal", 0.91}, {"links", 0}, {"mbpf", 0}}}};
+  const BenchRun run = load(dir, "run", results);
+  EXPECT_EQ(run.num_agents, 6);  // from CatAll's N - 1 links: no dataset, no selections
+  const Table t = shapes_table(run, "3D shapes");
+  EXPECT_EQ(t.header,
+            (Row{"Model", "Bandwidth (links / MBpf)", "Degraded", "Normal", "WhenToCom", "Grouping"}));
+  ASSERT_EQ(t.rows.size(), 3u);
+  EXPECT_EQ(t.rows[0], (Row{"OccDeg", "0.000 / 0", "55.02", "91.00", "-", "-"}));
+  EXPECT_EQ(t.rows[1], (Row{"CatAll", "1.000 / 8", "73.82", "-", "-", "-"}));
+  EXPECT_EQ(t.rows[2], (Row{"When2com", "0.176 / 1.32", "80.72", "90.00", "75.00", "-"}));
+  const Table paper = shapes_table(paper_run("shapes"), "paper");
+  EXPECT_EQ(paper.rows.back(), (Row{"When2com", "0.176 / 1.32", "80.72", "-"}));
+}
+
+TEST(ReportTables, SrmsHasWhenToComAndGroupingColumns) {
+  test::TempDir dir;
+  json results = fixtures::mrms_results();
+  results["case"] = "srms";
+  const BenchRun run = load(dir, "run", results);
+  const Table t = srms_table(run, "SRMS");
+  EXPECT_EQ(t.header, (Row{"Model", "MBpf", "Noisy", "Normal", "Avg", "WhenToCom", "Grouping"}));
+  EXPECT_EQ(t.rows.back(), (Row{"When2com", "0.385", "56.52", "58.04", "57.28", "90.00", "80.00"}));
+  const Table paper = srms_table(paper_run("srms"), "paper");
+  EXPECT_EQ(paper.rows,
+            (std::vector<Row>{{"Who2com", "2", "-", "-", "-"}, {"When2com", "0.98", "-", "-", "-"}}));
+}
+
+TEST(ReportTables, OlderResultsWithoutQueryAndKeySizeReadAsUnknown) {
+  test::TempDir dir;
+  json results = fixtures::mrms_results();
+  for (const char* key : {"query_size", "key_size", "width", "output_stride"}) results.erase(key);
+  const std::vector<BenchRun> runs = {load(dir, "run", results)};
+  EXPECT_EQ(runs[0].query_size, 0);
+  const Table t = runs_table(runs);
+  ASSERT_EQ(t.rows.size(), 1u);
+  EXPECT_EQ(t.rows[0], (Row{"1", (dir / "run").string(), "MRMS", "32x32", "4", "-", "-", "-", "-", "4",
+                            "/nonexistent/dataset"}));
+}
+
+TEST(ReportTables, MarkdownAndHtmlOfOneTable) {
+  const Table t{"T", "caption", {"Model", "A|B"}, {{"When2com", "1 < 2"}}};
+  EXPECT_EQ(to_markdown(t), "### T\n\ncaption\n\n| Model | A\\|B |\n|---|---|\n| When2com | 1 < 2 |\n\n");
+  EXPECT_EQ(to_html(t),
+            "<h3>T</h3>\n<p "
+            "class=\"caption\">caption</p>\n<table>\n<thead><tr><th>Model</th><th>A|B</th></tr></thead>\n"
+            "<tbody>\n<tr><td>When2com</td><td>1 &lt; 2</td></tr>\n</tbody>\n</table>\n");
+}
+
+}  // namespace
+}  // namespace mapsim::report
