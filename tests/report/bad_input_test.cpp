@@ -35,6 +35,13 @@ std::vector<std::string> with_results(const fs::path& dir, const std::function<v
   return args(dir);
 }
 
+// A valid run, then `text` written at dir/`rel`: a file of the run, or in the output folder.
+std::vector<std::string> with_file(const fs::path& dir, const std::string& rel, const std::string& text) {
+  auto a = with_results(dir, [](json&) {});
+  write(dir / rel, text);
+  return a;
+}
+
 const BadReport kCases[] = {
     {"MissingRunFolder", [](const fs::path& d) { return args(d); }, {"{dir}/run: no such run folder"}},
     {"RunFolderWithoutResultsJson",
@@ -67,11 +74,7 @@ const BadReport kCases[] = {
      [](const fs::path& d) { return with_results(d, [](json& r) { r.erase("methods"); }); },
      {"{dir}/run/results.json: methods:"}},
     {"CorruptSelectionsJson",
-     [](const fs::path& d) {
-       auto a = with_results(d, [](json&) {});
-       write(d / "run/when2com/selections.json", "{\"frames\": [");
-       return a;
-     },
+     [](const fs::path& d) { return with_file(d, "run/when2com/selections.json", "{\"frames\": ["); },
      {"{dir}/run/when2com/selections.json: not valid JSON"}},
     {"SelectionsMatrixOfTheWrongSize",
      [](const fs::path& d) {
@@ -84,18 +87,10 @@ const BadReport kCases[] = {
      },
      {"{dir}/run/when2com/selections.json: frames[0].attention: expected 3 rows"}},
     {"CorruptConfigYaml",
-     [](const fs::path& d) {
-       auto a = with_results(d, [](json&) {});
-       write(d / "run/config.yaml", "a: [1,\n");
-       return a;
-     },
+     [](const fs::path& d) { return with_file(d, "run/config.yaml", "a: [1,\n"); },
      {"{dir}/run/config.yaml: not valid YAML"}},
     {"ForeignNonEmptyOutputFolder",
-     [](const fs::path& d) {
-       auto a = with_results(d, [](json&) {});
-       write(d / "out/notes.txt", "mine\n");
-       return a;
-     },
+     [](const fs::path& d) { return with_file(d, "out/notes.txt", "mine\n"); },
      {"{dir}/out: not empty and not a previous report (notes.txt"}},
     {"PreviousReportWithAForeignFile",
      [](const fs::path& d) {
@@ -108,11 +103,7 @@ const BadReport kCases[] = {
      },
      {"{dir}/out: not empty and not a previous report (plots/mine.svg"}},
     {"OutputIsAFile",
-     [](const fs::path& d) {
-       auto a = with_results(d, [](json&) {});
-       write(d / "out", "a file\n");
-       return a;
-     },
+     [](const fs::path& d) { return with_file(d, "out", "a file\n"); },
      {"{dir}/out: exists and is not a folder"}},
     {"NoRunFolder",
      [](const fs::path& d) {

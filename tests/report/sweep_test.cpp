@@ -23,23 +23,26 @@ BenchRun run_of(const test::TempDir& dir, const std::string& name, int q, int k,
   return load_run(dir / name);
 }
 
+// The runs of the one sweep found; {} when there is none.
+std::vector<size_t> only_sweep(const std::vector<BenchRun>& runs, SweptSetting setting) {
+  const std::vector<Sweep> sweeps = find_sweeps(runs, setting);
+  EXPECT_LE(sweeps.size(), 1u);
+  return sweeps.empty() ? std::vector<size_t>{} : sweeps[0].runs;
+}
+
 TEST(ReportSweep, RunsDifferingOnlyInQueryMakeOneSweepByIncreasingQ) {
   test::TempDir dir;
   const std::vector<BenchRun> runs = {run_of(dir, "q32", 32, 32), run_of(dir, "q8", 8, 32),
                                       run_of(dir, "q16", 16, 32)};
-  const std::vector<Sweep> sweeps = find_sweeps(runs, SweptSetting::kQuerySize);
-  ASSERT_EQ(sweeps.size(), 1u);
-  EXPECT_EQ(sweeps[0].case_name, "mrms");
-  EXPECT_EQ(sweeps[0].runs, (std::vector<size_t>{1, 2, 0}));
-  EXPECT_TRUE(find_sweeps(runs, SweptSetting::kKeySize).empty());
+  EXPECT_EQ(only_sweep(runs, SweptSetting::kQuerySize), (std::vector<size_t>{1, 2, 0}));
+  EXPECT_EQ(find_sweeps(runs, SweptSetting::kQuerySize).at(0).case_name, "mrms");
+  EXPECT_TRUE(only_sweep(runs, SweptSetting::kKeySize).empty());
 }
 
 TEST(ReportSweep, RunsDifferingOnlyInKeyMakeAKeySweep) {
   test::TempDir dir;
   const std::vector<BenchRun> runs = {run_of(dir, "k32", 8, 32), run_of(dir, "k256", 8, 256)};
-  const std::vector<Sweep> sweeps = find_sweeps(runs, SweptSetting::kKeySize);
-  ASSERT_EQ(sweeps.size(), 1u);
-  EXPECT_EQ(sweeps[0].runs, (std::vector<size_t>{0, 1}));
+  EXPECT_EQ(only_sweep(runs, SweptSetting::kKeySize), (std::vector<size_t>{0, 1}));
 }
 
 TEST(ReportSweep, AnotherDifferingSettingIsNoSweep) {
@@ -64,9 +67,7 @@ TEST(ReportSweep, EqualValuesKeepTheFirstRun) {
   test::TempDir dir;
   const std::vector<BenchRun> runs = {run_of(dir, "a", 8, 32), run_of(dir, "b", 8, 32),
                                       run_of(dir, "c", 16, 32)};
-  const std::vector<Sweep> sweeps = find_sweeps(runs, SweptSetting::kQuerySize);
-  ASSERT_EQ(sweeps.size(), 1u);
-  EXPECT_EQ(sweeps[0].runs, (std::vector<size_t>{0, 2}));
+  EXPECT_EQ(only_sweep(runs, SweptSetting::kQuerySize), (std::vector<size_t>{0, 2}));
 }
 
 TEST(ReportSweep, OlderResultsTakeQueryAndKeyFromConfigYaml) {
@@ -81,7 +82,7 @@ TEST(ReportSweep, OlderResultsTakeQueryAndKeyFromConfigYaml) {
     runs.push_back(load_run(dir / name));
   }
   EXPECT_EQ(runs[1].query_size, 32);
-  EXPECT_EQ(find_sweeps(runs, SweptSetting::kQuerySize).size(), 1u);
+  EXPECT_EQ(only_sweep(runs, SweptSetting::kQuerySize), (std::vector<size_t>{0, 1}));
 }
 
 TEST(ReportSweep, UnknownQueryIsInNoSweep) {
