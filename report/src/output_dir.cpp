@@ -1,8 +1,10 @@
 #include "output_dir.hpp"
 
 #include <fmt/format.h>
+#include <signal.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <nlohmann/json.hpp>
 #include <set>
 
@@ -34,6 +36,22 @@ std::set<std::string> report_files(const fs::path& dir) {
   return files;
 }
 
+// Removes what a killed report left beside `out`: ".<name>.<pid>.tmp" and ".old" folders of dead pids.
+void remove_stale_siblings(const fs::path& out) {
+  const fs::path parent = out.parent_path().empty() ? fs::path(".") : out.parent_path();
+  const std::string prefix = fmt::format(".{}.", out.filename().string());
+  std::error_code ec;
+  std::vector<fs::path> stale;
+  for (const auto& entry : fs::directory_iterator(parent, ec)) {
+    const std::string name = entry.path().filename().string();
+    if (!name.starts_with(prefix) || !(name.ends_with(".tmp") || name.ends_with(".old"))) continue;
+    const std::string pid = name.substr(prefix.size(), name.size() - prefix.size() - 4);
+    if (pid.empty() || pid.find_first_not_of("0123456789") != std::string::npos) continue;
+    if (::kill(static_cast<pid_t>(std::stol(pid)), 0) != 0 && errno == ESRCH) stale.push_back(entry.path());
+  }
+  for (const fs::path& p : stale) fs::remove_all(p, ec);
+}
+
 }  // namespace
 
 void check_report_dir(const fs::path& out) {
@@ -58,8 +76,8 @@ void install_report(const fs::path& out, const std::vector<OutputFile>& files) {
   std::error_code ec;
   if (!out.parent_path().empty()) fs::create_directories(out.parent_path(), ec);
   if (ec) throw_error("{}: cannot create folder: {}", out.parent_path().string(), ec.message());
+  remove_stale_siblings(out);
   const fs::path staging = beside(out, "tmp"), old = beside(out, "old");
-  fs::remove_all(staging, ec);
   try {
     for (const OutputFile& f : files) {
       const fs::path path = staging / f.path;

@@ -141,6 +141,28 @@ Table srms_table(const BenchRun& run, const std::string& title) {
       });
 }
 
+Table class_iou_table(const BenchRun& run, const std::string& title) {
+  Table t;
+  t.title = title;
+  t.caption = "IoU % per class on the test split, noisy / normal agents (- where a class is absent); from " +
+              source(run);
+  size_t classes = run.classes.size();
+  for (const MethodFigures& m : run.methods)
+    classes = std::max({classes, m.class_iou_noisy.size(), m.class_iou_normal.size()});
+  t.header = {"Model"};
+  for (size_t c = 0; c < classes; ++c)
+    t.header.push_back(c < run.classes.size() ? run.classes[c] : fmt::format("class {}", c));
+  const auto at = [](const std::vector<double>& v, size_t c) { return c < v.size() ? v[c] : kUnknown; };
+  for (const MethodFigures* m : methods_in_paper_order(run)) {
+    if (m->class_iou_noisy.empty() && m->class_iou_normal.empty()) continue;
+    std::vector<std::string>& row = t.rows.emplace_back(std::vector<std::string>{paper_name(m->name)});
+    for (size_t c = 0; c < classes; ++c)
+      row.push_back(
+          pair_cell(percent_cell(at(m->class_iou_noisy, c)), percent_cell(at(m->class_iou_normal, c))));
+  }
+  return t;
+}
+
 Table runs_table(const std::vector<BenchRun>& runs) {
   Table t;
   t.title = "Runs";
@@ -212,6 +234,10 @@ std::vector<Table> result_tables(const std::vector<BenchRun>& runs) {
     tables.push_back(srms_table(*srms, "SRMS"));
     tables.push_back(srms_table(paper_run("srms"), "SRMS: the paper"));
   }
+  for (size_t i : primary)
+    if (Table t = class_iou_table(runs[i], case_label(runs[i].case_name) + ": IoU per class");
+        !t.rows.empty())
+      tables.push_back(std::move(t));
   // Every further run of a case, in its own table.
   for (size_t i = 0; i < runs.size(); ++i) {
     if (std::find(primary.begin(), primary.end(), i) != primary.end()) continue;

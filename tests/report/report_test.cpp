@@ -154,6 +154,15 @@ TEST(Report, PreviousReportIsReplacedWhole) {
         << "left behind: " << entry.path();
 }
 
+TEST(Report, WhatAKilledReportLeftBesideTheFolderIsRemoved) {
+  test::TempDir dir;
+  fs::create_directories(dir / ".out.999999999.tmp/plots");  // no such pid
+  fs::create_directories(dir / ".out.999999999.old");
+  report({run_with_selections(dir)}, dir / "out");
+  EXPECT_FALSE(fs::exists(dir / ".out.999999999.tmp"));
+  EXPECT_FALSE(fs::exists(dir / ".out.999999999.old"));
+}
+
 TEST(Report, EmptyOutputFolderIsUsed) {
   test::TempDir dir;
   fs::create_directories(dir / "out");

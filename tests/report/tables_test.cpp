@@ -113,6 +113,17 @@ TEST(ReportTables, OlderResultsWithoutQueryAndKeySizeReadAsUnknown) {
                             "/nonexistent/dataset"}));
 }
 
+TEST(ReportTables, PerClassIouNamesTheClassesAndPairsNoisyWithNormal) {
+  test::TempDir dir;
+  json results = fixtures::mrms_results();
+  results["classes"] = {"road", "car"};
+  results["methods"]["when2com"]["class_iou_noisy"] = {0.5, nullptr};
+  results["methods"]["when2com"]["class_iou_normal"] = {0.625, 0.25};
+  const Table t = class_iou_table(load(dir, "run", results), "IoU per class");
+  EXPECT_EQ(t.header, (Row{"Model", "road", "car"}));
+  EXPECT_EQ(t.rows, (std::vector<Row>{{"When2com", "50.00 / 62.50", "- / 25.00"}}));
+}
+
 TEST(ReportTables, MarkdownAndHtmlOfOneTable) {
   const Table t{"T", "caption", {"Model", "A|B"}, {{"When2com", "1 < 2"}}};
   EXPECT_EQ(to_markdown(t), "### T\n\ncaption\n\n| Model | A\\|B |\n|---|---|\n| When2com | 1 < 2 |\n\n");

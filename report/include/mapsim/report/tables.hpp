@@ -25,13 +25,16 @@ Table shapes_table(const BenchRun& run, const std::string& title);
 // Model | MBpf | Noisy | Normal | Avg | WhenToCom | Grouping.
 Table srms_table(const BenchRun& run, const std::string& title);
 
+// IoU % per class (results.json's classes), "noisy / normal", for the methods that report them.
+Table class_iou_table(const BenchRun& run, const std::string& title);
+
 // The input runs, one row each: folder, case, input size, iterations, width, stride, Q, K, methods.
 Table runs_table(const std::vector<BenchRun>& runs);
 // When2com's figures against the swept setting, one row per run of the sweep.
 Table sweep_table(const std::vector<BenchRun>& runs, const Sweep& sweep);
 
 // For each case present, our table (of the first run of that case) then the paper's in the same layout;
-// then one table for each further run.
+// then the per-class IoU of those runs that record it, then one table for each further run.
 std::vector<Table> result_tables(const std::vector<BenchRun>& runs);
 
 std::string to_markdown(const Table& table);
