@@ -3,7 +3,9 @@ add_library(mapsim_options INTERFACE)
 target_compile_options(mapsim_options INTERFACE
   -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wfloat-conversion)
 if(MAPSIM_SANITIZE)
-  target_compile_options(mapsim_options INTERFACE -fsanitize=${MAPSIM_SANITIZE} -fno-omit-frame-pointer)
+  # Every finding is fatal, so a test that triggers undefined behaviour fails instead of printing.
+  target_compile_options(mapsim_options INTERFACE -fsanitize=${MAPSIM_SANITIZE} -fno-sanitize-recover=all
+    -fno-omit-frame-pointer)
   target_link_options(mapsim_options INTERFACE -fsanitize=${MAPSIM_SANITIZE})
 endif()
 

@@ -1,8 +1,9 @@
+#include "mapsim/common/config.hpp"
+
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
 #include "mapsim/benchmark/bench.hpp"
-#include "mapsim/common/config.hpp"
 
 namespace mapsim::bench {
 

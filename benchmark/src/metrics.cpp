@@ -12,7 +12,8 @@ constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
 double ratio(int64_t a, int64_t b) { return b == 0 ? kNan : static_cast<double>(a) / static_cast<double>(b); }
 }  // namespace
 
-ConfusionMatrix::ConfusionMatrix(int classes) : classes_(classes), counts_(static_cast<size_t>(classes * classes), 0) {
+ConfusionMatrix::ConfusionMatrix(int classes)
+    : classes_(classes), counts_(static_cast<size_t>(classes * classes), 0) {
   MAPSIM_CHECK(classes > 0);
 }
 
@@ -24,7 +25,8 @@ void ConfusionMatrix::add(int truth, int predicted, int64_t count) {
 void ConfusionMatrix::add(const torch::Tensor& truth, const torch::Tensor& predicted) {
   MAPSIM_CHECK(truth.sizes() == predicted.sizes());
   if (truth.numel() == 0) return;
-  const torch::Tensor t = truth.reshape({-1}).to(torch::kCPU, torch::kInt64), p = predicted.reshape({-1}).to(torch::kCPU, torch::kInt64);
+  const torch::Tensor t = truth.reshape({-1}).to(torch::kCPU, torch::kInt64),
+                      p = predicted.reshape({-1}).to(torch::kCPU, torch::kInt64);
   MAPSIM_CHECK(t.min().item<int64_t>() >= 0 && t.max().item<int64_t>() < classes_);
   const torch::Tensor bins = torch::bincount(t * classes_ + p, {}, classes_ * classes_).to(torch::kInt64);
   const int64_t* b = bins.data_ptr<int64_t>();
@@ -66,13 +68,15 @@ int64_t ConfusionMatrix::total() const {
   return total;
 }
 
-void SelectionStats::add(const torch::Tensor& attention, const torch::Tensor& kept, const torch::Tensor& degraded,
-                         const torch::Tensor& link, const std::vector<bool>& scored) {
+void SelectionStats::add(const torch::Tensor& attention, const torch::Tensor& kept,
+                         const torch::Tensor& degraded, const torch::Tensor& link,
+                         const std::vector<bool>& scored) {
   const int64_t b = kept.size(0), n = kept.size(1);
   MAPSIM_CHECK_EQ(static_cast<int64_t>(scored.size()), n);
-  const torch::Tensor off = kept.detach().to(torch::kCPU, torch::kFloat).masked_fill(torch::eye(n, torch::kBool), 0);
+  const torch::Tensor off =
+      kept.detach().to(torch::kCPU, torch::kFloat).masked_fill(torch::eye(n, torch::kBool), 0);
   const torch::Tensor link_counts = (off != 0).sum(2).to(torch::kInt64);  // (B, N)
-  torch::Tensor communicate, best_other;                                 // (B, N)
+  torch::Tensor communicate, best_other;                                  // (B, N)
   if (attention.defined()) {
     const torch::Tensor m = attention.detach().to(torch::kCPU, torch::kFloat);
     communicate = m.argmax(2) != torch::arange(n).view({1, n});
@@ -100,8 +104,10 @@ double SelectionStats::when2com_acc() const { return ratio(when_correct_, when_t
 double SelectionStats::grouping_acc() const { return ratio(group_correct_, group_total_); }
 
 double megabytes_per_frame(double links, int64_t feature_floats, const MessageCost& cost, int64_t agents) {
-  const double per_link = static_cast<double>(cost.rounds) * static_cast<double>(feature_floats + cost.floats_per_link);
-  const double handshake = static_cast<double>(agents - 1) * static_cast<double>(cost.query_floats + cost.reply_floats);
+  const double per_link =
+      static_cast<double>(cost.rounds) * static_cast<double>(feature_floats + cost.floats_per_link);
+  const double handshake =
+      static_cast<double>(agents - 1) * static_cast<double>(cost.query_floats + cost.reply_floats);
   return (links * per_link + handshake) * 4.0 / (1024.0 * 1024.0);
 }
 

@@ -17,7 +17,8 @@ int64_t scaled(int64_t channels, double width) {
 namespace {
 
 nn::Conv2d conv3x3(int64_t in, int64_t out, int64_t stride, bool bias, int64_t dilation = 1) {
-  return nn::Conv2d(nn::Conv2dOptions(in, out, 3).stride(stride).padding(dilation).dilation(dilation).bias(bias));
+  return nn::Conv2d(
+      nn::Conv2dOptions(in, out, 3).stride(stride).padding(dilation).dilation(dilation).bias(bias));
 }
 
 // Spatial size after a 3x3 (or 7x7) stride-2 conv with padding k/2, or a 3x3 stride-2 max pool.
@@ -39,8 +40,9 @@ BasicBlockImpl::BasicBlockImpl(int64_t in, int64_t out, int64_t stride, int64_t 
       bn1_(register_module("bn1", nn::BatchNorm2d(out))),
       bn2_(register_module("bn2", nn::BatchNorm2d(out))) {
   if (stride != 1 || in != out)
-    downsample_ = register_module("downsample", nn::Sequential(nn::Conv2d(nn::Conv2dOptions(in, out, 1).stride(stride).bias(false)),
-                                                              nn::BatchNorm2d(out)));
+    downsample_ = register_module(
+        "downsample", nn::Sequential(nn::Conv2d(nn::Conv2dOptions(in, out, 1).stride(stride).bias(false)),
+                                     nn::BatchNorm2d(out)));
 }
 
 torch::Tensor BasicBlockImpl::forward(const torch::Tensor& x) {
@@ -51,9 +53,10 @@ torch::Tensor BasicBlockImpl::forward(const torch::Tensor& x) {
 ResNet18Impl::ResNet18Impl(double width, int64_t output_stride) {
   MAPSIM_CHECK(output_stride == 8 || output_stride == 16 || output_stride == 32);
   const int64_t c[4] = {scaled(64, width), scaled(128, width), scaled(256, width), scaled(512, width)};
-  stem_ = register_module("stem", nn::Sequential(nn::Conv2d(nn::Conv2dOptions(3, c[0], 7).stride(2).padding(3).bias(false)),
-                                                 nn::BatchNorm2d(c[0]), nn::ReLU(),
-                                                 nn::MaxPool2d(nn::MaxPool2dOptions(3).stride(2).padding(1))));
+  stem_ = register_module(
+      "stem", nn::Sequential(nn::Conv2d(nn::Conv2dOptions(3, c[0], 7).stride(2).padding(3).bias(false)),
+                             nn::BatchNorm2d(c[0]), nn::ReLU(),
+                             nn::MaxPool2d(nn::MaxPool2dOptions(3).stride(2).padding(1))));
   nn::Sequential layers;
   int64_t in = c[0], stride = 4, dilation = 1;  // the stem divides by 4
   for (int stage = 0; stage < 4; ++stage) {
@@ -105,11 +108,13 @@ torch::Tensor ClassifierImpl::forward(const torch::Tensor& features) {
   return fc2_(torch::relu(fc1_(pooled)));
 }
 
-KeyQueryImpl::KeyQueryImpl(double width, int64_t input_height, int64_t input_width, int64_t query_size, int64_t key_size)
+KeyQueryImpl::KeyQueryImpl(double width, int64_t input_height, int64_t input_width, int64_t query_size,
+                           int64_t key_size)
     : trunk_(register_module("trunk", ResNet18(width))) {
   const int64_t c = trunk_->out_channels(), half = c / 2;
-  convs_ = register_module("convs", nn::Sequential(ConvBnRelu(c, c), ConvBnRelu(c, half), ConvBnRelu(half, half, 2),
-                                                   ConvBnRelu(half, half), ConvBnRelu(half, half, 2)));
+  convs_ = register_module("convs",
+                           nn::Sequential(ConvBnRelu(c, c), ConvBnRelu(c, half), ConvBnRelu(half, half, 2),
+                                          ConvBnRelu(half, half), ConvBnRelu(half, half, 2)));
   // The trunk divides by 32 (five stride-2 steps), the convs by 4 more.
   int64_t h = input_height, w = input_width;
   for (int k = 0; k < 7; ++k) {
@@ -118,7 +123,8 @@ KeyQueryImpl::KeyQueryImpl(double width, int64_t input_height, int64_t input_wid
   }
   const int64_t flat = half * h * w;
   const auto mlp = [&](int64_t out) {
-    return nn::Sequential(nn::Linear(flat, 256), nn::ReLU(), nn::Linear(256, 128), nn::ReLU(), nn::Linear(128, out));
+    return nn::Sequential(nn::Linear(flat, 256), nn::ReLU(), nn::Linear(256, 128), nn::ReLU(),
+                          nn::Linear(128, out));
   };
   query_ = register_module("query", mlp(query_size));
   key_ = register_module("key", mlp(key_size));

@@ -1,7 +1,7 @@
 // The run's result files: results.json (one entry per method), results.csv and results.md.
-#include <cmath>
-
 #include <fmt/format.h>
+
+#include <cmath>
 #include <nlohmann/json.hpp>
 
 #include "mapsim/benchmark/bench.hpp"
@@ -105,15 +105,16 @@ std::string results_markdown(const DatasetIndex& index, const std::vector<Method
     md += "| Model | Bandwidth (MBpf / # of links) | Noisy | Normal | Avg. | WhenToCom | Grouping |\n";
     md += "|---|---|---|---|---|---|---|\n";
     for (const MethodResult& r : results)
-      md += fmt::format("| {} | {} / {} | {} | {} | {} | {} | {} |\n", r.method, plain(r.mbpf, 3), plain(r.links, 2),
-                        percent(r.miou_noisy), percent(r.miou_normal), percent(r.miou_avg), percent(r.when2com_acc),
-                        percent(r.grouping_acc));
+      md += fmt::format("| {} | {} / {} | {} | {} | {} | {} | {} |\n", r.method, plain(r.mbpf, 3),
+                        plain(r.links, 2), percent(r.miou_noisy), percent(r.miou_normal), percent(r.miou_avg),
+                        percent(r.when2com_acc), percent(r.grouping_acc));
   } else {
     // The paper's table 3 gives links as a fraction of full connectivity.
     md += "| Model | Bandwidth (links / MBpf) | Degraded | Normal |\n|---|---|---|---|\n";
     for (const MethodResult& r : results)
-      md += fmt::format("| {} | {} / {} | {} | {} |\n", r.method, plain(r.links / static_cast<double>(index.num_agents() - 1), 3),
-                        plain(r.mbpf, 3), percent(r.accuracy), percent(r.accuracy_normal));
+      md += fmt::format("| {} | {} / {} | {} | {} |\n", r.method,
+                        plain(r.links / static_cast<double>(index.num_agents() - 1), 3), plain(r.mbpf, 3),
+                        percent(r.accuracy), percent(r.accuracy_normal));
   }
   return md;
 }
@@ -124,27 +125,30 @@ void write_results(const fs::path& dir, const DatasetIndex& index, const BenchCo
   json methods = json::object();
   for (const MethodResult& r : results) methods[r.method] = to_json(r, segmentation);
   json all = {{"case", index.case_name},
-                    {"dataset", index.root.string()},
-                    {"input_size", {config.input_width, config.input_height}},
-                    {"iterations", config.iterations},
-                    {"width", config.width},
-                    {"output_stride", config.output_stride},
-                    {"query_size", index.case_name == "srms" ? config.srms_query_size : config.query_size},
-                    {"key_size", config.key_size},
-                    {"methods", methods}};
+              {"dataset", fs::absolute(index.root).lexically_normal().string()},
+              {"input_size", {config.input_width, config.input_height}},
+              {"iterations", config.iterations},
+              {"width", config.width},
+              {"output_stride", config.output_stride},
+              {"query_size", index.case_name == "srms" ? config.srms_query_size : config.query_size},
+              {"key_size", config.key_size},
+              {"methods", methods}};
   if (segmentation) all["classes"] = kClassNames;  // the order of every class_iou list
   write_text_atomic(dir / "results.json", all.dump(2) + "\n");
 
-  std::string csv = segmentation ? "method,miou_noisy,miou_normal,miou_avg,links,mbpf,when2com_acc,grouping_acc,train_images_per_s\n"
-                                 : "method,accuracy,accuracy_normal,links,mbpf,train_images_per_s\n";
+  std::string csv =
+      segmentation
+          ? "method,miou_noisy,miou_normal,miou_avg,links,mbpf,when2com_acc,grouping_acc,train_images_per_s\n"
+          : "method,accuracy,accuracy_normal,links,mbpf,train_images_per_s\n";
   const auto cell = [](double v) { return std::isnan(v) ? std::string() : fmt::format("{:.6g}", v); };
   for (const MethodResult& r : results) {
     if (segmentation)
-      csv += fmt::format("{},{},{},{},{},{},{},{},{}\n", r.method, cell(r.miou_noisy), cell(r.miou_normal), cell(r.miou_avg),
-                         cell(r.links), cell(r.mbpf), cell(r.when2com_acc), cell(r.grouping_acc), cell(r.train_images_per_s));
+      csv += fmt::format("{},{},{},{},{},{},{},{},{}\n", r.method, cell(r.miou_noisy), cell(r.miou_normal),
+                         cell(r.miou_avg), cell(r.links), cell(r.mbpf), cell(r.when2com_acc),
+                         cell(r.grouping_acc), cell(r.train_images_per_s));
     else
-      csv += fmt::format("{},{},{},{},{},{}\n", r.method, cell(r.accuracy), cell(r.accuracy_normal), cell(r.links), cell(r.mbpf),
-                         cell(r.train_images_per_s));
+      csv += fmt::format("{},{},{},{},{},{}\n", r.method, cell(r.accuracy), cell(r.accuracy_normal),
+                         cell(r.links), cell(r.mbpf), cell(r.train_images_per_s));
   }
   write_text_atomic(dir / "results.csv", csv);
   write_text_atomic(dir / "results.md", results_markdown(index, results));

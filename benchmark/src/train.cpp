@@ -1,4 +1,6 @@
 // Training, validation and test of one method, with resumable checkpoints; and the whole run.
+#include <fmt/format.h>
+#include <malloc.h>
 #include <torch/torch.h>
 
 #include <chrono>
@@ -7,12 +9,9 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
-#include <malloc.h>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <thread>
-
-#include <fmt/format.h>
-#include <nlohmann/json.hpp>
 
 #include "mapsim/benchmark/bench.hpp"
 #include "mapsim/benchmark/loader.hpp"
@@ -30,9 +29,13 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+double seconds_since(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
 
-torch::Device pick_device() { return torch::cuda::is_available() ? torch::Device(torch::kCUDA) : torch::Device(torch::kCPU); }
+torch::Device pick_device() {
+  return torch::cuda::is_available() ? torch::Device(torch::kCUDA) : torch::Device(torch::kCPU);
+}
 
 NetworkOptions network_options(const DatasetIndex& index, const BenchConfig& c) {
   NetworkOptions o;
@@ -51,7 +54,9 @@ NetworkOptions network_options(const DatasetIndex& index, const BenchConfig& c) 
 }
 
 // Seeds RandCom's draws per training step and per evaluation batch, disjointly.
-uint64_t step_seed(const BenchConfig& c, int64_t step) { return c.seed * 2654435761ULL + static_cast<uint64_t>(step); }
+uint64_t step_seed(const BenchConfig& c, int64_t step) {
+  return c.seed * 2654435761ULL + static_cast<uint64_t>(step);
+}
 uint64_t eval_seed(const BenchConfig& c, size_t batch) { return ~step_seed(c, static_cast<int64_t>(batch)); }
 
 torch::Tensor scored_agents_tensor(const DatasetIndex& index, const torch::Device& device) {
@@ -70,9 +75,9 @@ torch::Tensor loss_of(const MethodOutput& out, const torch::Tensor& labels, cons
 
 // One test frame's communication, kept for the report's pictures of the learned graph.
 struct SelectionSample {
-  size_t frame = 0;            // index into DatasetIndex::frames
-  torch::Tensor attention;     // (N, N) the learned matrix M; undefined for methods without one
-  torch::Tensor kept;          // (N, N) the entries used at inference
+  size_t frame = 0;         // index into DatasetIndex::frames
+  torch::Tensor attention;  // (N, N) the learned matrix M; undefined for methods without one
+  torch::Tensor kept;       // (N, N) the entries used at inference
 };
 
 struct Evaluation {
@@ -83,15 +88,17 @@ struct Evaluation {
 
   // One number to pick the best checkpoint: the mean of the noisy and normal figures present.
   double score(Task task) const {
-    const auto figure = [&](const ConfusionMatrix& m) { return task == Task::kSegmentation ? m.mean_iou() : m.accuracy(); };
+    const auto figure = [&](const ConfusionMatrix& m) {
+      return task == Task::kSegmentation ? m.mean_iou() : m.accuracy();
+    };
     const double a = figure(noisy), b = figure(normal);
     if (std::isnan(a)) return std::isnan(b) ? 0 : b;
     return std::isnan(b) ? a : (a + b) / 2;
   }
 };
 
-Evaluation evaluate(Method& model, const DatasetIndex& index, const std::vector<size_t>& frames, const BenchConfig& c,
-                    const torch::Device& device, size_t samples = 0) {
+Evaluation evaluate(Method& model, const DatasetIndex& index, const std::vector<size_t>& frames,
+                    const BenchConfig& c, const torch::Device& device, size_t samples = 0) {
   torch::NoGradGuard no_grad;
   model.eval();
   Evaluation e(index.num_classes);
@@ -100,7 +107,8 @@ Evaluation evaluate(Method& model, const DatasetIndex& index, const std::vector<
                      LoadOptions{c.input_width, c.input_height, !model.clean_data()});
   size_t k = 0;
   while (std::optional<Batch> b = batches.next()) {
-    const MethodOutput out = model.forward(b->images.to(device), {model.inference_selection(), eval_seed(c, k++)});
+    const MethodOutput out =
+        model.forward(b->images.to(device), {model.inference_selection(), eval_seed(c, k++)});
     const torch::Tensor predicted = out.logits.argmax(2).cpu();  // (B, N, H, W) or (B, N)
     const int64_t batch = predicted.size(0), agents = predicted.size(1);
     for (int64_t i = 0; i < batch; ++i)
@@ -113,7 +121,8 @@ Evaluation evaluate(Method& model, const DatasetIndex& index, const std::vector<
     for (int64_t i = 0; i < batch && e.samples.size() < samples; ++i)
       if (b->degraded[i].any().item<bool>())
         e.samples.push_back({b->frames[static_cast<size_t>(i)],
-                             out.attention.defined() ? out.attention[i].cpu() : torch::Tensor(), out.kept[i].cpu()});
+                             out.attention.defined() ? out.attention[i].cpu() : torch::Tensor(),
+                             out.kept[i].cpu()});
   }
   model.train();
   return e;
@@ -129,8 +138,8 @@ struct TrainState {
   int64_t timed_images = 0;
 };
 
-void save_checkpoint(const fs::path& path, const std::string& method, const std::string& config, Method& model,
-                     torch::optim::Adam& optimizer, const TrainState& s) {
+void save_checkpoint(const fs::path& path, const std::string& method, const std::string& config,
+                     Method& model, torch::optim::Adam& optimizer, const TrainState& s) {
   torch::serialize::OutputArchive archive, weights, adam;
   archive.write("method", c10::IValue(method));
   archive.write("config", c10::IValue(config));
@@ -150,13 +159,15 @@ void save_checkpoint(const fs::path& path, const std::string& method, const std:
 }
 
 // Restores the weights (and, given `optimizer` and `state`, the rest); every mismatch names the file.
-void load_checkpoint(const fs::path& path, const std::string& method, const std::string& config, Method& model,
-                     const torch::Device& device, torch::optim::Adam* optimizer, TrainState* state) {
+void load_checkpoint(const fs::path& path, const std::string& method, const std::string& config,
+                     Method& model, const torch::Device& device, torch::optim::Adam* optimizer,
+                     TrainState* state) {
   torch::serialize::InputArchive archive;
   try {
     archive.load_from(path.string(), device);
   } catch (const c10::Error&) {
-    throw_error("{}: not a readable checkpoint (truncated or corrupt); delete it to start the method again", path.string());
+    throw_error("{}: not a readable checkpoint (truncated or corrupt); delete it to start the method again",
+                path.string());
   }
   try {
     c10::IValue value;
@@ -164,7 +175,8 @@ void load_checkpoint(const fs::path& path, const std::string& method, const std:
     if (value.toStringRef() != method)
       throw_error("{}: a checkpoint of method '{}', not '{}'", path.string(), value.toStringRef(), method);
     archive.read("config", value);
-    if (value.toStringRef() != config) throw_error("{}: written with another configuration than this run's", path.string());
+    if (value.toStringRef() != config)
+      throw_error("{}: written with another configuration than this run's", path.string());
     torch::serialize::InputArchive weights;
     archive.read("model", weights);
     model.load(weights);
@@ -234,18 +246,24 @@ void write_selections(const fs::path& path, const DatasetIndex& index, const std
   nlohmann::json frames = nlohmann::json::array();
   for (const SelectionSample& s : samples) {
     const FrameFiles& f = index.frames[s.frame];
-    nlohmann::json images = nlohmann::json::array(), clean = nlohmann::json::array(), degraded = nlohmann::json::array(),
-                   link = nlohmann::json::array();
+    nlohmann::json images = nlohmann::json::array(), clean = nlohmann::json::array(),
+                   degraded = nlohmann::json::array(), link = nlohmann::json::array();
     for (const AgentFiles& a : f.agents) {
       images.push_back(fs::relative(a.noisy_rgb, index.root).generic_string());
       clean.push_back(fs::relative(a.clean_rgb, index.root).generic_string());
       degraded.push_back(a.degraded);
       link.push_back(a.link);
     }
-    frames.push_back({{"frame", f.index}, {"images", images}, {"clean_images", clean}, {"degraded", degraded},
-                      {"link", link}, {"attention", matrix_rows(s.attention)}, {"kept", matrix_rows(s.kept)}});
+    frames.push_back({{"frame", f.index},
+                      {"images", images},
+                      {"clean_images", clean},
+                      {"degraded", degraded},
+                      {"link", link},
+                      {"attention", matrix_rows(s.attention)},
+                      {"kept", matrix_rows(s.kept)}});
   }
-  const nlohmann::json j = {{"method", method}, {"case", index.case_name}, {"agents", index.agent_names}, {"frames", frames}};
+  const nlohmann::json j = {
+      {"method", method}, {"case", index.case_name}, {"agents", index.agent_names}, {"frames", frames}};
   write_text_atomic(path, j.dump(1) + "\n");
 }
 
@@ -266,8 +284,8 @@ void keep_freed_tensors_in_the_heap() {
 
 }  // namespace
 
-MethodResult train_method(const DatasetIndex& index, const std::string& name, const BenchConfig& c, const fs::path& dir,
-                          const TrainControl& control) {
+MethodResult train_method(const DatasetIndex& index, const std::string& name, const BenchConfig& c,
+                          const fs::path& dir, const TrainControl& control) {
   const MethodInfo& info = find_method(name);
   if (info.shapes_only && index.task != Task::kClassification)
     throw_error("--methods: '{}' is for the 3D-shape case only, not {}", name, index.case_name);
@@ -277,7 +295,8 @@ MethodResult train_method(const DatasetIndex& index, const std::string& name, co
   if (train.empty()) throw_error("{}: no frames in the train split", index.root.string());
   if (test.empty()) {  // a tiny dataset (a CI one) may fly train edges only: the figures say so in the log
     test = first(train, c.test_frames);
-    append_log(control, fmt::format("{}: no test frames, {} is tested on the train split", index.root.string(), name));
+    append_log(control,
+               fmt::format("{}: no test frames, {} is tested on the train split", index.root.string(), name));
   }
 
   const torch::Device device = pick_device();
@@ -315,8 +334,9 @@ MethodResult train_method(const DatasetIndex& index, const std::string& name, co
         s.timed_images += images_per_step;
       }
       if (!control.quiet)
-        std::fprintf(stderr, "\r%-16s %7lld/%lld  loss %.4f  %.1f images/s   ", name.c_str(), static_cast<long long>(s.step),
-                     static_cast<long long>(c.iterations), s.losses.back(), recent_images_per_s);
+        std::fprintf(stderr, "\r%-16s %7lld/%lld  loss %.4f  %.1f images/s   ", name.c_str(),
+                     static_cast<long long>(s.step), static_cast<long long>(c.iterations), s.losses.back(),
+                     recent_images_per_s);
       if (s.step % c.eval_every == 0 || s.step == c.iterations) {
         double score = s.best_score;
         if (!val.empty()) score = evaluate(*model, index, val, c, device).score(index.task);
@@ -326,9 +346,11 @@ MethodResult train_method(const DatasetIndex& index, const std::string& name, co
           s.best_step = s.step;
           save_checkpoint(best, name, config, *model, optimizer, s);
         }
-        const std::string val_text = val.empty() ? "no val split, the last is kept" : fmt::format("val {:.4f}{}", score, better ? " (best)" : "");
-        append_log(control, fmt::format("{} step {}/{} loss {:.4f} {} {:.1f} images/s", name, s.step, c.iterations,
-                                        s.losses.back(), val_text, recent_images_per_s));
+        const std::string val_text = val.empty()
+                                         ? "no val split, the last is kept"
+                                         : fmt::format("val {:.4f}{}", score, better ? " (best)" : "");
+        append_log(control, fmt::format("{} step {}/{} loss {:.4f} {} {:.1f} images/s", name, s.step,
+                                        c.iterations, s.losses.back(), val_text, recent_images_per_s));
       }
       const bool stopping = control.stop && control.stop->after_unit();
       if (stopping || s.step % c.checkpoint_every == 0 || s.step == c.iterations)
@@ -337,9 +359,10 @@ MethodResult train_method(const DatasetIndex& index, const std::string& name, co
       if (stopping) {
         if (!control.quiet) std::fprintf(stderr, "\n");
         append_log(control, fmt::format("{} interrupted at step {}", name, s.step));
-        throw Interrupted(fmt::format("interrupted: {} stopped after step {} of {} (saved in {}); run the same command "
-                                      "with --resume to continue",
-                                      name, s.step, c.iterations, last.string()));
+        throw Interrupted(
+            fmt::format("interrupted: {} stopped after step {} of {} (saved in {}); run the same command "
+                        "with --resume to continue",
+                        name, s.step, c.iterations, last.string()));
       }
     }
     if (!control.quiet) std::fprintf(stderr, "\n");
@@ -361,8 +384,10 @@ MethodResult train_method(const DatasetIndex& index, const std::string& name, co
   }
   r.accuracy = e.noisy.accuracy();
   r.accuracy_normal = e.normal.accuracy();
-  if (index.task == Task::kSegmentation) r.accuracy = r.accuracy_normal = std::nan("");
-  else r.miou_noisy = r.miou_normal = r.miou_avg = std::nan("");
+  if (index.task == Task::kSegmentation)
+    r.accuracy = r.accuracy_normal = std::nan("");
+  else
+    r.miou_noisy = r.miou_normal = r.miou_avg = std::nan("");
   r.links = e.selection.links();
   const int64_t feature_floats = model->feature_channels() * feature_size(c.input_height, c.output_stride) *
                                  feature_size(c.input_width, c.output_stride);
@@ -372,10 +397,12 @@ MethodResult train_method(const DatasetIndex& index, const std::string& name, co
   const size_t tenth = std::max<size_t>(1, s.losses.size() / 10);
   r.first_loss = mean_of(s.losses, 0, tenth);
   r.last_loss = mean_of(s.losses, s.losses.size() - tenth, s.losses.size());
-  r.train_images_per_s = s.timed_seconds > 0 ? static_cast<double>(s.timed_images) / s.timed_seconds : std::nan("");
+  r.train_images_per_s =
+      s.timed_seconds > 0 ? static_cast<double>(s.timed_images) / s.timed_seconds : std::nan("");
   r.train_seconds = s.timed_seconds;
   r.best_step = s.best_step;
-  append_log(control, fmt::format("{} test: best step {}, {:.1f} training images/s", name, r.best_step, r.train_images_per_s));
+  append_log(control, fmt::format("{} test: best step {}, {:.1f} training images/s", name, r.best_step,
+                                  r.train_images_per_s));
   write_method_result(dir / "result.json", r);
   return r;
 }
@@ -406,14 +433,16 @@ std::vector<MethodResult> run_benchmark(const BenchOptions& o) {
     }
     if (methods.empty()) throw_error("--methods: no method named");
   }
-  const std::string header = fmt::format("# mapsim bench --data {} --split {} --methods {} --preset {}{}\n", o.data.string(),
-                                         o.split, o.methods, o.preset, o.config.empty() ? "" : " --config " + o.config.string());
+  const std::string header =
+      fmt::format("# mapsim bench --data {} --split {} --methods {} --preset {}{}\n", o.data.string(),
+                  o.split, o.methods, o.preset, o.config.empty() ? "" : " --config " + o.config.string());
   const std::string config_text = header + to_yaml(c);
   const fs::path config_path = o.out / "config.yaml";
   // --resume on a run that had not started yet (killed before its config was written) starts it.
   const bool fresh = !fs::exists(o.out) || (fs::is_directory(o.out) && fs::is_empty(o.out));
   if (o.resume && !fresh) {
-    if (!fs::exists(config_path)) throw_error("--resume: {} has no config.yaml (not a run folder)", o.out.string());
+    if (!fs::exists(config_path))
+      throw_error("--resume: {} has no config.yaml (not a run folder)", o.out.string());
     if (read_text(config_path) != config_text)
       throw_error("--resume: {} was written by another command or configuration", config_path.string());
   } else if (!fresh) {
@@ -421,18 +450,20 @@ std::vector<MethodResult> run_benchmark(const BenchOptions& o) {
   }
 
   keep_freed_tensors_in_the_heap();
-  at::set_num_threads(o.threads > 0 ? o.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
+  at::set_num_threads(o.threads > 0 ? o.threads
+                                    : static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
   ensure_writable_dir(o.out);
   if (fresh) write_text_atomic(config_path, config_text);
   const StopRequest stop;
   const TrainControl control{o.resume, o.quiet, o.out / "log.txt", &stop};
-  append_log(control, fmt::format("{} on {}, {} thread(s){}", pick_device().is_cuda() ? "CUDA" : "CPU", o.data.string(),
-                                  at::get_num_threads(), o.resume ? ", resumed" : ""));
+  append_log(control, fmt::format("{} on {}, {} thread(s){}", pick_device().is_cuda() ? "CUDA" : "CPU",
+                                  o.data.string(), at::get_num_threads(), o.resume ? ", resumed" : ""));
   std::vector<MethodResult> results;
   try {
     for (const std::string& name : methods) {
       if (stop.requested())
-        throw Interrupted(fmt::format("interrupted before {}; run the same command with --resume to continue", name));
+        throw Interrupted(
+            fmt::format("interrupted before {}; run the same command with --resume to continue", name));
       const fs::path dir = o.out / name;
       if (o.resume && fs::exists(dir / "result.json"))
         results.push_back(read_method_result(dir / "result.json"));

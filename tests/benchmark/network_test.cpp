@@ -1,9 +1,10 @@
 // The shared network parts: the encoder's output stride.
+#include "mapsim/benchmark/network.hpp"
+
 #include <gtest/gtest.h>
 #include <torch/torch.h>
 
 #include "mapsim/benchmark/method.hpp"
-#include "mapsim/benchmark/network.hpp"
 
 namespace mapsim::bench {
 namespace {

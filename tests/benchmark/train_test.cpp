@@ -6,7 +6,6 @@
 #include <csignal>
 #include <cstdlib>
 #include <fstream>
-
 #include <nlohmann/json.hpp>
 
 #include "bench_fixtures.hpp"
@@ -41,7 +40,8 @@ TEST(Training, FixedSeedRunLearnsAndBeatsChance) {
   EXPECT_GT(r.miou_normal, 0.6);
   EXPECT_TRUE(std::isnan(r.accuracy));
   EXPECT_DOUBLE_EQ(r.links, 0.0);
-  EXPECT_TRUE(fs::exists(dir / "run/best.pt") && fs::exists(dir / "run/last.pt") && fs::exists(dir / "run/result.json"));
+  EXPECT_TRUE(fs::exists(dir / "run/best.pt") && fs::exists(dir / "run/last.pt") &&
+              fs::exists(dir / "run/result.json"));
 }
 
 TEST(Training, SameSeedGivesTheSameResult) {
@@ -60,7 +60,8 @@ TEST(Training, ShapesClassifierLearns) {
   TempDir dir;
   test::write_fixture(dir / "data", {.case_name = "shapes"});
   const DatasetIndex index = read_dataset(dir / "data");
-  const MethodResult r = train_method(index, "allnorm", tiny_config(), dir / "run", {.quiet = true, .log = {}});
+  const MethodResult r =
+      train_method(index, "allnorm", tiny_config(), dir / "run", {.quiet = true, .log = {}});
   EXPECT_GT(r.accuracy_normal, 0.5);  // chance is 1/4
   EXPECT_TRUE(std::isnan(r.miou_avg));
 }
@@ -73,8 +74,22 @@ class BenchCli : public ::testing::Test {
     write_text_atomic(dir_ / "bench.yaml", "iterations: 6\neval_every: 3\ncheckpoint_every: 2\n");
   }
   std::vector<std::string> args(const std::string& out, const std::string& methods = "when2com") const {
-    return {"bench", "--data", (dir_ / "data").string(), "--split", "mrms", "--methods", methods, "--preset", "smoke",
-            "--config", (dir_ / "bench.yaml").string(), "--out", (dir_ / out).string(), "--threads", "1", "--quiet"};
+    return {"bench",
+            "--data",
+            (dir_ / "data").string(),
+            "--split",
+            "mrms",
+            "--methods",
+            methods,
+            "--preset",
+            "smoke",
+            "--config",
+            (dir_ / "bench.yaml").string(),
+            "--out",
+            (dir_ / out).string(),
+            "--threads",
+            "1",
+            "--quiet"};
   }
   static nlohmann::json metrics(const fs::path& results) {
     nlohmann::json j = nlohmann::json::parse(read_text(results));
@@ -88,7 +103,8 @@ class BenchCli : public ::testing::Test {
 TEST_F(BenchCli, ResumedAfterAKillGivesTheSameMetrics) {
   const auto whole = run_mapsim(args("whole"));
   ASSERT_EQ(whole.exit_code, 0) << whole.err;
-  for (const char* file : {"config.yaml", "log.txt", "results.json", "results.csv", "results.md", "when2com/best.pt"})
+  for (const char* file :
+       {"config.yaml", "log.txt", "results.json", "results.csv", "results.md", "when2com/best.pt"})
     EXPECT_TRUE(fs::exists(dir_ / "whole" / file)) << file;
 
   setenv("MAPSIM_TEST_KILL_AT", "5", 1);  // after step 5: the last checkpoint is step 4's
@@ -171,7 +187,8 @@ TEST_F(BenchCli, CheckpointOfAnotherMethodIsRefused) {
   resume.push_back("--resume");
   const auto r = run_mapsim(resume);
   EXPECT_EQ(r.exit_code, 1);
-  EXPECT_NE(r.err.find("when2com/last.pt: a checkpoint of method 'nocom', not 'when2com'"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("when2com/last.pt: a checkpoint of method 'nocom', not 'when2com'"), std::string::npos)
+      << r.err;
 }
 
 TEST_F(BenchCli, TruncatedCheckpointIsRefused) {
@@ -183,7 +200,8 @@ TEST_F(BenchCli, TruncatedCheckpointIsRefused) {
   resume.push_back("--resume");
   const auto r = run_mapsim(resume);
   EXPECT_EQ(r.exit_code, 1);
-  EXPECT_NE(r.err.find("nocom/last.pt: not a readable checkpoint (truncated or corrupt)"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("nocom/last.pt: not a readable checkpoint (truncated or corrupt)"), std::string::npos)
+      << r.err;
   EXPECT_TRUE(fs::exists(dir_ / "run/nocom/best.pt"));
 }
 
@@ -203,11 +221,12 @@ namespace {
 
 TEST(BenchEndToEnd, GeneratedCiDatasetRunsEveryMethodAtTheSmokePreset) {
   mapsim::test::TempDir dir;
-  const auto generated = mapsim::test::run_mapsim(
-      {"generate", "--preset", "ci", "--case", "mrms", "--out", (dir / "data").string(), "--quiet", "--threads", "2"});
+  const auto generated = mapsim::test::run_mapsim({"generate", "--preset", "ci", "--case", "mrms", "--out",
+                                                   (dir / "data").string(), "--quiet", "--threads", "2"});
   ASSERT_EQ(generated.exit_code, 0) << generated.err;
-  const auto bench = mapsim::test::run_mapsim({"bench", "--data", (dir / "data").string(), "--split", "mrms", "--methods", "all",
-                                               "--preset", "smoke", "--out", (dir / "run").string(), "--threads", "2", "--quiet"});
+  const auto bench = mapsim::test::run_mapsim({"bench", "--data", (dir / "data").string(), "--split", "mrms",
+                                               "--methods", "all", "--preset", "smoke", "--out",
+                                               (dir / "run").string(), "--threads", "2", "--quiet"});
   ASSERT_EQ(bench.exit_code, 0) << bench.err;
   const nlohmann::json results = nlohmann::json::parse(read_text(dir / "run/results.json"));
   EXPECT_EQ(results["case"], "mrms");

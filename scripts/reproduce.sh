@@ -1,0 +1,114 @@
+#!/usr/bin/env bash
+# The When2com paper's comparison on MAPSim's data (docs/reproduce.md): generates the four cases, runs
+# every method on each, the query-size sweep (Q = 1..128, K = 16), the key-size sweep and the H-Com
+# ablation (when2com_no_hcom, in the MRMS table), then writes the report. Stop it at any time (Ctrl-C,
+# kill) and run the same command again to continue.
+#
+#   scripts/reproduce.sh [--preset smoke|cpu|paper] [--out DIR] [--shard I/K] [--threads N] [--mapsim PATH]
+#
+# The grid of runs (case x sweep point) is shared out by index % K == I: under `mpirun -np K` each rank
+# takes its share (OMPI_COMM_WORLD_RANK/SIZE), and `--shard I/K` runs one share (a Slurm array task:
+# --shard $SLURM_ARRAY_TASK_ID/$SLURM_ARRAY_TASK_COUNT). Generation is sharded the same way. Share 0
+# waits for the others and writes the report; a final run without --shard does too. Every training run
+# uses --threads N (default 2) whatever the split: Torch's sums depend on the thread count, so the same N
+# everywhere is what makes any split give the same figures.
+set -euo pipefail
+
+preset=cpu
+out=
+shard=
+threads=2
+mapsim=build/apps/mapsim/mapsim
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --preset) preset=$2; shift 2 ;;
+    --out) out=$2; shift 2 ;;
+    --shard) shard=$2; shift 2 ;;
+    --threads) threads=$2; shift 2 ;;
+    --mapsim) mapsim=$2; shift 2 ;;
+    -h|--help) sed -n '2,14p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    *) echo "reproduce: unknown argument '$1' (see --help)" >&2; exit 2 ;;
+  esac
+done
+case "$preset" in
+  smoke) generate_preset=ci ;;
+  cpu|paper) generate_preset=$preset ;;
+  *) echo "reproduce: --preset $preset: expected smoke, cpu or paper" >&2; exit 2 ;;
+esac
+out=${out:-reproduce-$preset}
+[ -x "$mapsim" ] || { echo "reproduce: --mapsim $mapsim: not an executable (build first, see README)" >&2; exit 2; }
+mapsim=$(realpath "$mapsim")
+
+# Which share of the grid this process runs.
+if [ -n "$shard" ]; then
+  [[ "$shard" =~ ^([0-9]+)/([0-9]+)$ ]] && [ "${BASH_REMATCH[1]}" -lt "${BASH_REMATCH[2]}" ] ||
+    { echo "reproduce: --shard $shard: expected I/K with 0 <= I < K" >&2; exit 2; }
+  index=${BASH_REMATCH[1]} count=${BASH_REMATCH[2]}
+elif [ -n "${OMPI_COMM_WORLD_SIZE:-}" ]; then
+  index=$OMPI_COMM_WORLD_RANK count=$OMPI_COMM_WORLD_SIZE
+  # The mapsim processes below are this rank's own, not members of the MPI job.
+  for v in $(compgen -e | grep -E '^(OMPI_|PMIX_|OPAL_)' || true); do unset "$v"; done
+else
+  index=0 count=1
+fi
+[[ "$threads" =~ ^[1-9][0-9]*$ ]] || { echo "reproduce: --threads $threads: expected a positive integer" >&2; exit 2; }
+mkdir -p "$out/data" "$out/runs" "$out/configs"
+timings="$out/timings.tsv"
+log() { echo "reproduce [$index/$count] $(date +%H:%M:%S) $*"; }
+timed() {  # NAME COMMAND...: runs it and appends its wall time to timings.tsv
+  local name=$1 start=$SECONDS
+  shift
+  "$@"
+  printf '%s\t%s\t%d\t%s\t%d threads\n' "$name" "$preset" $((SECONDS - start)) "$(hostname)" "$threads" >> "$timings"
+}
+
+# 1. The four datasets, sharded like the grid; every share then waits until all are assembled.
+cases=(srms mrms mrmps shapes)
+for c in "${cases[@]}"; do
+  if [ ! -f "$out/data/$c/frames.jsonl" ]; then
+    log "generate $c"
+    args=(generate --preset "$generate_preset" --case "$c" --out "$out/data/$c" --threads "$threads" --quiet)
+    [ "$count" -eq 1 ] || args+=(--shard "$index/$count")
+    timed "generate $c (share $index/$count)" "$mapsim" "${args[@]}"
+  fi
+done
+for c in "${cases[@]}"; do
+  until [ -f "$out/data/$c/frames.jsonl" ]; do log "waiting for the other shares to finish $out/data/$c"; sleep 10; done
+done
+
+# 2. The grid: name, case, methods, config keys (the sweep point).
+grid=(
+  "mrms|mrms|all|"
+  "mrmps|mrmps|all|"
+  "srms|srms|all|"
+  "shapes|shapes|all|"
+)
+for q in 1 2 4 8 16 32 64 128; do grid+=("mrms-q$q-k16|mrms|when2com|query_size: $q\nkey_size: 16\n"); done
+# The key-size sweep at Q = 32; its K = 16 point is the query-size sweep's.
+for k in 64 256 1024; do grid+=("mrms-q32-k$k|mrms|when2com|query_size: 32\nkey_size: $k\n"); done
+
+for i in "${!grid[@]}"; do
+  IFS='|' read -r name case methods keys <<< "${grid[$i]}"
+  [ -f "$out/runs/$name/results.json" ] && continue
+  [ $((i % count)) -eq "$index" ] || continue
+  args=(bench --data "$out/data/$case" --split "$case" --methods "$methods" --preset "$preset" --out "$out/runs/$name"
+        --threads "$threads" --resume --quiet)
+  if [ -n "$keys" ]; then
+    printf "$keys" > "$out/configs/$name.yaml"
+    args+=(--config "$out/configs/$name.yaml")
+  fi
+  log "bench $name ($methods)"
+  timed "bench $name" "$mapsim" "${args[@]}"
+done
+
+# 3. The report, once every run of the grid has its results.
+[ "$index" -eq 0 ] || { log "share done"; exit 0; }
+runs=()
+for entry in "${grid[@]}"; do
+  name=${entry%%|*}
+  until [ -f "$out/runs/$name/results.json" ]; do log "waiting for the other shares: $name"; sleep 30; done
+  runs+=("$out/runs/$name")
+done
+log "report"
+timed "report" "$mapsim" report "${runs[@]}" --out "$out/report"
+log "done: $out/report/index.html"

@@ -1,0 +1,71 @@
+// scripts/reproduce.sh at the smoke preset: the whole grid in one process, and split over two shares
+// running at the same time, give the same datasets and the same figures, and a report.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "mapsim/common/io.hpp"
+#include "test_support.hpp"
+
+namespace mapsim {
+namespace {
+
+namespace fs = std::filesystem;
+using test::TempDir;
+
+// Every run's metrics without the timings, by run name.
+nlohmann::json figures(const fs::path& runs) {
+  nlohmann::json all = nlohmann::json::object();
+  for (const auto& run : fs::directory_iterator(runs)) {
+    nlohmann::json methods = nlohmann::json::parse(read_text(run.path() / "results.json"))["methods"];
+    for (auto& [name, m] : methods.items())
+      for (const char* timing : {"train_images_per_s", "train_seconds"}) m.erase(timing);
+    all[run.path().filename().string()] = methods;
+  }
+  return all;
+}
+
+int shell(const std::string& command) {
+  const int status = std::system(command.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+TEST(Reproduce, TwoSharesGiveTheFiguresOfOneRun) {
+  TempDir dir;
+  const std::string script = (test::source_dir() / "scripts/reproduce.sh").string();
+  const auto run = [&](const std::string& out, const std::string& shard, const std::string& log) {
+    return "'" + script + "' --preset smoke --threads 1 --mapsim '" MAPSIM_BINARY "' --out '" +
+           (dir / out).string() + "' " + shard + " > '" + (dir / log).string() + "' 2>&1";
+  };
+  ASSERT_EQ(shell(run("whole", "", "whole.log")), 0) << read_text(dir / "whole.log");
+  // Share 1 runs in the background; share 0 runs its half, then waits for share 1 and writes the report.
+  const int split = shell("bash -c \"(" + run("split", "--shard 1/2", "share1.log") + ") & one=\\$!; " +
+                          run("split", "--shard 0/2", "share0.log") +
+                          "; zero=\\$?; wait \\$one; exit \\$((zero | \\$?))\"");
+  ASSERT_EQ(split, 0) << read_text(dir / "share0.log") << read_text(dir / "share1.log");
+
+  for (const char* c : {"srms", "mrms", "mrmps", "shapes"}) {
+    EXPECT_EQ(shell("diff -r '" + (dir / "whole/data" / c).string() + "' '" +
+                    (dir / "split/data" / c).string() + "' > /dev/null"),
+              0)
+        << c;
+  }
+  const nlohmann::json whole = figures(dir / "whole/runs");
+  EXPECT_EQ(whole.size(), 15u);  // four case tables, eight query sizes, three more key sizes
+  EXPECT_EQ(figures(dir / "split/runs"), whole);
+  // The tables name each run's folder; apart from that they are the same.
+  std::string split_tables = read_text(dir / "split/report/tables.md");
+  const std::string split_root = (dir / "split/").string(), whole_root = (dir / "whole/").string();
+  for (size_t at = split_tables.find(split_root); at != std::string::npos;
+       at = split_tables.find(split_root, at))
+    split_tables.replace(at, split_root.size(), whole_root);
+  EXPECT_EQ(split_tables, read_text(dir / "whole/report/tables.md"));
+  EXPECT_TRUE(fs::exists(dir / "split/report/index.html"));
+  EXPECT_TRUE(fs::exists(dir / "split/timings.tsv"));
+}
+
+}  // namespace
+}  // namespace mapsim
