@@ -23,8 +23,8 @@ def scaled(channels, width):
     return max(4, int(round(channels * width)))
 
 
-def conv3x3(cin, cout, stride=1, bias=False):
-    return nn.Conv2d(cin, cout, 3, stride=stride, padding=1, bias=bias)
+def conv3x3(cin, cout, stride=1, bias=False, dilation=1):
+    return nn.Conv2d(cin, cout, 3, stride=stride, padding=dilation, dilation=dilation, bias=bias)
 
 
 class ConvBnRelu(nn.Sequential):
@@ -33,10 +33,10 @@ class ConvBnRelu(nn.Sequential):
 
 
 class BasicBlock(nn.Module):
-    def __init__(self, cin, cout, stride):
+    def __init__(self, cin, cout, stride, dilation=1):
         super().__init__()
-        self.conv1, self.bn1 = conv3x3(cin, cout, stride), nn.BatchNorm2d(cout)
-        self.conv2, self.bn2 = conv3x3(cout, cout), nn.BatchNorm2d(cout)
+        self.conv1, self.bn1 = conv3x3(cin, cout, stride, dilation=dilation), nn.BatchNorm2d(cout)
+        self.conv2, self.bn2 = conv3x3(cout, cout, dilation=dilation), nn.BatchNorm2d(cout)
         self.downsample = None
         if stride != 1 or cin != cout:
             self.downsample = nn.Sequential(nn.Conv2d(cin, cout, 1, stride=stride, bias=False), nn.BatchNorm2d(cout))
@@ -47,14 +47,18 @@ class BasicBlock(nn.Module):
 
 
 class ResNet18(nn.Module):
-    def __init__(self, width):
+    def __init__(self, width, output_stride=32):  # 16 or 8: the last stages dilated, as network.cpp does
         super().__init__()
         c = [scaled(k, width) for k in (64, 128, 256, 512)]
         self.stem = nn.Sequential(nn.Conv2d(3, c[0], 7, stride=2, padding=3, bias=False), nn.BatchNorm2d(c[0]), nn.ReLU(),
                                   nn.MaxPool2d(3, stride=2, padding=1))
-        layers, cin = [], c[0]
+        layers, cin, stride, dilation = [], c[0], 4, 1
         for stage in range(4):
-            layers += [BasicBlock(cin, c[stage], 1 if stage == 0 else 2), BasicBlock(c[stage], c[stage], 1)]
+            step, first_dilation = (1 if stage == 0 else 2), dilation
+            if step == 2 and stride == output_stride:
+                dilation, step = dilation * 2, 1
+            stride *= step
+            layers += [BasicBlock(cin, c[stage], step, first_dilation), BasicBlock(c[stage], c[stage], 1, dilation)]
             cin = c[stage]
         self.layers = nn.Sequential(*layers)
         self.out_channels = c[3]
@@ -64,9 +68,9 @@ class ResNet18(nn.Module):
 
 
 class When2com(nn.Module):
-    def __init__(self, agents, classes, size, width, query, key):
+    def __init__(self, agents, classes, size, width, query, key, output_stride):
         super().__init__()
-        self.encoder = ResNet18(width)
+        self.encoder = ResNet18(width, output_stride)
         c = self.encoder.out_channels
         self.squeezer = ConvBnRelu(c, c)
         self.decoder = nn.Sequential(conv3x3(2 * c, scaled(256, width), bias=True), nn.ReLU(),
@@ -100,7 +104,7 @@ class When2com(nn.Module):
 
 def python_images_per_s(args):
     torch.manual_seed(1337)
-    model = When2com(args.agents, 11, args.size, args.width, args.query, args.key)
+    model = When2com(args.agents, 11, args.size, args.width, args.query, args.key, args.output_stride)
     optimizer = torch.optim.Adam(model.parameters(), lr=1e-3)
     images = torch.randn(args.batch, args.agents, 3, args.size, args.size)
     labels = torch.randint(0, 11, (args.batch, args.agents, args.size, args.size))
@@ -125,6 +129,7 @@ def cpp_images_per_s(args):
         with open(config, "w") as f:
             f.write(f"iterations: {args.steps}\neval_every: {args.steps}\ncheckpoint_every: {args.steps}\nval_frames: 2\n"
                     f"test_frames: 2\ninput_width: {args.size}\ninput_height: {args.size}\nwidth: {args.width}\n"
+                    f"output_stride: {args.output_stride}\n"
                     f"batch: {args.batch}\nquery_size: {args.query}\nkey_size: {args.key}\n")
         out = subprocess.run([args.mapsim, "bench", "--data", args.data, "--split", "mrms", "--methods", "when2com",
                               "--preset", "cpu", "--config", config, "--out", f"{tmp}/run", "--threads", str(args.threads),
@@ -142,8 +147,9 @@ def main():
     p.add_argument("--threads", type=int, default=2)
     p.add_argument("--steps", type=int, default=30)
     # The cpu preset (benchmark/src/config.cpp).
-    p.add_argument("--size", type=int, default=96)
-    p.add_argument("--width", type=float, default=0.25)
+    p.add_argument("--size", type=int, default=128)
+    p.add_argument("--width", type=float, default=0.125)
+    p.add_argument("--output-stride", type=int, default=8, choices=(8, 16, 32))
     p.add_argument("--batch", type=int, default=2)
     p.add_argument("--agents", type=int, default=6)
     p.add_argument("--query", type=int, default=32)
