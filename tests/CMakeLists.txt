@@ -2,7 +2,8 @@
 function(mapsim_test_folder folder)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp)
   set(target mapsim_${folder}_tests)
-  add_executable(${target} ${sources} ${CMAKE_CURRENT_SOURCE_DIR}/support/test_support.cpp)
+  add_executable(${target} ${sources} ${CMAKE_CURRENT_SOURCE_DIR}/support/test_support.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/support/bad_input.cpp)
   target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
   target_link_libraries(${target} PRIVATE ${ARGN} mapsim_options GTest::gtest_main GTest::gmock)
   target_compile_definitions(${target} PRIVATE

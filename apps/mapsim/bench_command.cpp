@@ -45,11 +45,13 @@ void add_bench_command(CLI::App& app) {
   cmd->add_option("--preset", flags->options.preset, "smoke (seconds), cpu (minutes per method) or paper (GPU)")
       ->capture_default_str();
   cmd->add_option("--config", flags->config, "YAML overriding the preset's keys (benchmark/examples/bench.yaml)");
-  cmd->add_option("--out", flags->out, "Run folder: new or empty, or a killed run's with --resume")->required();
+  cmd->add_option("--out", flags->out, "Run folder: new or empty, a killed run's with --resume, or any with --force")->required();
   cmd->add_option("--threads", flags->options.threads, "Intra-op threads (0 = the cores)")
       ->capture_default_str()
       ->check(CLI::Range(0, 1024));
   cmd->add_flag("--resume", flags->options.resume, "Continue the run in RUNDIR from its checkpoints");
+  cmd->add_flag("--force", flags->options.force,
+                "Write into a non-empty RUNDIR that is not a run, beside its files (never over one)");
   cmd->add_flag("--quiet", flags->options.quiet, "No progress bar");
   cmd->add_flag("--stats", flags->stats, "Print each method's training images/s");
   cmd->callback([flags] { run_bench(*flags); });

@@ -440,20 +440,32 @@ std::vector<MethodResult> run_benchmark(const BenchOptions& o) {
   const fs::path config_path = o.out / "config.yaml";
   // --resume on a run that had not started yet (killed before its config was written) starts it.
   const bool fresh = !fs::exists(o.out) || (fs::is_directory(o.out) && fs::is_empty(o.out));
-  if (o.resume && !fresh) {
+  const bool continuing = o.resume && !fresh;
+  if (continuing) {
     if (!fs::exists(config_path))
       throw_error("--resume: {} has no config.yaml (not a run folder)", o.out.string());
     if (read_text(config_path) != config_text)
       throw_error("--resume: {} was written by another command or configuration", config_path.string());
+  } else if (!fresh && fs::exists(config_path)) {
+    throw_error("--out: {} holds a run already (give --resume to continue it, or a new folder)", o.out.string());
+  } else if (!fresh && !o.force) {
+    throw_error("--out: {}: not empty and not a MAPSim run (no config.yaml); give a new or empty folder, or "
+                "--force to write the run beside what is there",
+                o.out.string());
   } else if (!fresh) {
-    throw_error("--out: {} is not empty (give --resume to continue the run in it)", o.out.string());
+    std::vector<std::string> ours = {"log.txt", "results.json", "results.csv", "results.md"};
+    ours.insert(ours.end(), methods.begin(), methods.end());
+    for (const std::string& name : ours)
+      if (fs::exists(o.out / name))
+        throw_error("--out: {} exists (--force writes the run beside other files, never over one)",
+                    (o.out / name).string());
   }
 
   keep_freed_tensors_in_the_heap();
   at::set_num_threads(o.threads > 0 ? o.threads
                                     : static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
   ensure_writable_dir(o.out);
-  if (fresh) write_text_atomic(config_path, config_text);
+  if (!continuing) write_text_atomic(config_path, config_text);
   const StopRequest stop;
   const TrainControl control{o.resume, o.quiet, o.out / "log.txt", &stop};
   append_log(control, fmt::format("{} on {}, {} thread(s){}", pick_device().is_cuda() ? "CUDA" : "CPU",

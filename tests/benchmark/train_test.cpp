@@ -142,36 +142,21 @@ TEST_F(BenchCli, CtrlCStopsAfterTheStepAndResumesToTheSameMetrics) {
   EXPECT_EQ(metrics(dir_ / "resumed/results.json"), metrics(dir_ / "whole/results.json"));
 }
 
-TEST_F(BenchCli, UnknownMethodIsRefusedBeforeAnythingIsWritten) {
-  const auto r = run_mapsim(args("run", "nocom,when3com"));
-  EXPECT_EQ(r.exit_code, 1);
-  EXPECT_NE(r.err.find("--methods: unknown method 'when3com'"), std::string::npos) << r.err;
-  EXPECT_FALSE(fs::exists(dir_ / "run"));
-}
-
-TEST_F(BenchCli, MissingDatasetFileIsNamed) {
-  fs::remove(dir_ / "data/meta.json");
-  fs::remove_all(dir_ / "data/airsim-mrms-data");
-  const auto r = run_mapsim(args("run"));
-  EXPECT_EQ(r.exit_code, 1);
-  EXPECT_NE(r.err.find("neither meta.json nor"), std::string::npos) << r.err;
-  EXPECT_FALSE(fs::exists(dir_ / "run"));
-}
-
-TEST_F(BenchCli, CorruptDatasetFileIsNamed) {
-  write_text_atomic(dir_ / "data/meta.json", "{\"case\": ");
-  const auto r = run_mapsim(args("run"));
-  EXPECT_EQ(r.exit_code, 1);
-  EXPECT_NE(r.err.find("meta.json: not valid JSON"), std::string::npos) << r.err;
-}
-
-TEST_F(BenchCli, NonEmptyRunFolderIsNotOverwritten) {
+TEST_F(BenchCli, ForceWritesTheRunBesideForeignFilesAndResumesIt) {
   fs::create_directories(dir_ / "run");
   write_text_atomic(dir_ / "run/notes.txt", "mine");
-  const auto r = run_mapsim(args("run"));
-  EXPECT_EQ(r.exit_code, 1);
-  EXPECT_NE(r.err.find("is not empty (give --resume"), std::string::npos) << r.err;
-  EXPECT_EQ(mapsim::test::list_files(dir_ / "run"), std::vector<std::string>{"notes.txt"});
+  std::vector<std::string> forced = args("run", "nocom");
+  forced.push_back("--force");
+  const auto r = run_mapsim(forced);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(read_text(dir_ / "run/notes.txt"), "mine");
+  const nlohmann::json first = metrics(dir_ / "run/results.json");
+  std::vector<std::string> resume = args("run", "nocom");
+  resume.push_back("--resume");
+  const auto resumed = run_mapsim(resume);  // now a run folder: it continues (nothing is left to train)
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+  EXPECT_EQ(metrics(dir_ / "run/results.json"), first);
+  EXPECT_EQ(read_text(dir_ / "run/notes.txt"), "mine");
 }
 
 TEST_F(BenchCli, CheckpointOfAnotherMethodIsRefused) {
@@ -203,14 +188,6 @@ TEST_F(BenchCli, TruncatedCheckpointIsRefused) {
   EXPECT_NE(r.err.find("nocom/last.pt: not a readable checkpoint (truncated or corrupt)"), std::string::npos)
       << r.err;
   EXPECT_TRUE(fs::exists(dir_ / "run/nocom/best.pt"));
-}
-
-TEST_F(BenchCli, WrongCaseNamesTheSplitFlag) {
-  std::vector<std::string> a = args("run");
-  a[4] = "srms";
-  const auto r = run_mapsim(a);
-  EXPECT_EQ(r.exit_code, 1);
-  EXPECT_NE(r.err.find("--split srms:"), std::string::npos) << r.err;
 }
 
 }  // namespace

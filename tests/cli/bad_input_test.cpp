@@ -3,28 +3,16 @@
 // folder holds nothing new.
 #include <gtest/gtest.h>
 
-#include <fstream>
-#include <functional>
-
+#include "bad_input.hpp"
 #include "test_support.hpp"
 
 namespace mapsim {
 namespace {
 
 namespace fs = std::filesystem;
-using test::TempDir;
 
-struct BadInput {
-  const char* name;     // the test's name, and its row in docs/reliability.md
-  // Writes the case's input files under `dir` and returns mapsim's arguments; output goes to dir/out.
-  std::function<std::vector<std::string>(const fs::path& dir)> setup;
-  std::vector<const char*> message;  // substrings of the one-line message ("{dir}" = the test folder)
-};
-
-void write(const fs::path& path, const std::string& text) {
-  fs::create_directories(path.parent_path());
-  std::ofstream(path, std::ios::binary) << text;
-}
+using test::BadInput;
+using test::write;
 
 std::string example(const std::string& name) { return (test::source_dir() / name).string(); }
 const std::string kCity = "scenes/examples/ci_city.yaml";
@@ -182,34 +170,11 @@ const BadInput kCases[] = {
      {"{dir}/ds/frames.jsonl:1"}},
 };
 
-// gtest prints a parameter in test listings (and so in CTest's names): the case's name, not its bytes.
-void PrintTo(const BadInput& c, std::ostream* os) { *os << c.name; }
-
 class BadInputTest : public testing::TestWithParam<BadInput> {};
 
-std::string replace_dir(std::string text, const fs::path& dir) {
-  const std::string key = "{dir}";
-  if (const size_t at = text.find(key); at != std::string::npos) text.replace(at, key.size(), dir.string());
-  return text;
-}
+TEST_P(BadInputTest, OneLineNamingTheCulpritNonZeroExitNothingWritten) { test::expect_refused_cleanly(GetParam()); }
 
-TEST_P(BadInputTest, OneLineNamingTheCulpritNonZeroExitNothingWritten) {
-  const BadInput& c = GetParam();
-  TempDir dir;
-  const std::vector<std::string> args = c.setup(dir.path());
-  const std::vector<std::string> before = test::list_files(dir.path());
-  const test::RunResult result = test::run_mapsim(args);
-  RecordProperty("message", result.err);  // docs/reliability.md's table is made from these
-  EXPECT_EQ(result.signal, 0) << result.err;
-  EXPECT_GT(result.exit_code, 0) << result.out;
-  EXPECT_EQ(std::count(result.err.begin(), result.err.end(), '\n'), 1) << result.err;
-  for (const char* part : c.message) EXPECT_NE(result.err.find(replace_dir(part, dir.path())), std::string::npos)
-      << "expected '" << replace_dir(part, dir.path()) << "' in: " << result.err;
-  EXPECT_EQ(test::list_files(dir.path()), before) << "files were written";
-}
-
-INSTANTIATE_TEST_SUITE_P(Cli, BadInputTest, testing::ValuesIn(kCases),
-                         [](const testing::TestParamInfo<BadInput>& param_info) { return std::string(param_info.param.name); });
+INSTANTIATE_TEST_SUITE_P(Cli, BadInputTest, testing::ValuesIn(kCases), test::bad_input_name);
 
 }  // namespace
 }  // namespace mapsim

@@ -2,31 +2,20 @@
 // fault, a non-zero exit, and nothing written (no file or folder appears or changes).
 #include <gtest/gtest.h>
 
-#include <fstream>
-#include <functional>
-
+#include "bad_input.hpp"
 #include "mapsim/common/io.hpp"
 #include "report_fixtures.hpp"
-#include "test_support.hpp"
 
 namespace mapsim::report {
 namespace {
 
 using fixtures::json;
 
-struct BadReport {
-  const char* name;
-  // Writes the case's run folder(s) under `dir` and returns mapsim's arguments; the report goes to dir/out.
-  std::function<std::vector<std::string>(const fs::path& dir)> setup;
-  std::vector<std::string> message;  // substrings of the one-line message ("{dir}" = the test folder)
-};
+using test::BadInput;
+using test::write;
 
 std::vector<std::string> args(const fs::path& dir) {
   return {"report", (dir / "run").string(), "--out", (dir / "out").string()};
-}
-void write(const fs::path& path, const std::string& text) {
-  fs::create_directories(path.parent_path());
-  std::ofstream(path, std::ios::binary) << text;
 }
 std::vector<std::string> with_results(const fs::path& dir, const std::function<void(json&)>& edit) {
   json results = fixtures::mrms_results();
@@ -42,7 +31,7 @@ std::vector<std::string> with_file(const fs::path& dir, const std::string& rel, 
   return a;
 }
 
-const BadReport kCases[] = {
+const BadInput kCases[] = {
     {"MissingRunFolder", [](const fs::path& d) { return args(d); }, {"{dir}/run: no such run folder"}},
     {"RunFolderWithoutResultsJson",
      [](const fs::path& d) {
@@ -112,46 +101,11 @@ const BadReport kCases[] = {
      {"RUNDIR"}},
 };
 
-// Every file and folder under `dir` with its contents, to see that nothing changed.
-std::vector<std::string> snapshot(const fs::path& dir) {
-  std::vector<std::string> entries;
-  for (const auto& e : fs::recursive_directory_iterator(dir))
-    entries.push_back(fs::relative(e.path(), dir).string() +
-                      (e.is_regular_file() ? std::string("=").append(read_text(e.path())) : "/"));
-  std::sort(entries.begin(), entries.end());
-  return entries;
-}
+class ReportBadInput : public testing::TestWithParam<BadInput> {};
 
-std::string replace_dir(std::string text, const fs::path& dir) {
-  const std::string key = "{dir}";
-  if (const size_t at = text.find(key); at != std::string::npos) text.replace(at, key.size(), dir.string());
-  return text;
-}
+TEST_P(ReportBadInput, OneLineNamingTheCulpritNonZeroExitNothingWritten) { test::expect_refused_cleanly(GetParam()); }
 
-// gtest prints a parameter in test listings (and so in CTest's names): the case's name, not its bytes.
-void PrintTo(const BadReport& c, std::ostream* os) { *os << c.name; }
-
-class ReportBadInput : public testing::TestWithParam<BadReport> {};
-
-TEST_P(ReportBadInput, OneLineNamingTheCulpritNonZeroExitNothingWritten) {
-  const BadReport& c = GetParam();
-  test::TempDir dir;
-  const std::vector<std::string> arguments = c.setup(dir.path());
-  const std::vector<std::string> before = snapshot(dir.path());
-  const test::RunResult result = test::run_mapsim(arguments);
-  EXPECT_EQ(result.signal, 0) << result.err;
-  EXPECT_GT(result.exit_code, 0) << result.out;
-  EXPECT_EQ(std::count(result.err.begin(), result.err.end(), '\n'), 1) << result.err;
-  for (const std::string& part : c.message)
-    EXPECT_NE(result.err.find(replace_dir(part, dir.path())), std::string::npos)
-        << "expected '" << replace_dir(part, dir.path()) << "' in: " << result.err;
-  EXPECT_EQ(snapshot(dir.path()), before) << "something was written";
-}
-
-INSTANTIATE_TEST_SUITE_P(Report, ReportBadInput, testing::ValuesIn(kCases),
-                         [](const testing::TestParamInfo<BadReport>& param_info) {
-                           return std::string(param_info.param.name);
-                         });
+INSTANTIATE_TEST_SUITE_P(Report, ReportBadInput, testing::ValuesIn(kCases), test::bad_input_name);
 
 }  // namespace
 }  // namespace mapsim::report

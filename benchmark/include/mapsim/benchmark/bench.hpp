@@ -69,6 +69,7 @@ struct BenchOptions {
   fs::path out;
   int threads = 0;             // intra-op threads (0 = the cores)
   bool resume = false;
+  bool force = false;          // write into a non-empty folder that is not a run, beside its files
   bool quiet = false;
 };
 
