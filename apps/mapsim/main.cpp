@@ -1,4 +1,4 @@
-// mapsim: one executable, one subcommand per job (docs/cli.md).
+// mapsim: one executable, one subcommand per job (`mapsim --help`; the reference is SPEC section 12).
 #include <cstdio>
 #include <exception>
 
@@ -17,7 +17,9 @@ int main(int argc, char** argv) {
   mapsim::cli::add_generate_command(app);
   mapsim::cli::add_preview_command(app);
   mapsim::cli::add_stats_command(app);
+#ifdef MAPSIM_WITH_BENCHMARK
   mapsim::cli::add_bench_command(app);
+#endif
   mapsim::cli::add_report_command(app);
   try {
     app.parse(argc, argv);

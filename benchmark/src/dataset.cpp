@@ -48,6 +48,12 @@ T field(const json& j, const char* key, const fs::path& file, size_t line) {
   }
 }
 
+// An optional key: `fallback` when absent, an error naming the key when of the wrong type.
+template <typename T>
+T field_or(const json& j, const char* key, T fallback, const fs::path& file, size_t line) {
+  return j.is_object() && j.contains(key) ? field<T>(j, key, file, line) : fallback;
+}
+
 // The error_code overloads: a name the system refuses (too long, say) is a missing file, not an exception.
 bool is_file(const fs::path& path) {
   std::error_code ec;
@@ -83,8 +89,13 @@ DatasetIndex read_native(const fs::path& dir) {
   // ModelNet40's 40 by their ModelNet40 ids), so the largest id sets the count.
   const json classes = field<json>(meta, "classes", meta_path, 1);
   index.num_classes = static_cast<int>(classes.size());
-  for (const json& c : classes)
-    if (c.is_object() && c.contains("id")) index.num_classes = std::max(index.num_classes, field<int>(c, "id", meta_path, 1) + 1);
+  constexpr int kMaxClassId = 65535;  // ids size the logits, so an absurd one is an error, not an allocation
+  for (const json& c : classes) {
+    if (!c.is_object() || !c.contains("id")) continue;
+    const int id = field<int>(c, "id", meta_path, 1);
+    if (id < 0 || id > kMaxClassId) throw_error("{}: classes: id {} outside 0..{}", meta_path.string(), id, kMaxClassId);
+    index.num_classes = std::max(index.num_classes, id + 1);
+  }
   const json size = field<json>(meta, "image_size", meta_path, 1);
   index.width = field<int>(size, "width", meta_path, 1);
   index.height = field<int>(size, "height", meta_path, 1);
@@ -105,10 +116,14 @@ DatasetIndex read_native(const fs::path& dir) {
     frame.index = field<int>(j, "index", frames_path, line);
     frame.split = field<std::string>(j, "split", frames_path, line);
     const json agents = field<json>(j, "agents", frames_path, line);
+    if (!agents.is_array()) throw_error("{}:{}: key 'agents' is not a list", frames_path.string(), line);
     if (static_cast<int>(agents.size()) != index.num_agents())
       throw_error("{}:{}: {} agents, meta.json lists {}", frames_path.string(), line, agents.size(), index.num_agents());
-    const int srms_label = j.value("srms_label", -1);
-    const std::vector<int> best = j.value("best_supporter", std::vector<int>{});
+    const int srms_label = field_or(j, "srms_label", -1, frames_path, line);
+    if (index.case_name == "srms" && (srms_label < -1 || srms_label > index.num_agents() - 2))
+      throw_error("{}:{}: srms_label {} outside -1..{}", frames_path.string(), line, srms_label,
+                  index.num_agents() - 2);
+    const std::vector<int> best = field_or(j, "best_supporter", std::vector<int>{}, frames_path, line);
     for (int a = 0; a < index.num_agents(); ++a) {
       const json& aj = agents[static_cast<size_t>(a)];
       AgentFiles files;
@@ -125,8 +140,8 @@ DatasetIndex read_native(const fs::path& dir) {
         files.noisy_rgb = files.clean_rgb;
         files.noisy_labels = files.clean_labels;
       }
-      files.degraded = aj.value("degraded", false);
-      files.link = aj.value("link", a);
+      files.degraded = field_or(aj, "degraded", false, frames_path, line);
+      files.link = field_or(aj, "link", a, frames_path, line);
       if (index.case_name == "srms") files.link = a == 0 && srms_label >= 0 ? srms_label + 1 : a;
       if (index.case_name == "mrmps" && files.degraded) {  // the geometric best overlap, per agent or per frame
         if (aj.contains("best_supporter")) files.link = field<int>(aj, "best_supporter", frames_path, line);
@@ -161,8 +176,12 @@ std::vector<int> parse_tuple(const std::string& text, const fs::path& file, size
   return values;
 }
 
+struct EdgeFrame {
+  std::string edge, frame;
+};
+
 // One label line's edge and frame: the path's last three components are edge/camera/frame.
-std::pair<std::string, std::string> edge_and_frame(const std::string& path, const fs::path& file, size_t line) {
+EdgeFrame edge_and_frame(const std::string& path, const fs::path& file, size_t line) {
   const fs::path p(path);
   if (!p.has_parent_path() || !p.parent_path().has_parent_path()) throw_error("{}:{}: path '{}' has no edge/camera/frame", file.string(), line, path);
   return {p.parent_path().parent_path().filename().string(), p.filename().replace_extension().string()};
@@ -200,6 +219,9 @@ DatasetIndex read_airsim(const fs::path& dir) {
       std::istringstream in(text);
       int unit = 0, label = 0;
       if (!(in >> unit >> label >> path)) throw_error("{}:{}: expected '<index> <label> <path>'", gt.string(), line);
+      if (label < -1 || label > index.num_agents() - 2)
+        throw_error("{}:{}: label {} outside -1..{} (-1, or the normal agent holding the copy)", gt.string(), line,
+                    label, index.num_agents() - 2);
       noisy[0] = label >= 0;
       links[0] = label >= 0 ? label + 1 : 0;
     } else {
@@ -213,10 +235,10 @@ DatasetIndex read_airsim(const fs::path& dir) {
       if (noisy.size() != index.agent_names.size() || links.size() != index.agent_names.size())
         throw_error("{}:{}: expected {} agents per tuple", gt.string(), line, index.agent_names.size());
     }
-    const auto [edge, frame_id] = edge_and_frame(path, gt, line);
+    const EdgeFrame at = edge_and_frame(path, gt, line);
     for (size_t a = 0; a < index.agent_names.size(); ++a) {
       const auto file = [&](const fs::path& root, const char* modality) {
-        return existing(root / modality / kWeather / edge / index.agent_names[a] / (frame_id + ".png"), gt, line);
+        return existing(root / modality / kWeather / at.edge / index.agent_names[a] / (at.frame + ".png"), gt, line);
       };
       AgentFiles files;
       files.clean_rgb = file(clean, "scene");
@@ -229,8 +251,8 @@ DatasetIndex read_airsim(const fs::path& dir) {
         throw_error("{}:{}: link {} outside 0..{}", gt.string(), line, files.link, index.num_agents() - 1);
       frame.agents.push_back(std::move(files));
     }
-    edges.insert(edge);
-    frame_edges.push_back(edge);
+    edges.insert(at.edge);
+    frame_edges.push_back(at.edge);
     index.frames.push_back(std::move(frame));
   }
   if (index.frames.empty()) throw_error("{}: no frames", gt.string());

@@ -3,6 +3,9 @@
 // Bad checkpoints, found only once a method starts, are BenchCli cases in train_test.cpp.
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+#include <sstream>
+
 #include "bad_input.hpp"
 #include "bench_fixtures.hpp"
 #include "mapsim/common/io.hpp"
@@ -34,6 +37,23 @@ std::vector<std::string> with_flag(const fs::path& dir, const std::string& flag,
     a.insert(a.end(), {flag, value});
   else
     *(at + 1) = value;
+  return a;
+}
+// A dataset of `case_name` whose first frames.jsonl record (or, with `file` = "meta.json", its meta.json)
+// is changed by `edit`.
+std::vector<std::string> with_record(const fs::path& dir, const std::string& case_name, const std::string& file,
+                                     const std::function<void(nlohmann::json&)>& edit) {
+  auto a = bench_args(dir);
+  fs::remove_all(dir / "data");
+  test::write_fixture(dir / "data", {.case_name = case_name, .frames = 10});
+  a[4] = case_name;
+  std::istringstream lines(read_text(dir / "data" / file));
+  std::string first, rest, line;
+  std::getline(lines, first);
+  while (std::getline(lines, line)) rest += line + "\n";
+  nlohmann::json j = nlohmann::json::parse(first);
+  edit(j);
+  write(dir / "data" / file, j.dump() + "\n" + rest);
   return a;
 }
 // A finished run of `methods` at dir/run, then `args` run against it.
@@ -94,6 +114,42 @@ const BadInput kCases[] = {
        return a;
      },
      {"{dir}/data/frames.jsonl:5", "agent3/000004.png", "does not exist"}},
+    {"BenchFramesAgentsNotAList",
+     [](const fs::path& d) { return with_record(d, "mrms", "frames.jsonl", [](auto& j) { j["agents"] = 6; }); },
+     {"{dir}/data/frames.jsonl:1", "'agents' is not a list"}},
+    {"BenchFramesDegradedNotABoolean",
+     [](const fs::path& d) {
+       return with_record(d, "mrms", "frames.jsonl", [](auto& j) { j["agents"][2]["degraded"] = "yes"; });
+     },
+     {"{dir}/data/frames.jsonl:1", "'degraded' has the wrong type"}},
+    {"BenchFramesLinkOutsideTheAgents",
+     [](const fs::path& d) {
+       return with_record(d, "mrms", "frames.jsonl", [](auto& j) { j["agents"][0]["link"] = 2147483647; });
+     },
+     {"{dir}/data/frames.jsonl:1", "links to 2147483647, outside 0..5"}},
+    {"BenchSrmsLabelOutsideTheAgents",
+     [](const fs::path& d) {
+       return with_record(d, "srms", "frames.jsonl", [](auto& j) { j["srms_label"] = 2147483647; });
+     },
+     {"{dir}/data/frames.jsonl:1", "srms_label 2147483647 outside -1..3"}},
+    {"BenchAirSimSrmsLabelOutsideTheAgents",
+     [](const fs::path& d) {
+       auto a = with_flag(d, "--split", "srms");
+       fs::remove_all(d / "data");
+       test::write_fixture(d / "data", {.case_name = "srms", .frames = 10});
+       fs::remove(d / "data/meta.json");
+       const fs::path gt = d / "data/airsim-srms-noise-data/gt_when_to_communicate.txt";
+       std::string text = read_text(gt);
+       text.replace(text.find(' '), text.find(' ', text.find(' ') + 1) - text.find(' '), " 2147483647");
+       write(gt, text);
+       return a;
+     },
+     {"gt_when_to_communicate.txt:1", "label 2147483647 outside -1..3"}},
+    {"BenchMetaClassIdHuge",
+     [](const fs::path& d) {
+       return with_record(d, "mrms", "meta.json", [](auto& j) { j["classes"].push_back({{"id", 2147483647}}); });
+     },
+     {"{dir}/data/meta.json: classes: id 2147483647 outside 0..65535"}},
     // Run folders and checkpoints
     {"BenchIntoAForeignFolder",
      [](const fs::path& d) { auto a = bench_args(d); write(d / "run/thesis.tex", "precious"); return a; },

@@ -131,6 +131,32 @@ const BadInput kCases[] = {
     {"OffWithTruncatedFaces",
      [](const fs::path& d) { return scene_args(d, "cut.off", "OFF\n4 2 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 1 2\n"); },
      {"{dir}/cut.off"}},
+    {"MeshGivenAsTheSceneMissing", [](const fs::path& d) { return render_args(d, (d / "nothing.obj").string()); },
+     {"{dir}/nothing.obj"}},
+    {"GlbWithAGarbledHeader",
+     [](const fs::path& d) {
+       using namespace std::string_literals;
+       return scene_args(d, "bad.glb", "glTF\x02\x00\x00\x00\xff\xff\x00\x00garbage"s);
+     },
+     {"{dir}/bad.glb"}},
+    {"TextFileNamedPly", [](const fs::path& d) { return scene_args(d, "bad.ply", "this is not a mesh\n"); },
+     {"{dir}/bad.ply"}},
+    {"JsonThatIsNoMesh", [](const fs::path& d) { return scene_args(d, "bad.json", "{\"a\": 1}\n"); },
+     {"{dir}/bad.json"}},
+    // Output paths
+    {"ZeroImageHeight",
+     [](const fs::path& d) { auto a = render_args(d, example(kCity)); a[10] = "0"; return a; }, {"--height"}},
+    {"OutputUnderAFile",
+     [](const fs::path& d) {
+       write(d / "notes.txt", "x");
+       auto a = render_args(d, example(kCity));
+       a.back() = (d / "notes.txt" / "out").string();
+       return a;
+     },
+     {"{dir}/notes.txt"}},
+    {"OutputInProc",
+     [](const fs::path& d) { auto a = render_args(d, example(kCity)); a.back() = "/proc/mapsim/out"; return a; },
+     {"/proc/mapsim/out"}},
     // Road graphs and the city
     {"GraphNotJson",
      [](const fs::path& d) {

@@ -24,22 +24,8 @@ mapsim_fuzz_target(config LIBS mapsim_scenes mapsim_generator)
 mapsim_fuzz_target(road_graph LIBS mapsim_scenes)
 mapsim_fuzz_target(off LIBS mapsim_scenes)
 # The dataset reader is Torch-free: built from its source rather than linking all of mapsim_benchmark.
-# clang 14 cannot capture a structured binding in a lambda (C++20, clang 16), which dataset.cpp does
-# once; until it stops, the fuzz build compiles a copy with that binding spelled out.
-set(dataset_cpp ${PROJECT_SOURCE_DIR}/benchmark/src/dataset.cpp)
-file(READ ${dataset_cpp} dataset_text)
-set(binding "const auto [edge, frame_id] = edge_and_frame(path, gt, line);")
-string(FIND "${dataset_text}" "${binding}" binding_at)
-if(binding_at GREATER_EQUAL 0)
-  string(REPLACE "${binding}" "const auto edge_frame = edge_and_frame(path, gt, line);
-    const std::string& edge = edge_frame.first;
-    const std::string& frame_id = edge_frame.second;" dataset_text "${dataset_text}")
-  set(dataset_cpp ${CMAKE_CURRENT_BINARY_DIR}/dataset_clang14.cpp)
-  file(CONFIGURE OUTPUT ${dataset_cpp} CONTENT "${dataset_text}" @ONLY)
-endif()
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/benchmark/src/dataset.cpp)
 foreach(name frames labels)
-  mapsim_fuzz_target(${name} SOURCES ${dataset_cpp}
+  mapsim_fuzz_target(${name} SOURCES ${PROJECT_SOURCE_DIR}/benchmark/src/dataset.cpp
                      LIBS mapsim_common nlohmann_json::nlohmann_json)
   target_include_directories(${name}_fuzz PRIVATE ${PROJECT_SOURCE_DIR}/benchmark/include)
 endforeach()

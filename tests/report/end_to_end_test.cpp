@@ -33,6 +33,7 @@ std::string dump_dom(const fs::path& html, const fs::path& profile) {
 }
 
 TEST(ReportEndToEnd, BenchThenReportLoadsEveryImageInHeadlessChromium) {
+  if (!MAPSIM_WITH_BENCHMARK) GTEST_SKIP() << "built with MAPSIM_WITH_BENCHMARK=OFF: no mapsim bench";
   ASSERT_TRUE(fs::exists(kChromium)) << kChromium
                                      << " is missing: run scripts/install_deps.sh (it installs chromium)";
   test::TempDir dir;

@@ -34,6 +34,7 @@ int shell(const std::string& command) {
 }
 
 TEST(Reproduce, TwoSharesGiveTheFiguresOfOneRun) {
+  if (!MAPSIM_WITH_BENCHMARK) GTEST_SKIP() << "built with MAPSIM_WITH_BENCHMARK=OFF: no mapsim bench";
   TempDir dir;
   const std::string script = (test::source_dir() / "scripts/reproduce.sh").string();
   const auto run = [&](const std::string& out, const std::string& shard, const std::string& log) {
