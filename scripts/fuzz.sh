@@ -1,15 +1,17 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets in build-fuzz (docs/fuzzing.md) and runs each for SECONDS (default 600),
-# one at a time and single-process. New inputs go to build-fuzz/fuzz-corpus/<name>, crashing inputs to
-# build-fuzz/fuzz-findings/<name>/. Exits non-zero when any target found something.
+# one at a time and single-process: all five, or the TARGETs named (config road_graph off frames labels).
+# New inputs go to build-fuzz/fuzz-corpus/<name>, crashing inputs to build-fuzz/fuzz-findings/<name>/.
+# Exits non-zero when any target found something.
 set -euo pipefail
 seconds=${1:-600}
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=$root/build-fuzz
 targets=(config road_graph off frames labels)
+if [[ $# -gt 1 ]]; then targets=("${@:2}"); fi
 
 cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang \
-  -DCMAKE_CXX_COMPILER=clang++ -DMAPSIM_FUZZ=ON -DMAPSIM_BUILD_BENCH=OFF >/dev/null
+  -DCMAKE_CXX_COMPILER=clang++ -DMAPSIM_FUZZ=ON -DMAPSIM_BUILD_BENCH=OFF -DMAPSIM_WITH_BENCHMARK=OFF >/dev/null
 cmake --build "$build" --target "${targets[@]/%/_fuzz}"
 
 failed=0

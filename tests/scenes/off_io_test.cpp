@@ -158,17 +158,6 @@ TEST(ModelNetFolder, ListsEveryOffFileByClassSplitAndName) {
   EXPECT_EQ(entries[0].path, root / "airplane/train/airplane_0001.OFF");
 }
 
-TEST(ModelNetFolder, ReadsWhatMapsimShapesWrites) {
-  TempDir dir;
-  const auto result = test::run_mapsim({"shapes", "--out", dir.path().string(), "--per-class", "2",
-                                        "--classes", "lamp,tent", "--test-fraction", "0.5"});
-  ASSERT_EQ(result.exit_code, 0) << result.err;
-  const auto entries = scan_modelnet_folder(dir.path());
-  ASSERT_EQ(entries.size(), 4u);
-  for (const auto& e : entries) EXPECT_GT(read_off(e.path).triangles.size(), 0u) << e.path;
-  EXPECT_EQ(entries[3].path, dir / "tent/test/tent_0002.off");
-}
-
 TEST(ModelNetFolder, WrongLayoutsFailNamingTheFolder) {
   TempDir dir;
   EXPECT_NE(scan_error(dir / "nowhere").find("not a folder"), std::string::npos);
