@@ -18,12 +18,14 @@ failed=0
 for name in "${targets[@]}"; do
   work=$build/fuzz-corpus/$name findings=$build/fuzz-findings/$name log=$build/fuzz-$name.log
   mkdir -p "$work" "$findings"
-  status=0
+  status=0 started=$SECONDS stamp=$build/fuzz-$name.started
+  touch "$stamp"
   "$build/tests/fuzz/${name}_fuzz" -max_total_time="$seconds" -print_final_stats=1 -timeout=60 \
     -rss_limit_mb=4096 -artifact_prefix="$findings/" "$work" "$root/tests/fuzz/corpus/$name" >"$log" 2>&1 || status=$?
   execs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo '?')
-  found=$(find "$findings" -type f ! -name "slow-unit-*" | wc -l)  # slow units are reported, not counted
-  echo "$name: ${seconds} s, $execs executions, $found findings (exit $status; log $log)"
+  # This run's findings (earlier runs' stay for reproducing); slow units are reported, not counted.
+  found=$(find "$findings" -type f -newer "$stamp" ! -name "slow-unit-*" | wc -l)
+  echo "$name: $((SECONDS - started)) s, $execs executions, $found findings (exit $status; log $log)"
   if [[ $status -ne 0 || $found -ne 0 ]]; then failed=1; fi
 done
 exit $failed

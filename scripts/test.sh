@@ -1,8 +1,17 @@
 #!/usr/bin/env bash
-# Installs what is missing, builds MAPSim and runs every test with ctest.
+# Installs what is missing, builds MAPSim and runs every test with ctest, then the fast part sanitized.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/install_deps.sh
 ./scripts/build.sh
 build_dir=${MAPSIM_BUILD_DIR:-build}
 ctest --test-dir "$build_dir" --output-on-failure -j "$(nproc)" --timeout 900
+
+# The fast part again under AddressSanitizer and UndefinedBehaviorSanitizer (findings are fatal): the
+# library suites that do not run the mapsim binary, at -O1 (ASan's advice; half the compile time of -O3).
+# The whole suite sanitized: docs/reliability.md.
+sanitized_dir=${MAPSIM_SANITIZED_BUILD_DIR:-build-sanitized}
+cmake -S . -B "$sanitized_dir" -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE="-O1 -DNDEBUG" \
+  -DMAPSIM_SANITIZE=address,undefined -DMAPSIM_WITH_BENCHMARK=OFF -DMAPSIM_BUILD_BENCH=OFF
+cmake --build "$sanitized_dir" -j "$(nproc)" --target mapsim_common_tests mapsim_renderer_tests mapsim_scenes_tests
+ctest --test-dir "$sanitized_dir" -L '^(common|renderer|scenes)$' --output-on-failure -j "$(nproc)" --timeout 900

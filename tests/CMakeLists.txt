@@ -15,8 +15,14 @@ function(mapsim_test_folder folder)
   if(ARG_RUNS_MAPSIM)
     add_dependencies(${target} mapsim)
   endif()
-  gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 LABELS ${folder})
+  gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 LABELS ${folder} ${sanitizer_environment})
 endfunction()
+
+# A leak inside a third-party library is not MAPSim's to fix (tests/sanitizers/lsan_suppressions.txt).
+set(sanitizer_environment "")
+if(MAPSIM_SANITIZE)
+  set(sanitizer_environment ENVIRONMENT LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/sanitizers/lsan_suppressions.txt)
+endif()
 
 mapsim_test_folder(common mapsim_common)
 mapsim_test_folder(renderer mapsim_scenes mapsim_renderer)

@@ -1,6 +1,7 @@
 #include "mapsim/benchmark/dataset.hpp"
 
 #include <algorithm>
+#include <climits>
 #include <fstream>
 #include <map>
 #include <set>
@@ -38,11 +39,20 @@ json parse_json(const std::string& text, const fs::path& file, size_t line) {
   }
 }
 
+bool fits_int(const json& value) {
+  if (value.is_number_unsigned()) return value.get<uint64_t>() <= uint64_t{INT_MAX};
+  return value.is_number_integer() && value.get<int64_t>() >= INT_MIN && value.get<int64_t>() <= INT_MAX;
+}
+
 template <typename T>
 T field(const json& j, const char* key, const fs::path& file, size_t line) {
   if (!j.is_object() || !j.contains(key)) throw_error("{}:{}: missing key '{}'", file.string(), line, key);
+  const json& value = j.at(key);
+  // get<int> casts a float or a larger integer unchecked (undefined behaviour for 1e300).
+  if constexpr (std::is_same_v<T, int>)
+    if (!fits_int(value)) throw_error("{}:{}: key '{}' is not a 32-bit integer", file.string(), line, key);
   try {
-    return j.at(key).get<T>();
+    return value.get<T>();
   } catch (const json::exception&) {
     throw_error("{}:{}: key '{}' has the wrong type", file.string(), line, key);
   }

@@ -193,16 +193,23 @@ class EmbreeRenderer final : public Renderer {
     alignas(64) int shadow_valid[kPacket];
     alignas(64) RTCRay16 shadow;
     float cos_sun[kPacket];
+    bool any_shadow_ray = false;
     for (int i = 0; i < kPacket; ++i) {
       shadow_valid[i] = 0;
       cos_sun[i] = 0.0f;
-      if (hits.geom[i] == RTC_INVALID_GEOMETRY_ID) continue;
-      cos_sun[i] = std::max(0.0f, hits.normal[i].dot(to_sun));
-      if (cos_sun[i] == 0.0f || !options.shadows) continue;
-      // Offset along the normal by an amount that grows with distance, above float rounding of the hit.
-      const Vec3f p = origin + hits.t[i] * hits.direction[i] +
-                      (1e-4f + 2e-5f * hits.t[i] * hits.direction[i].norm()) * hits.normal[i];
-      shadow_valid[i] = -1;
+      // Inactive lanes too hold a finite, empty ray (tfar < tnear): Debian's Embree asserted on
+      // uninitialised inactive lanes in the ASan build, even in a packet with no active lane.
+      Vec3f p = Vec3f::Zero();
+      shadow.tfar[i] = -kInf;
+      if (hits.geom[i] != RTC_INVALID_GEOMETRY_ID) cos_sun[i] = std::max(0.0f, hits.normal[i].dot(to_sun));
+      if (cos_sun[i] > 0.0f && options.shadows) {
+        // Offset along the normal by an amount that grows with distance, above float rounding of the hit.
+        p = origin + hits.t[i] * hits.direction[i] +
+            (1e-4f + 2e-5f * hits.t[i] * hits.direction[i].norm()) * hits.normal[i];
+        shadow_valid[i] = -1;
+        shadow.tfar[i] = kInf;
+        any_shadow_ray = true;
+      }
       shadow.org_x[i] = p.x();
       shadow.org_y[i] = p.y();
       shadow.org_z[i] = p.z();
@@ -210,13 +217,12 @@ class EmbreeRenderer final : public Renderer {
       shadow.dir_y[i] = to_sun.y();
       shadow.dir_z[i] = to_sun.z();
       shadow.tnear[i] = 0.0f;
-      shadow.tfar[i] = kInf;
       shadow.time[i] = 0.0f;
       shadow.mask[i] = 0xffffffffu;
       shadow.id[i] = static_cast<unsigned>(i);
       shadow.flags[i] = 0;
     }
-    if (options.shadows) {
+    if (any_shadow_ray) {
       RTCIntersectContext context;
       rtcInitIntersectContext(&context);
       rtcOccluded16(shadow_valid, rtc_scene_, &context, &shadow);

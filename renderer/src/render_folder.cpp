@@ -34,7 +34,14 @@ Camera camera_from_json(const fs::path& path) {
     for (int r = 0; r < 4; ++r)
       for (int c = 0; c < 4; ++c) pose(r, c) = j.at("world_from_camera").at(r).at(c).get<double>();
     Camera camera;
-    camera.intrinsics = Intrinsics::from_K(j.at("width").get<int>(), j.at("height").get<int>(), K);
+    // get<int> casts a float or a larger integer unchecked (undefined behaviour for 1e300).
+    const auto pixels = [&](const char* key) {
+      const auto& value = j.at(key);
+      if (!value.is_number_integer() || value.get<long long>() < 1 || value.get<long long>() > 16384)
+        throw_error("'{}' must be an integer from 1 to 16384", key);
+      return value.get<int>();
+    };
+    camera.intrinsics = Intrinsics::from_K(pixels("width"), pixels("height"), K);
     camera.world_from_camera.matrix() = pose;
     return camera;
   } catch (const nlohmann::json::exception& e) {

@@ -73,6 +73,35 @@ TEST(Dataset, MissingFileIsNamed) {
   EXPECT_NE(message.find("agent3/000004.png"), std::string::npos) << message;
 }
 
+// Found by frames_fuzz: a name longer than the system allows threw std::filesystem_error from fs::exists.
+TEST(Dataset, OverlongImageNameIsAMissingFileNamingTheLine) {
+  TempDir dir;
+  test::write_fixture(dir.path());
+  std::string lines = read_text(dir / "frames.jsonl");
+  const std::string overlong(5000, 'x');
+  const size_t at = lines.find("\"rgb\":\"") + 7;
+  lines.replace(at, lines.find('"', at) - at, overlong);
+  write_text_atomic(dir / "frames.jsonl", lines);
+  const std::string message = error_of([&] { read_dataset(dir.path()); });
+  EXPECT_NE(message.find("frames.jsonl:1: names "), std::string::npos) << message.substr(0, 200);
+  EXPECT_NE(message.find(overlong + ", which does not exist"), std::string::npos) << message.substr(0, 200);
+}
+
+// Found by frames_fuzz: get<int> of 1.5e105 was undefined behaviour.
+TEST(Dataset, FloatOrHugeIntegerIsNotAnIntegerKey) {
+  for (const std::string value : {"1.5e105", "2.5", "4294967296", "18446744073709551615"}) {
+    TempDir dir;
+    test::write_fixture(dir.path());
+    std::string meta = read_text(dir / "meta.json");
+    const size_t at = meta.find("\"width\":") + 8;
+    meta.replace(at, meta.find_first_of(",}", at) - at, value);
+    write_text_atomic(dir / "meta.json", meta);
+    const std::string message = error_of([&] { read_dataset(dir.path()); });
+    EXPECT_NE(message.find("meta.json:1: key 'width' is not a 32-bit integer"), std::string::npos)
+        << value << ": " << message;
+  }
+}
+
 TEST(Dataset, CorruptFramesLineIsNamed) {
   TempDir dir;
   test::write_fixture(dir.path());

@@ -72,6 +72,15 @@ const BadInput kCases[] = {
     {"CompareMissingFolder",
      [](const fs::path& d) { return std::vector<std::string>{"compare", (d / "a").string(), (d / "b").string()}; },
      {"{dir}/a"}},
+    {"CompareCameraWidthNotAnInteger",
+     [](const fs::path& d) {
+       const std::string identity = "[[1,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,0,1]]";
+       for (const char* name : {"a", "b"})
+         write(d / name / "camera.json", R"({"width": 1e300, "height": 24, "K": [[20,0,16],[0,20,12],[0,0,1]],)"
+                                         R"( "world_from_camera": )" + identity + "}");
+       return std::vector<std::string>{"compare", (d / "a").string(), (d / "b").string()};
+     },
+     {"{dir}/a/camera.json", "'width'"}},
     {"StatsOfAFolderThatIsNoDataset",
      [](const fs::path& d) {
        write(d / "x" / "notes.txt", "hello");

@@ -79,9 +79,12 @@ TEST(Distributed, TwoMpiRanksWriteTheSameDatasetAsOneProcess) {
   if (!fs::exists("/usr/bin/mpirun")) GTEST_SKIP() << "no /usr/bin/mpirun";
   TempDir dir;
   test::generate(dir / "one");
+  // Open MPI leaves its unloaded components' memory allocated at exit, where LeakSanitizer cannot tell
+  // whose it is: a sanitized build checks the ranks for memory errors and undefined behaviour, not leaks.
   const auto result = test::run_program({"/usr/bin/mpirun", "--allow-run-as-root", "--oversubscribe", "-np", "2",
                                          MAPSIM_BINARY, "generate", "--preset", "ci", "--quiet", "--out",
-                                         (dir / "two").string()});
+                                         (dir / "two").string()},
+                                        {"ASAN_OPTIONS=detect_leaks=0"});
   ASSERT_EQ(result.exit_code, 0) << result.out << result.err;
   test::expect_same_tree(dir / "one", dir / "two");
   // Rank 0 alone reports: one summary line.

@@ -118,8 +118,9 @@ TEST(City, DroneViewsOfTheDefaultCityShowEveryClass) {
   std::set<uint8_t> seen;
   RenderOptions geometry;
   geometry.shading = false;
+  const RoadGraph graph = reference_road_graph();
   for (const int index : {0, 20, 45, 60, 80, 100}) {
-    const auto& e = reference_road_graph().edges[index];
+    const RoadEdge& e = graph.edges[index];
     const Vec2d dir = (e.to - e.from).normalized();
     const Vec3d eye(e.from.x(), e.from.y(), 40.0);
     const Vec3d target(e.from.x() + 60 * dir.x(), e.from.y() + 60 * dir.y(), 0.0);
