@@ -30,9 +30,12 @@ while [ $# -gt 0 ]; do
     *) echo "reproduce: unknown argument '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
+# The 3D-shape images are smaller than the case tables' input size (64 and 224 against 128 and 512):
+# training on them at their own size spares upsampling that adds no information.
 case "$preset" in
-  smoke) generate_preset=ci ;;
-  cpu|paper) generate_preset=$preset ;;
+  smoke) generate_preset=ci shapes_keys= ;;
+  cpu) generate_preset=cpu shapes_keys='input_width: 64\ninput_height: 64\n' ;;
+  paper) generate_preset=paper shapes_keys='input_width: 224\ninput_height: 224\n' ;;
   *) echo "reproduce: --preset $preset: expected smoke, cpu or paper" >&2; exit 2 ;;
 esac
 out=${out:-reproduce-$preset}
@@ -81,7 +84,7 @@ grid=(
   "mrms|mrms|all|"
   "mrmps|mrmps|all|"
   "srms|srms|all|"
-  "shapes|shapes|all|"
+  "shapes|shapes|all|$shapes_keys"
 )
 for q in 1 2 4 8 16 32 64 128; do grid+=("mrms-q$q-k16|mrms|when2com|query_size: $q\nkey_size: 16\n"); done
 # The key-size sweep at Q = 32; its K = 16 point is the query-size sweep's.

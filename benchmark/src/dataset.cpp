@@ -1,16 +1,14 @@
 #include "mapsim/benchmark/dataset.hpp"
 
 #include <algorithm>
-#include <climits>
 #include <fstream>
 #include <map>
 #include <set>
 #include <sstream>
 
-#include <nlohmann/json.hpp>
-
 #include "mapsim/common/error.hpp"
 #include "mapsim/common/io.hpp"
+#include "mapsim/common/json.hpp"
 
 namespace mapsim::bench {
 
@@ -30,6 +28,13 @@ const std::map<std::string, std::vector<std::string>>& case_cameras() {
   return cameras;
 }
 
+// An SRMS frame's label: -1 (the target needs no help) or which normal agent, 0-based, holds its view.
+void check_srms_label(int label, const DatasetIndex& index, const char* key, const fs::path& file, size_t line) {
+  if (label < -1 || label > index.num_agents() - 2)
+    throw_error("{}:{}: {} {} outside -1..{} (-1, or the normal agent holding the copy)", file.string(), line, key,
+                label, index.num_agents() - 2);
+}
+
 json parse_json(const std::string& text, const fs::path& file, size_t line) {
   try {
     return json::parse(text);
@@ -39,16 +44,10 @@ json parse_json(const std::string& text, const fs::path& file, size_t line) {
   }
 }
 
-bool fits_int(const json& value) {
-  if (value.is_number_unsigned()) return value.get<uint64_t>() <= uint64_t{INT_MAX};
-  return value.is_number_integer() && value.get<int64_t>() >= INT_MIN && value.get<int64_t>() <= INT_MAX;
-}
-
 template <typename T>
 T field(const json& j, const char* key, const fs::path& file, size_t line) {
   if (!j.is_object() || !j.contains(key)) throw_error("{}:{}: missing key '{}'", file.string(), line, key);
   const json& value = j.at(key);
-  // get<int> casts a float or a larger integer unchecked (undefined behaviour for 1e300).
   if constexpr (std::is_same_v<T, int>)
     if (!fits_int(value)) throw_error("{}:{}: key '{}' is not a 32-bit integer", file.string(), line, key);
   try {
@@ -130,9 +129,7 @@ DatasetIndex read_native(const fs::path& dir) {
     if (static_cast<int>(agents.size()) != index.num_agents())
       throw_error("{}:{}: {} agents, meta.json lists {}", frames_path.string(), line, agents.size(), index.num_agents());
     const int srms_label = field_or(j, "srms_label", -1, frames_path, line);
-    if (index.case_name == "srms" && (srms_label < -1 || srms_label > index.num_agents() - 2))
-      throw_error("{}:{}: srms_label {} outside -1..{}", frames_path.string(), line, srms_label,
-                  index.num_agents() - 2);
+    if (index.case_name == "srms") check_srms_label(srms_label, index, "srms_label", frames_path, line);
     const std::vector<int> best = field_or(j, "best_supporter", std::vector<int>{}, frames_path, line);
     for (int a = 0; a < index.num_agents(); ++a) {
       const json& aj = agents[static_cast<size_t>(a)];
@@ -229,9 +226,7 @@ DatasetIndex read_airsim(const fs::path& dir) {
       std::istringstream in(text);
       int unit = 0, label = 0;
       if (!(in >> unit >> label >> path)) throw_error("{}:{}: expected '<index> <label> <path>'", gt.string(), line);
-      if (label < -1 || label > index.num_agents() - 2)
-        throw_error("{}:{}: label {} outside -1..{} (-1, or the normal agent holding the copy)", gt.string(), line,
-                    label, index.num_agents() - 2);
+      check_srms_label(label, index, "label", gt, line);
       noisy[0] = label >= 0;
       links[0] = label >= 0 ? label + 1 : 0;
     } else {

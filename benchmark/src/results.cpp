@@ -134,7 +134,7 @@ void write_results(const fs::path& dir, const DatasetIndex& index, const BenchCo
               {"key_size", config.key_size},
               {"methods", methods}};
   if (segmentation) all["classes"] = kClassNames;  // the order of every class_iou list
-  write_text_atomic(dir / "results.json", all.dump(2) + "\n");
+  write_text_atomic(dir / kResultFiles[0], all.dump(2) + "\n");
 
   std::string csv =
       segmentation
@@ -150,8 +150,8 @@ void write_results(const fs::path& dir, const DatasetIndex& index, const BenchCo
       csv += fmt::format("{},{},{},{},{},{}\n", r.method, cell(r.accuracy), cell(r.accuracy_normal),
                          cell(r.links), cell(r.mbpf), cell(r.train_images_per_s));
   }
-  write_text_atomic(dir / "results.csv", csv);
-  write_text_atomic(dir / "results.md", results_markdown(index, results));
+  write_text_atomic(dir / kResultFiles[1], csv);
+  write_text_atomic(dir / kResultFiles[2], results_markdown(index, results));
 }
 
 }  // namespace mapsim::bench

@@ -27,6 +27,8 @@ void write_method_result(const fs::path& path, const MethodResult& result);
 
 namespace {
 
+constexpr const char* kLogFile = "log.txt";
+
 using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point start) {
@@ -453,7 +455,8 @@ std::vector<MethodResult> run_benchmark(const BenchOptions& o) {
                 "--force to write the run beside what is there",
                 o.out.string());
   } else if (!fresh) {
-    std::vector<std::string> ours = {"log.txt", "results.json", "results.csv", "results.md"};
+    std::vector<std::string> ours(std::begin(kResultFiles), std::end(kResultFiles));
+    ours.push_back(kLogFile);
     ours.insert(ours.end(), methods.begin(), methods.end());
     for (const std::string& name : ours)
       if (fs::exists(o.out / name))
@@ -467,7 +470,7 @@ std::vector<MethodResult> run_benchmark(const BenchOptions& o) {
   ensure_writable_dir(o.out);
   if (!continuing) write_text_atomic(config_path, config_text);
   const StopRequest stop;
-  const TrainControl control{o.resume, o.quiet, o.out / "log.txt", &stop};
+  const TrainControl control{o.resume, o.quiet, o.out / kLogFile, &stop};
   append_log(control, fmt::format("{} on {}, {} thread(s){}", pick_device().is_cuda() ? "CUDA" : "CPU",
                                   o.data.string(), at::get_num_threads(), o.resume ? ", resumed" : ""));
   std::vector<MethodResult> results;

@@ -1,6 +1,7 @@
 #include "mapsim/renderer/render_folder.hpp"
 
 #include "mapsim/common/io.hpp"
+#include "mapsim/common/json.hpp"
 #include "mapsim/common/labels.hpp"
 
 #include <fmt/format.h>
@@ -34,12 +35,10 @@ Camera camera_from_json(const fs::path& path) {
     for (int r = 0; r < 4; ++r)
       for (int c = 0; c < 4; ++c) pose(r, c) = j.at("world_from_camera").at(r).at(c).get<double>();
     Camera camera;
-    // get<int> casts a float or a larger integer unchecked (undefined behaviour for 1e300).
+    // The size's range is Intrinsics::validate's to check.
     const auto pixels = [&](const char* key) {
-      const auto& value = j.at(key);
-      if (!value.is_number_integer() || value.get<long long>() < 1 || value.get<long long>() > 16384)
-        throw_error("'{}' must be an integer from 1 to 16384", key);
-      return value.get<int>();
+      if (!fits_int(j.at(key))) throw_error("'{}' is not a 32-bit integer", key);
+      return j.at(key).get<int>();
     };
     camera.intrinsics = Intrinsics::from_K(pixels("width"), pixels("height"), K);
     camera.world_from_camera.matrix() = pose;

@@ -10,6 +10,7 @@
 
 #include "mapsim/common/error.hpp"
 #include "mapsim/common/io.hpp"
+#include "mapsim/common/json.hpp"
 
 namespace mapsim::report {
 
@@ -235,7 +236,7 @@ BenchRun load_run(const fs::path& dir) {
   run.dataset = f.text("dataset", false);
   if (f.has("input_size")) {
     const json& size = f.array("input_size", true);
-    if (size.size() != 2 || !size[0].is_number_integer() || !size[1].is_number_integer())
+    if (size.size() != 2 || !fits_int(size[0]) || !fits_int(size[1]))
       f.fail("input_size", "expected [width, height]");
     run.input_width = size[0].get<int>();
     run.input_height = size[1].get<int>();

@@ -75,6 +75,9 @@ struct BenchOptions {
 
 std::vector<MethodResult> run_benchmark(const BenchOptions& options);
 
+// The files write_results puts in a run folder, beside config.yaml, log.txt and one folder per method.
+inline constexpr const char* kResultFiles[] = {"results.json", "results.csv", "results.md"};
+
 // results.json, results.csv and results.md in `dir` (laid out like the paper's tables).
 void write_results(const fs::path& dir, const DatasetIndex& index, const BenchConfig& config,
                    const std::vector<MethodResult>& results);
