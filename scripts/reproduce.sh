@@ -86,9 +86,13 @@ grid=(
   "srms|srms|all|"
   "shapes|shapes|all|$shapes_keys"
 )
-for q in 1 2 4 8 16 32 64 128; do grid+=("mrms-q$q-k16|mrms|when2com|query_size: $q\nkey_size: 16\n"); done
-# The key-size sweep at Q = 32; its K = 16 point is the query-size sweep's.
-for k in 64 256 1024; do grid+=("mrms-q32-k$k|mrms|when2com|query_size: 32\nkey_size: $k\n"); done
+# The sweeps, coarse points first, so that a grid stopped part-way already has both ends of each curve.
+# The query-size sweep at K = 16; the key-size sweep at Q = 32 (its K = 16 point is the other's).
+sweep=(q1-k16 q128-k16 q32-k16 q32-k1024 q8-k16 q32-k64 q2-k16 q32-k256 q64-k16 q4-k16 q16-k16)
+for point in "${sweep[@]}"; do
+  [[ "$point" =~ ^q([0-9]+)-k([0-9]+)$ ]]
+  grid+=("mrms-$point|mrms|when2com|query_size: ${BASH_REMATCH[1]}\nkey_size: ${BASH_REMATCH[2]}\n")
+done
 
 for i in "${!grid[@]}"; do
   IFS='|' read -r name case methods keys <<< "${grid[$i]}"
