@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # The When2com paper's comparison on MAPSim's data (docs/reproduce.md): generates the four cases, runs
-# every method on each, the query-size sweep (Q = 1..128, K = 16), the key-size sweep and the H-Com
-# ablation (when2com_no_hcom, in the MRMS table), then writes the report. Stop it at any time (Ctrl-C,
-# kill) and run the same command again to continue.
+# every method on each, the query-size sweep (Q = 1..128, K = 16) and the key-size sweep on 3D shapes,
+# and the H-Com ablation (when2com_no_hcom, in every table), then writes the report. Stop it at any
+# time (Ctrl-C, kill) and run the same command again to continue.
 #
 #   scripts/reproduce.sh [--preset smoke|cpu|paper] [--out DIR] [--shard I/K] [--threads N] [--mapsim PATH]
 #
@@ -86,12 +86,13 @@ grid=(
   "srms|srms|all|"
   "shapes|shapes|all|$shapes_keys"
 )
-# The sweeps, coarse points first, so that a grid stopped part-way already has both ends of each curve.
-# The query-size sweep at K = 16; the key-size sweep at Q = 32 (its K = 16 point is the other's).
+# The sweeps on the 3D-shape case, as the paper's (section 5.3), coarse points first, so that a grid
+# stopped part-way already has both ends of each curve. The query-size sweep at K = 16; the key-size
+# sweep at Q = 32 (its K = 16 point is the other's).
 sweep=(q1-k16 q128-k16 q32-k16 q32-k1024 q8-k16 q32-k64 q2-k16 q32-k256 q64-k16 q4-k16 q16-k16)
 for point in "${sweep[@]}"; do
   [[ "$point" =~ ^q([0-9]+)-k([0-9]+)$ ]]
-  grid+=("mrms-$point|mrms|when2com|query_size: ${BASH_REMATCH[1]}\nkey_size: ${BASH_REMATCH[2]}\n")
+  grid+=("shapes-$point|shapes|when2com|${shapes_keys}query_size: ${BASH_REMATCH[1]}\nkey_size: ${BASH_REMATCH[2]}\n")
 done
 
 for i in "${!grid[@]}"; do
