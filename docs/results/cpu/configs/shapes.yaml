@@ -1,0 +1,2 @@
+input_width: 64
+input_height: 64

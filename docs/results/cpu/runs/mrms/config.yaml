@@ -1,0 +1,19 @@
+# mapsim bench --data /work/R/data/mrms --split mrms --methods all --preset cpu
+input_width: 128
+input_height: 128
+width: 0.125
+output_stride: 8
+batch: 2
+iterations: 2000
+learning_rate: 0.001
+seed: 1337
+eval_every: 500
+checkpoint_every: 100
+val_frames: 24
+test_frames: 0
+eval_batch: 4
+query_size: 32
+key_size: 256
+srms_query_size: 8
+delta: 0
+scale_by_sqrt_k: false
