@@ -86,9 +86,9 @@ grid=(
   "srms|srms|all|"
   "shapes|shapes|all|$shapes_keys"
 )
-# The sweeps on the 3D-shape case, as the paper's (section 5.3), coarse points first, so that a grid
-# stopped part-way already has both ends of each curve. The query-size sweep at K = 16; the key-size
-# sweep at Q = 32 (its K = 16 point is the other's).
+# The sweeps on the 3D-shape case, as the paper's ("Query and key size"), coarse points first, so
+# that a grid stopped part-way already has both ends of each curve. The query-size sweep at K = 16;
+# the key-size sweep at Q = 32 (its K = 16 point is the other's).
 sweep=(q1-k16 q128-k16 q32-k16 q32-k1024 q8-k16 q32-k64 q2-k16 q32-k256 q64-k16 q4-k16 q16-k16)
 for point in "${sweep[@]}"; do
   [[ "$point" =~ ^q([0-9]+)-k([0-9]+)$ ]]
