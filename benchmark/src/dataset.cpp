@@ -148,6 +148,8 @@ DatasetIndex read_native(const fs::path& dir) {
         files.noisy_labels = files.clean_labels;
       }
       files.degraded = field_or(aj, "degraded", false, frames_path, line);
+      if (files.degraded && aj.contains("degradation"))
+        files.degradation = field<std::string>(aj.at("degradation"), "name", frames_path, line);
       files.link = field_or(aj, "link", a, frames_path, line);
       if (index.case_name == "srms") files.link = a == 0 && srms_label >= 0 ? srms_label + 1 : a;
       if (index.case_name == "mrmps" && files.degraded) {  // the geometric best overlap, per agent or per frame

@@ -42,6 +42,9 @@ json to_json(const MethodResult& r, bool segmentation) {
             {"train_images_per_s", number(r.train_images_per_s)},
             {"train_seconds", number(r.train_seconds)},
             {"best_step", r.best_step}};
+  json kinds = json::object();
+  for (const auto& [kind, v] : r.noisy_by_degradation) kinds[kind] = number(v);
+  j["noisy_by_degradation"] = kinds;
   if (segmentation) {
     j["miou_noisy"] = number(r.miou_noisy);
     j["miou_normal"] = number(r.miou_normal);
@@ -94,6 +97,9 @@ MethodResult read_method_result(const fs::path& path) {
   r.train_images_per_s = number(j, "train_images_per_s");
   r.train_seconds = number(j, "train_seconds");
   r.best_step = j.value("best_step", int64_t{0});
+  if (j.contains("noisy_by_degradation") && j.at("noisy_by_degradation").is_object())
+    for (const auto& [kind, v] : j.at("noisy_by_degradation").items())
+      r.noisy_by_degradation[kind] = v.is_number() ? v.get<double>() : std::nan("");
   return r;
 }
 

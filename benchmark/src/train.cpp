@@ -84,7 +84,8 @@ struct SelectionSample {
 
 struct Evaluation {
   explicit Evaluation(int classes) : noisy(classes), normal(classes) {}
-  ConfusionMatrix noisy, normal;  // agents whose own view is degraded, and the others
+  ConfusionMatrix noisy, normal;                          // agents whose own view is degraded, and the others
+  std::map<std::string, ConfusionMatrix> by_degradation;  // the noisy agents again, by degradation kind
   SelectionStats selection;
   std::vector<SelectionSample> samples;  // the first frames with a degraded agent, up to the asked number
 
@@ -116,8 +117,13 @@ Evaluation evaluate(Method& model, const DatasetIndex& index, const std::vector<
     for (int64_t i = 0; i < batch; ++i)
       for (int64_t a = 0; a < agents; ++a) {
         if (!scored[static_cast<size_t>(a)]) continue;
-        ConfusionMatrix& m = b->degraded[i][a].item<bool>() ? e.noisy : e.normal;
-        m.add(b->labels[i][a], predicted[i][a]);
+        const bool degraded = b->degraded[i][a].item<bool>();
+        (degraded ? e.noisy : e.normal).add(b->labels[i][a], predicted[i][a]);
+        const AgentFiles& files =
+            index.frames[b->frames[static_cast<size_t>(i)]].agents[static_cast<size_t>(a)];
+        if (degraded && !files.degradation.empty())
+          e.by_degradation.try_emplace(files.degradation, index.num_classes)
+              .first->second.add(b->labels[i][a], predicted[i][a]);
       }
     e.selection.add(out.attention, out.kept, b->degraded, b->link, scored);
     for (int64_t i = 0; i < batch && e.samples.size() < samples; ++i)
@@ -386,6 +392,8 @@ MethodResult train_method(const DatasetIndex& index, const std::string& name, co
   }
   r.accuracy = e.noisy.accuracy();
   r.accuracy_normal = e.normal.accuracy();
+  for (const auto& [kind, m] : e.by_degradation)
+    r.noisy_by_degradation[kind] = index.task == Task::kSegmentation ? m.mean_iou() : m.accuracy();
   if (index.task == Task::kSegmentation)
     r.accuracy = r.accuracy_normal = std::nan("");
   else

@@ -59,16 +59,19 @@ std::string bandwidth_plot(const BenchRun& run, std::string& note) {
 
 std::string sweep_plot(const std::vector<BenchRun>& runs, const Sweep& sweep, std::string& note) {
   const bool segmentation = runs[sweep.runs.front()].segmentation();
+  // Grouping accuracy beside the task's figures, as the paper's query- and key-size figures show it.
   const std::vector<Measure> ms =
       segmentation ? std::vector<Measure>{{"When2com mIoU noisy", &MethodFigures::miou_noisy},
-                                          {"When2com mIoU avg", &MethodFigures::miou_avg}}
+                                          {"When2com mIoU avg", &MethodFigures::miou_avg},
+                                          {"When2com grouping accuracy", &MethodFigures::grouping_acc}}
                    : std::vector<Measure>{{"When2com accuracy (degraded)", &MethodFigures::accuracy},
-                                          {"When2com accuracy (normal)", &MethodFigures::accuracy_normal}};
+                                          {"When2com accuracy (normal)", &MethodFigures::accuracy_normal},
+                                          {"When2com grouping accuracy", &MethodFigures::grouping_acc}};
   const std::string symbol = sweep.setting == SweptSetting::kQuerySize ? "Q" : "K";
   SvgPlot plot(
       fmt::format("{}: When2com against the {}", case_label(sweep.case_name), setting_name(sweep.setting)),
       Axis{fmt::format("{} (log2 scale)", setting_name(sweep.setting)), AxisScale::kLog2},
-      Axis{segmentation ? "mIoU, %" : "accuracy, %", AxisScale::kLinear});
+      Axis{segmentation ? "mIoU or grouping accuracy, %" : "accuracy, %", AxisScale::kLinear});
   size_t points = 0;
   for (const Measure& m : ms) {
     PlotSeries series{m.name, {}, true};

@@ -79,6 +79,17 @@ class Fields {
     }
     return v;
   }
+  // An object of numbers (or nulls) by name; empty when absent.
+  std::map<std::string, double> named_numbers(const char* key) const {
+    std::map<std::string, double> v;
+    if (!has(key)) return v;
+    if (!j_.at(key).is_object()) fail(key, "expected an object of numbers by name");
+    for (const auto& [name, x] : j_.at(key).items()) {
+      if (!x.is_null() && !x.is_number()) fail(key + std::string(".") + name, "expected a number or null");
+      v[name] = x.is_number() ? x.get<double>() : kUnknown;
+    }
+    return v;
+  }
   std::vector<std::string> texts(const char* key, bool required) const {
     std::vector<std::string> v;
     for (const json& x : array(key, required)) {
@@ -135,6 +146,7 @@ MethodFigures read_method(const std::string& name, const json& j, const fs::path
   for (const auto& [key, field] : kFigures) m.*field = f.number(key);
   m.class_iou_noisy = f.numbers("class_iou_noisy");
   m.class_iou_normal = f.numbers("class_iou_normal");
+  m.noisy_by_degradation = f.named_numbers("noisy_by_degradation");
   return m;
 }
 

@@ -163,6 +163,30 @@ Table class_iou_table(const BenchRun& run, const std::string& title) {
   return t;
 }
 
+Table degradation_table(const BenchRun& run, const std::string& title) {
+  std::set<std::string> kinds;
+  for (const MethodFigures& m : run.methods)
+    for (const auto& [kind, v] : m.noisy_by_degradation) kinds.insert(kind);
+  Table t;
+  t.title = title;
+  t.caption =
+      fmt::format("{} % of the degraded agents, by how their view was degraded, and of them all; from {}",
+                  run.segmentation() ? "mIoU" : "Accuracy", source(run));
+  t.header = {"Model"};
+  t.header.insert(t.header.end(), kinds.begin(), kinds.end());
+  t.header.push_back("All degraded");
+  for (const MethodFigures* m : methods_in_paper_order(run)) {
+    if (m->noisy_by_degradation.empty()) continue;
+    std::vector<std::string>& row = t.rows.emplace_back(std::vector<std::string>{paper_name(m->name)});
+    for (const std::string& kind : kinds) {
+      const auto v = m->noisy_by_degradation.find(kind);
+      row.push_back(percent_cell(v == m->noisy_by_degradation.end() ? kUnknown : v->second));
+    }
+    row.push_back(percent_cell(run.segmentation() ? m->miou_noisy : m->accuracy));
+  }
+  return t;
+}
+
 Table runs_table(const std::vector<BenchRun>& runs) {
   Table t;
   t.title = "Runs";
@@ -185,13 +209,16 @@ Table sweep_table(const std::vector<BenchRun>& runs, const Sweep& sweep) {
   Table t;
   t.title =
       fmt::format("{}: When2com against the {}", case_label(sweep.case_name), setting_name(sweep.setting));
-  t.caption = segmentation ? "When2com's mIoU % and bandwidth in each run of the sweep"
-                           : "When2com's accuracy % and bandwidth in each run of the sweep";
+  t.caption =
+      segmentation
+          ? "When2com's mIoU %, WhenToCom and grouping accuracy % and bandwidth in each run of the sweep"
+          : "When2com's accuracy %, WhenToCom and grouping accuracy % and bandwidth in each run of the sweep";
   t.header = {sweep.setting == SweptSetting::kQuerySize ? "Q" : "K", "Run folder"};
   if (segmentation)
-    t.header.insert(t.header.end(), {"Noisy", "Normal", "Avg", "MBpf / links"});
+    t.header.insert(t.header.end(), {"Noisy", "Normal", "Avg"});
   else
-    t.header.insert(t.header.end(), {"Degraded", "Normal", "MBpf / links"});
+    t.header.insert(t.header.end(), {"Degraded", "Normal"});
+  t.header.insert(t.header.end(), {"WhenToCom", "Grouping", "MBpf / links"});
   for (size_t i : sweep.runs) {
     const BenchRun& r = runs[i];
     const MethodFigures absent;
@@ -203,6 +230,7 @@ Table sweep_table(const std::vector<BenchRun>& runs, const Sweep& sweep) {
                  {percent_cell(m->miou_noisy), percent_cell(m->miou_normal), percent_cell(m->miou_avg)});
     else
       row.insert(row.end(), {percent_cell(m->accuracy), percent_cell(m->accuracy_normal)});
+    row.insert(row.end(), {percent_cell(m->when2com_acc), percent_cell(m->grouping_acc)});
     row.push_back(pair_cell(mbpf_cell(m->mbpf), links_cell(m->links)));
     t.rows.push_back(row);
   }
@@ -236,6 +264,10 @@ std::vector<Table> result_tables(const std::vector<BenchRun>& runs) {
   }
   for (size_t i : primary)
     if (Table t = class_iou_table(runs[i], case_label(runs[i].case_name) + ": IoU per class");
+        !t.rows.empty())
+      tables.push_back(std::move(t));
+  for (size_t i : primary)
+    if (Table t = degradation_table(runs[i], case_label(runs[i].case_name) + ": by degradation");
         !t.rows.empty())
       tables.push_back(std::move(t));
   // Every further run of a case, in its own table.

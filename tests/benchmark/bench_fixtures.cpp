@@ -120,6 +120,8 @@ void write_fixture(const std::filesystem::path& dir, const FixtureOptions& o) {
         aj["group"] = a / 3;
       }
       aj["noise"] = noise;
+      if (agent_degraded)
+        aj["degradation"] = {{"name", o.degradations[static_cast<size_t>(f / 2) % o.degradations.size()]}, {"severity", 1.0}};
       agents.push_back(aj);
     }
     const char* split = f % 5 < 3 ? "train" : f % 5 == 3 ? "val" : "test";

@@ -34,6 +34,9 @@ TEST(Dataset, NativeIndexHoldsSplitsAgentsAndLinks) {
   EXPECT_EQ(index.frames[1].agents[0].link, 1);
   EXPECT_EQ(index.frames[1].agents[1].link, 1);
   EXPECT_FALSE(index.frames[2].agents[0].degraded);
+  EXPECT_EQ(index.frames[1].agents[0].degradation, "gaussian_noise");
+  EXPECT_EQ(index.frames[3].agents[0].degradation, "occlusion");
+  EXPECT_EQ(index.frames[1].agents[1].degradation, "");  // not degraded
 }
 
 TEST(Dataset, SrmsScoresOnlyTheTargetAndLinksItsCopy) {
@@ -60,6 +63,7 @@ TEST(Dataset, AirSimRootsAloneGiveTheSameLabels) {
       EXPECT_EQ(airsim.frames[f].agents[a].degraded, native.frames[f].agents[a].degraded);
       EXPECT_EQ(airsim.frames[f].agents[a].link, native.frames[f].agents[a].link);
       EXPECT_EQ(airsim.frames[f].agents[a].noisy_rgb, native.frames[f].agents[a].noisy_rgb);
+      EXPECT_EQ(airsim.frames[f].agents[a].degradation, "");  // the AirSim-MAP roots do not say how
     }
 }
 

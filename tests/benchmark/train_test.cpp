@@ -44,6 +44,26 @@ TEST(Training, FixedSeedRunLearnsAndBeatsChance) {
               fs::exists(dir / "run/result.json"));
 }
 
+TEST(Training, NoisyFigureIsSplitByDegradationKind) {
+  TempDir dir;
+  test::write_fixture(dir / "two", {.degradations = {"gaussian_noise", "occlusion"}});
+  test::write_fixture(dir / "one", {.degradations = {"occlusion"}});
+  const MethodResult two = train_method(read_dataset(dir / "two"), "nocom", tiny_config(), dir / "run-two",
+                                        {.quiet = true, .log = {}});
+  const MethodResult one = train_method(read_dataset(dir / "one"), "nocom", tiny_config(), dir / "run-one",
+                                        {.quiet = true, .log = {}});
+  ASSERT_EQ(two.noisy_by_degradation.size(), 2u);
+  EXPECT_TRUE(two.noisy_by_degradation.count("gaussian_noise") &&
+              two.noisy_by_degradation.count("occlusion"));
+  // One kind: its agents are all the degraded agents, so its figure is the noisy figure.
+  ASSERT_EQ(one.noisy_by_degradation.size(), 1u);
+  EXPECT_EQ(one.noisy_by_degradation.at("occlusion"), one.miou_noisy);
+  // result.json keeps them, so a resumed run reports them too.
+  const nlohmann::json written = nlohmann::json::parse(read_text(dir / "run-two/result.json"));
+  EXPECT_EQ(written["noisy_by_degradation"]["occlusion"].get<double>(),
+            two.noisy_by_degradation.at("occlusion"));
+}
+
 TEST(Training, SameSeedGivesTheSameResult) {
   TempDir dir;
   test::write_fixture(dir / "data");

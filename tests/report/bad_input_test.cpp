@@ -1,8 +1,9 @@
 // mapsim report's bad inputs, one CTest case each: one line on stderr naming the file or folder at
 // fault, a non-zero exit, and nothing written (no file or folder appears or changes).
+#include "bad_input.hpp"
+
 #include <gtest/gtest.h>
 
-#include "bad_input.hpp"
 #include "mapsim/common/io.hpp"
 #include "report_fixtures.hpp"
 
@@ -59,6 +60,13 @@ const BadInput kCases[] = {
        return with_results(d, [](json& r) { r["methods"]["when2com"]["miou_noisy"] = "high"; });
      },
      {"{dir}/run/results.json: methods.when2com.miou_noisy: expected a number"}},
+    {"TextForAFigureByDegradation",
+     [](const fs::path& d) {
+       return with_results(d, [](json& r) {
+         r["methods"]["when2com"]["noisy_by_degradation"] = {{"occlusion", "low"}};
+       });
+     },
+     {"{dir}/run/results.json: methods.when2com.noisy_by_degradation.occlusion: expected a number or null"}},
     {"MethodsMissing",
      [](const fs::path& d) { return with_results(d, [](json& r) { r.erase("methods"); }); },
      {"{dir}/run/results.json: methods:"}},
@@ -103,7 +111,9 @@ const BadInput kCases[] = {
 
 class ReportBadInput : public testing::TestWithParam<BadInput> {};
 
-TEST_P(ReportBadInput, OneLineNamingTheCulpritNonZeroExitNothingWritten) { test::expect_refused_cleanly(GetParam()); }
+TEST_P(ReportBadInput, OneLineNamingTheCulpritNonZeroExitNothingWritten) {
+  test::expect_refused_cleanly(GetParam());
+}
 
 INSTANTIATE_TEST_SUITE_P(Report, ReportBadInput, testing::ValuesIn(kCases), test::bad_input_name);
 

@@ -88,15 +88,22 @@ TEST(Report, QuerySweepOfThreeRunsDrawsOneCurveOfThreePointsPerSeries) {
     json results = fixtures::mrms_results();
     results["query_size"] = q;
     results["methods"]["when2com"]["miou_noisy"] = 0.4 + 0.01 * q;
+    results["methods"]["when2com"]["grouping_acc"] = 0.5 + 0.02 * q;
     runs.push_back(dir / std::string("q").append(std::to_string(q)));
     fixtures::write_run(runs.back(), results, fixtures::config_yaml(q, 32));
   }
   const ReportSummary s = report(runs, dir / "out");
   ASSERT_TRUE(fs::exists(dir / "out/plots/mrms-query-size.svg"));
-  EXPECT_EQ(count(read_text(dir / "out/plots/mrms-query-size.svg"), "class=\"point\""), 6u);
-  EXPECT_FALSE(fs::exists(dir / "out/plots/mrms-key-size.svg"));
-  EXPECT_NE(read_text(dir / "out/tables.md").find("| 16 | " + runs[2].string() + " | 56.00 |"),
+  // mIoU noisy, mIoU avg and grouping accuracy: three series of three points.
+  EXPECT_EQ(count(read_text(dir / "out/plots/mrms-query-size.svg"), "class=\"point\""), 9u);
+  EXPECT_NE(read_text(dir / "out/plots/mrms-query-size.svg").find("When2com grouping accuracy"),
             std::string::npos);
+  EXPECT_FALSE(fs::exists(dir / "out/plots/mrms-key-size.svg"));
+  // Noisy, Normal, Avg, WhenToCom, Grouping (0.5 + 0.02 x 16), MBpf / links.
+  EXPECT_NE(
+      read_text(dir / "out/tables.md")
+          .find("| 16 | " + runs[2].string() + " | 56.00 | 58.04 | 57.28 | 90.00 | 82.00 | 0.385 / 0.77 |"),
+      std::string::npos);
 }
 
 TEST(Report, MethodWithoutSelectionsGetsANoteAndNoPicture) {

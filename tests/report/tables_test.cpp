@@ -124,6 +124,22 @@ TEST(ReportTables, PerClassIouNamesTheClassesAndPairsNoisyWithNormal) {
   EXPECT_EQ(t.rows, (std::vector<Row>{{"When2com", "50.00 / 62.50", "- / 25.00"}}));
 }
 
+TEST(ReportTables, ByDegradationHasOneColumnPerKindAndDashesWhereAMethodLacksOne) {
+  test::TempDir dir;
+  json results = fixtures::mrms_results();
+  results["methods"]["when2com"]["noisy_by_degradation"] = {{"occlusion", 0.5}, {"gaussian_noise", 0.625}};
+  results["methods"]["catall"]["noisy_by_degradation"] = {{"occlusion", 0.25}};
+  const Table t = degradation_table(load(dir, "run", results), "by degradation");
+  EXPECT_EQ(t.header, (Row{"Model", "gaussian_noise", "occlusion", "All degraded"}));
+  EXPECT_EQ(t.rows,
+            (std::vector<Row>{{"CatAll", "-", "25.00", "29.07"}, {"When2com", "62.50", "50.00", "56.52"}}));
+}
+
+TEST(ReportTables, ByDegradationOfAnOlderRunHasNoRows) {
+  test::TempDir dir;
+  EXPECT_TRUE(degradation_table(load(dir, "run", fixtures::mrms_results()), "by degradation").rows.empty());
+}
+
 TEST(ReportTables, MarkdownAndHtmlOfOneTable) {
   const Table t{"T", "caption", {"Model", "A|B"}, {{"When2com", "1 < 2"}}};
   EXPECT_EQ(to_markdown(t), "### T\n\ncaption\n\n| Model | A\\|B |\n|---|---|\n| When2com | 1 < 2 |\n\n");

@@ -3,6 +3,7 @@
 // docs/benchmark.md). Torch-free, so the CLI does not compile against Torch.
 #include <cstdint>
 #include <filesystem>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -41,6 +42,8 @@ struct MethodResult {
   double miou_noisy = 0, miou_normal = 0, miou_avg = 0;    // segmentation, 0..1
   std::vector<double> class_iou_noisy, class_iou_normal;   // segmentation: IoU per class id, nan if absent
   double accuracy = 0, accuracy_normal = 0;                 // shapes: degraded and normal agents, 0..1
+  // The noisy figure (mIoU, or accuracy for shapes) over the degraded agents of each degradation kind.
+  std::map<std::string, double> noisy_by_degradation;
   double links = 0, mbpf = 0;                               // per agent per frame
   double when2com_acc = 0, grouping_acc = 0;                // 0..1
   double first_loss = 0, last_loss = 0;                     // mean training loss of the first and last tenth of steps

@@ -18,6 +18,7 @@ struct AgentFiles {
   fs::path clean_rgb, clean_labels;  // its own view; labels hold the class id (empty for shapes)
   fs::path noisy_rgb, noisy_labels;  // what it holds in the degraded experiment
   bool degraded = false;             // its own view is degraded in the noisy experiment
+  std::string degradation;           // how (frames.jsonl's degradation.name); empty when not, or unknown
   int link = 0;                      // the agent holding the view it needs (own index when none does)
   int class_id = -1;                 // shapes: the class of the model it sees
 };

@@ -13,7 +13,8 @@ namespace mapsim::report {
 // MBpf (log x) against mIoU avg and noisy (accuracy degraded and normal for shapes), one labelled point
 // per method; methods with no bandwidth (AllNorm, OccDeg) as horizontal reference lines.
 std::string bandwidth_plot(const BenchRun& run, std::string& note);
-// When2com's mIoU noisy and avg (accuracy for shapes) against the swept setting, log2 x axis.
+// When2com's mIoU noisy and avg (accuracy for shapes) and grouping accuracy against the swept setting,
+// log2 x axis.
 std::string sweep_plot(const std::vector<BenchRun>& runs, const Sweep& sweep, std::string& note);
 // WhenToCom and grouping accuracy per method that reports either, as grouped bars.
 std::string selection_plot(const BenchRun& run, std::string& note);

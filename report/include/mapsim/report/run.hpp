@@ -24,6 +24,7 @@ struct MethodFigures {
   double when2com_acc = kUnknown, grouping_acc = kUnknown;  // 0..1
   double train_images_per_s = kUnknown, train_seconds = kUnknown;
   std::vector<double> class_iou_noisy, class_iou_normal;  // per class of BenchRun::classes, NaN where absent
+  std::map<std::string, double> noisy_by_degradation;     // the noisy figure per degradation kind
 };
 
 // One test frame of selections.json: what each agent held and the matrices the method used.

@@ -28,6 +28,10 @@ Table srms_table(const BenchRun& run, const std::string& title);
 // IoU % per class (results.json's classes), "noisy / normal", for the methods that report them.
 Table class_iou_table(const BenchRun& run, const std::string& title);
 
+// The noisy figure (mIoU, or accuracy for shapes) per degradation kind, beside the noisy figure of all
+// degraded agents, for the methods that record it.
+Table degradation_table(const BenchRun& run, const std::string& title);
+
 // The input runs, one row each: folder, case, input size, iterations, width, stride, Q, K, methods.
 Table runs_table(const std::vector<BenchRun>& runs);
 // When2com's figures against the swept setting, one row per run of the sweep.
