@@ -30,12 +30,10 @@ while [ $# -gt 0 ]; do
     *) echo "reproduce: unknown argument '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
-# The 3D-shape images are smaller than the case tables' input size (64 and 224 against 128 and 512):
-# training on them at their own size spares upsampling that adds no information.
 case "$preset" in
-  smoke) generate_preset=ci shapes_keys= ;;
-  cpu) generate_preset=cpu shapes_keys='input_width: 64\ninput_height: 64\n' ;;
-  paper) generate_preset=paper shapes_keys='input_width: 224\ninput_height: 224\n' ;;
+  smoke) generate_preset=ci ;;
+  cpu) generate_preset=cpu ;;
+  paper) generate_preset=paper ;;
   *) echo "reproduce: --preset $preset: expected smoke, cpu or paper" >&2; exit 2 ;;
 esac
 out=${out:-reproduce-$preset}
@@ -84,15 +82,19 @@ grid=(
   "mrms|mrms|all|"
   "mrmps|mrmps|all|"
   "srms|srms|all|"
-  "shapes|shapes|all|$shapes_keys"
+  "shapes|shapes|all|"
 )
 # The sweeps on the 3D-shape case, as the paper's ("Query and key size"), coarse points first, so
 # that a grid stopped part-way already has both ends of each curve. The query-size sweep at K = 16;
-# the key-size sweep at Q = 32 (its K = 16 point is the other's).
+# the key-size sweep at Q = 32 (its K = 16 point is the other's). The point of the preset's own Q and
+# K is the shapes table's When2com run, so it is not trained again (the report takes it from there).
+resolved=$("$mapsim" bench --preset "$preset" --print-config)
+preset_point=q$(sed -n 's/^query_size: //p' <<< "$resolved")-k$(sed -n 's/^key_size: //p' <<< "$resolved")
 sweep=(q1-k16 q128-k16 q32-k16 q32-k1024 q8-k16 q32-k64 q2-k16 q32-k256 q64-k16 q4-k16 q16-k16)
 for point in "${sweep[@]}"; do
+  [ "$point" != "$preset_point" ] || continue
   [[ "$point" =~ ^q([0-9]+)-k([0-9]+)$ ]]
-  grid+=("shapes-$point|shapes|when2com|${shapes_keys}query_size: ${BASH_REMATCH[1]}\nkey_size: ${BASH_REMATCH[2]}\n")
+  grid+=("shapes-$point|shapes|when2com|query_size: ${BASH_REMATCH[1]}\nkey_size: ${BASH_REMATCH[2]}\n")
 done
 
 for i in "${!grid[@]}"; do

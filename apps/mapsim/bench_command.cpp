@@ -5,6 +5,7 @@
 
 #include "commands.hpp"
 #include "mapsim/benchmark/bench.hpp"
+#include "mapsim/common/error.hpp"
 #include "mapsim/common/io.hpp"
 
 namespace mapsim::cli {
@@ -15,16 +16,27 @@ struct BenchFlags {
   bench::BenchOptions options;
   std::string data, config, out;
   bool stats = false;
+  bool print_config = false;
 };
 
 void run_bench(BenchFlags& f) {
+  if (f.print_config) {  // what a run would write to config.yaml, for scripts that need a resolved value
+    bench::BenchConfig c = bench::preset_config(f.options.preset);
+    if (!f.config.empty()) bench::apply_config_file(c, f.config);
+    std::printf("%s", bench::to_yaml(c).c_str());
+    return;
+  }
+  for (const auto& [flag, value] :
+       {std::pair{"--data", f.data}, {"--split", f.options.split}, {"--out", f.out}})
+    if (value.empty()) throw_error("bench: {} is required (only --print-config runs without it)", flag);
   f.options.data = f.data;
   f.options.config = f.config;
   f.options.out = f.out;
   const std::vector<bench::MethodResult> results = bench::run_benchmark(f.options);
   if (f.stats)
     for (const bench::MethodResult& r : results)
-      std::printf("%-16s %.1f training images/s (%.1f s timed)\n", r.method.c_str(), r.train_images_per_s, r.train_seconds);
+      std::printf("%-16s %.1f training images/s (%.1f s timed)\n", r.method.c_str(), r.train_images_per_s,
+                  r.train_seconds);
   std::printf("%s", read_text(fs::path(f.out) / "results.md").c_str());
   std::printf("results in %s\n", f.out.c_str());
 }
@@ -34,18 +46,23 @@ void run_bench(BenchFlags& f) {
 void add_bench_command(CLI::App& app) {
   auto flags = std::make_shared<BenchFlags>();
   CLI::App* cmd = app.add_subcommand(
-      "bench", "Train and evaluate When2com and the baselines on a dataset; writes config.yaml, log.txt, "
-               "checkpoints and results.json/.csv/.md into RUNDIR; --resume continues a killed run");
-  cmd->add_option("--data", flags->data, "Dataset folder (meta.json + frames.jsonl, or AirSim-MAP roots)")->required();
-  cmd->add_option("--split", flags->options.split, "The dataset's case: srms, mrms, mrmps or shapes")->required();
-  cmd->add_option("--methods", flags->options.methods,
-                  "all, or names separated by commas: allnorm, nocom, catall, auxattend, commnet, vain, tarmac, "
-                  "mvcnn, randcom, who2com, when2com_no_hcom, when2com")
+      "bench",
+      "Train and evaluate When2com and the baselines on a dataset; writes config.yaml, log.txt, "
+      "checkpoints and results.json/.csv/.md into RUNDIR; --resume continues a killed run");
+  cmd->add_option("--data", flags->data, "Dataset folder (meta.json + frames.jsonl, or AirSim-MAP roots)");
+  cmd->add_option("--split", flags->options.split, "The dataset's case: srms, mrms, mrmps or shapes");
+  cmd->add_option(
+         "--methods", flags->options.methods,
+         "all, or names separated by commas: allnorm, nocom, catall, auxattend, commnet, vain, tarmac, "
+         "mvcnn, randcom, who2com, when2com_no_hcom, when2com")
       ->capture_default_str();
-  cmd->add_option("--preset", flags->options.preset, "smoke (seconds), cpu (minutes per method) or paper (GPU)")
+  cmd->add_option("--preset", flags->options.preset,
+                  "smoke (seconds), cpu (minutes per method) or paper (GPU)")
       ->capture_default_str();
-  cmd->add_option("--config", flags->config, "YAML overriding the preset's keys (benchmark/examples/bench.yaml)");
-  cmd->add_option("--out", flags->out, "Run folder: new or empty, a killed run's with --resume, or any with --force")->required();
+  cmd->add_option("--config", flags->config,
+                  "YAML overriding the preset's keys (benchmark/examples/bench.yaml)");
+  cmd->add_option("--out", flags->out,
+                  "Run folder: new or empty, a killed run's with --resume, or any with --force");
   cmd->add_option("--threads", flags->options.threads, "Intra-op threads (0 = the cores)")
       ->capture_default_str()
       ->check(CLI::Range(0, 1024));
@@ -54,6 +71,9 @@ void add_bench_command(CLI::App& app) {
                 "Write into a non-empty RUNDIR that is not a run, beside its files (never over one)");
   cmd->add_flag("--quiet", flags->options.quiet, "No progress bar");
   cmd->add_flag("--stats", flags->stats, "Print each method's training images/s");
+  cmd->add_flag(
+      "--print-config", flags->print_config,
+      "Print the resolved configuration (the preset, then --config) as config.yaml holds it, and exit");
   cmd->callback([flags] { run_bench(*flags); });
 }
 

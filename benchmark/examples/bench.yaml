@@ -2,6 +2,7 @@
 # the preset (--preset smoke|cpu|paper); an unknown key is an error.
 input_width: 128         # network input, pixels; the dataset is resized at load (area for RGB, nearest for labels)
 input_height: 128
+shapes_input_size: 64    # the 3D-shape case's square input instead: its images' own size (64 at cpu, 224 at paper)
 width: 0.125             # channel multiplier of every layer (1 = the paper's ResNet18, 512 channels out)
 output_stride: 8         # the encoder's: 32 (ResNet18, the paper's), 16 or 8 (last stages dilated)
 batch: 2                 # frames per step, each with all N agents

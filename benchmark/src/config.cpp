@@ -7,10 +7,15 @@
 
 namespace mapsim::bench {
 
+InputSize input_size(const BenchConfig& c, Task task) {
+  if (task == Task::kClassification) return {c.shapes_input_size, c.shapes_input_size};
+  return {c.input_width, c.input_height};
+}
+
 BenchConfig preset_config(const std::string& name) {
   BenchConfig c;
   if (name == "smoke") {  // seconds per method: only that every part runs
-    c.input_width = c.input_height = 32;
+    c.input_width = c.input_height = c.shapes_input_size = 32;
     c.width = 0.125;
     c.iterations = 4;
     c.eval_every = 2;
@@ -18,9 +23,10 @@ BenchConfig preset_config(const std::string& name) {
     c.val_frames = 4;
     c.test_frames = 8;
     c.query_size = c.srms_query_size = 8;
-    c.key_size = 32;
+    c.key_size = 16;  // a point of the query-size sweep (K = 16), as cpu's and paper's (Q, K) are of theirs
   } else if (name == "cpu") {  // the whole MRMS table on 2 cores in under 45 minutes (docs/benchmark.md)
     c.input_width = c.input_height = 128;
+    c.shapes_input_size = 64;  // the cpu dataset's own, not upsampled: that adds work, not information
     c.width = 0.125;
     c.output_stride = 8;  // a 16 x 16 feature grid, the paper's at 512 x 512
     c.batch = 2;
@@ -32,6 +38,7 @@ BenchConfig preset_config(const std::string& name) {
     c.key_size = 256;
   } else if (name == "paper") {  // SPEC section 9
     c.input_width = c.input_height = 512;
+    c.shapes_input_size = 224;  // the paper dataset's own
     c.width = 1.0;
     c.batch = 2;
     c.iterations = 200000;
@@ -49,6 +56,7 @@ void apply_config_file(BenchConfig& c, const fs::path& path) {
   ConfigMap m = ConfigMap::load_file(path);
   m.get("input_width", c.input_width, 32, 4096);
   m.get("input_height", c.input_height, 32, 4096);
+  m.get("shapes_input_size", c.shapes_input_size, 32, 4096);
   m.get("width", c.width, 0.01, 4.0);
   m.get("output_stride", c.output_stride, 8, 32);
   if (c.output_stride != 8 && c.output_stride != 16 && c.output_stride != 32)
@@ -75,6 +83,7 @@ std::string to_yaml(const BenchConfig& c) {
   out << YAML::BeginMap;
   out << YAML::Key << "input_width" << YAML::Value << c.input_width;
   out << YAML::Key << "input_height" << YAML::Value << c.input_height;
+  out << YAML::Key << "shapes_input_size" << YAML::Value << c.shapes_input_size;
   out << YAML::Key << "width" << YAML::Value << c.width;
   out << YAML::Key << "output_stride" << YAML::Value << c.output_stride;
   out << YAML::Key << "batch" << YAML::Value << c.batch;

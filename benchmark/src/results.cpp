@@ -130,9 +130,10 @@ void write_results(const fs::path& dir, const DatasetIndex& index, const BenchCo
   const bool segmentation = index.task == Task::kSegmentation;
   json methods = json::object();
   for (const MethodResult& r : results) methods[r.method] = to_json(r, segmentation);
+  const InputSize input = input_size(config, index.task);
   json all = {{"case", index.case_name},
               {"dataset", fs::absolute(index.root).lexically_normal().string()},
-              {"input_size", {config.input_width, config.input_height}},
+              {"input_size", {input.width, input.height}},
               {"iterations", config.iterations},
               {"width", config.width},
               {"output_stride", config.output_stride},

@@ -75,11 +75,20 @@ const BadInput kCases[] = {
      {"--split srms:", "'mrms'"}},
     {"BenchUnknownPreset", [](const fs::path& d) { return with_flag(d, "--preset", "huge"); }, {"--preset", "huge"}},
     {"BenchNegativeThreads", [](const fs::path& d) { return with_flag(d, "--threads", "-2"); }, {"--threads"}},
+    {"BenchWithoutData",
+     [](const fs::path& d) {
+       auto a = bench_args(d);
+       a.erase(a.begin() + 1, a.begin() + 3);
+       return a;
+     },
+     {"--data is required"}},
     // Config files
     {"BenchConfigUnknownKey", [](const fs::path& d) { return with_config(d, "iteration: 5\n"); },
      {"{dir}/bench.yaml", "iteration"}},
     {"BenchConfigOutputStride12", [](const fs::path& d) { return with_config(d, "output_stride: 12\n"); },
      {"{dir}/bench.yaml", "output_stride", "8, 16 or 32"}},
+    {"BenchConfigShapesInputSizeTooSmall", [](const fs::path& d) { return with_config(d, "shapes_input_size: 8\n"); },
+     {"{dir}/bench.yaml", "shapes_input_size"}},
     {"BenchConfigZeroLearningRate", [](const fs::path& d) { return with_config(d, "learning_rate: 0\n"); },
      {"{dir}/bench.yaml", "learning_rate"}},
     {"BenchConfigMissing",
@@ -122,6 +131,14 @@ const BadInput kCases[] = {
        return with_record(d, "mrms", "frames.jsonl", [](auto& j) { j["agents"][2]["degraded"] = "yes"; });
      },
      {"{dir}/data/frames.jsonl:1", "'degraded' has the wrong type"}},
+    {"BenchFramesDegradationNameNotAString",
+     [](const fs::path& d) {
+       return with_record(d, "mrms", "frames.jsonl", [](auto& j) {
+         j["agents"][2]["degraded"] = true;
+         j["agents"][2]["degradation"] = {{"name", 3}};
+       });
+     },
+     {"{dir}/data/frames.jsonl:1", "'name' has the wrong type"}},
     {"BenchFramesLinkOutsideTheAgents",
      [](const fs::path& d) {
        return with_record(d, "mrms", "frames.jsonl", [](auto& j) { j["agents"][0]["link"] = 2147483647; });

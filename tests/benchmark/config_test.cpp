@@ -27,6 +27,19 @@ TEST(BenchConfig, PaperPresetIsSpecSectionNine) {
   EXPECT_EQ(c.query_size, 32);
   EXPECT_EQ(c.key_size, 1024);
   EXPECT_EQ(c.srms_query_size, 8);
+  EXPECT_EQ(c.shapes_input_size, 224);  // the paper's 3D-shape images
+}
+
+TEST(BenchConfig, ShapesTrainAtTheirOwnSizeAndTheOtherCasesAtTheInputSize) {
+  mapsim::test::TempDir dir;
+  write_text_atomic(dir / "c.yaml", "input_width: 96\ninput_height: 48\nshapes_input_size: 40\n");
+  BenchConfig c = preset_config("cpu");
+  EXPECT_EQ(input_size(c, Task::kClassification).width, 64);
+  apply_config_file(c, dir / "c.yaml");
+  EXPECT_EQ(input_size(c, Task::kSegmentation).width, 96);
+  EXPECT_EQ(input_size(c, Task::kSegmentation).height, 48);
+  EXPECT_EQ(input_size(c, Task::kClassification).width, 40);
+  EXPECT_EQ(input_size(c, Task::kClassification).height, 40);
 }
 
 TEST(BenchConfig, UnknownKeyNamesFileAndKey) {
@@ -42,9 +55,7 @@ TEST(BenchConfig, UnknownKeyNamesFileAndKey) {
   }
 }
 
-TEST(BenchConfig, UnknownPresetNamesTheFlag) {
-  EXPECT_THROW(preset_config("fast"), Error);
-}
+TEST(BenchConfig, UnknownPresetNamesTheFlag) { EXPECT_THROW(preset_config("fast"), Error); }
 
 }  // namespace
 }  // namespace mapsim::bench

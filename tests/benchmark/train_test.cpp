@@ -216,6 +216,18 @@ TEST_F(BenchCli, TruncatedCheckpointIsRefused) {
 namespace mapsim::bench {
 namespace {
 
+TEST(BenchCommand, PrintConfigGivesThePresetWithTheFileAppliedAndTouchesNothing) {
+  mapsim::test::TempDir dir;
+  write_text_atomic(dir / "c.yaml", "key_size: 64\n");
+  const auto printed = mapsim::test::run_mapsim(
+      {"bench", "--preset", "cpu", "--config", (dir / "c.yaml").string(), "--print-config"});
+  ASSERT_EQ(printed.exit_code, 0) << printed.err;
+  BenchConfig expected = preset_config("cpu");
+  expected.key_size = 64;
+  EXPECT_EQ(printed.out, to_yaml(expected));
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir.path()), fs::directory_iterator()), 1);  // c.yaml alone
+}
+
 TEST(BenchEndToEnd, GeneratedCiDatasetRunsEveryMethodAtTheSmokePreset) {
   mapsim::test::TempDir dir;
   const auto generated = mapsim::test::run_mapsim({"generate", "--preset", "ci", "--case", "mrms", "--out",

@@ -55,7 +55,13 @@ TEST(Reproduce, TwoSharesGiveTheFiguresOfOneRun) {
         << c;
   }
   const nlohmann::json whole = figures(dir / "whole/runs");
-  EXPECT_EQ(whole.size(), 15u);  // four case tables, eight query sizes, three more key sizes
+  // Four case tables, eight query sizes and three more key sizes, less the preset's own (Q = 8, K = 16):
+  // the shapes table's When2com is that point, and the report takes it from there.
+  EXPECT_EQ(whole.size(), 14u);
+  EXPECT_FALSE(whole.contains("shapes-q8-k16"));
+  EXPECT_NE(
+      read_text(dir / "whole/report/tables.md").find("| 8 | " + (dir / "whole/runs/shapes").string() + " |"),
+      std::string::npos);
   EXPECT_EQ(figures(dir / "split/runs"), whole);
   // The tables name each run's folder; apart from that they are the same.
   std::string split_tables = read_text(dir / "split/report/tables.md");

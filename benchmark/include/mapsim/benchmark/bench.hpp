@@ -15,6 +15,7 @@ namespace mapsim::bench {
 // Every setting of a run; a preset fills it, a YAML file (benchmark/examples/bench.yaml) may override keys.
 struct BenchConfig {
   int input_width = 64, input_height = 64;  // network input, pixels (the dataset is resized at load)
+  int shapes_input_size = 64;               // the 3D-shape case's square input instead (its images are small)
   double width = 0.25;                      // channel multiplier (1 = the paper's ResNet18)
   int output_stride = 32;                   // encoder output stride: 32 (the paper's), 16 or 8 (dilated)
   int batch = 2;                            // frames per step, each with all N agents
@@ -31,6 +32,12 @@ struct BenchConfig {
   double delta = 0;                          // activation threshold; 0 = 1/N
   bool scale_by_sqrt_k = false;
 };
+
+// The network input of a case: shapes_input_size square for the 3D-shape case, else input_width x input_height.
+struct InputSize {
+  int width = 0, height = 0;
+};
+InputSize input_size(const BenchConfig& config, Task task);
 
 BenchConfig preset_config(const std::string& name);  // smoke | cpu | paper; throws naming --preset
 void apply_config_file(BenchConfig& config, const fs::path& path);  // strict: unknown keys are errors
