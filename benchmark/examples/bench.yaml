@@ -19,3 +19,4 @@ key_size: 256            # When2com's K (the paper's is 1024)
 srms_query_size: 8       # Q in SRMS (the paper's)
 delta: 0                 # activation threshold; 0 = 1/N (the paper's)
 scale_by_sqrt_k: false   # divide matching scores by sqrt(K) (the paper does; the reference code does not)
+match_bias: true         # m_ij = k_j . (W_g q_i + b), as the reference code; false drops b, as the paper's formula

@@ -75,6 +75,7 @@ void apply_config_file(BenchConfig& c, const fs::path& path) {
   m.get("srms_query_size", c.srms_query_size, int64_t{1}, int64_t{65536});
   m.get("delta", c.delta, 0.0, 1.0);
   m.get("scale_by_sqrt_k", c.scale_by_sqrt_k);
+  m.get("match_bias", c.match_bias);
   m.finish();
 }
 
@@ -100,6 +101,7 @@ std::string to_yaml(const BenchConfig& c) {
   out << YAML::Key << "srms_query_size" << YAML::Value << c.srms_query_size;
   out << YAML::Key << "delta" << YAML::Value << c.delta;
   out << YAML::Key << "scale_by_sqrt_k" << YAML::Value << c.scale_by_sqrt_k;
+  out << YAML::Key << "match_bias" << YAML::Value << c.match_bias;
   out << YAML::EndMap;
   return std::string(out.c_str()) + "\n";
 }

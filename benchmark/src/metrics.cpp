@@ -81,6 +81,13 @@ void SelectionStats::add(const torch::Tensor& attention, const torch::Tensor& ke
     const torch::Tensor m = attention.detach().to(torch::kCPU, torch::kFloat);
     communicate = m.argmax(2) != torch::arange(n).view({1, n});
     best_other = m.masked_fill(torch::eye(n, torch::kBool), -1).argmax(2);
+    const torch::Tensor distance = (m.unsqueeze(2) - m.unsqueeze(1)).abs().sum(3) / 2;  // (B, N, N) rows i, k
+    for (int64_t r = 0; r < n; ++r)
+      for (int64_t s = r + 1; s < n; ++s)
+        if (scored[static_cast<size_t>(r)] && scored[static_cast<size_t>(s)]) {
+          spread_sum_ += distance.select(1, r).select(1, s).sum().item<double>();
+          spread_pairs_ += b;
+        }
   }
   const torch::Tensor deg = degraded.to(torch::kCPU), lnk = link.to(torch::kCPU, torch::kInt64);
   for (int64_t i = 0; i < b; ++i)
@@ -102,6 +109,9 @@ void SelectionStats::add(const torch::Tensor& attention, const torch::Tensor& ke
 double SelectionStats::links() const { return ratio(links_, agents_); }
 double SelectionStats::when2com_acc() const { return ratio(when_correct_, when_total_); }
 double SelectionStats::grouping_acc() const { return ratio(group_correct_, group_total_); }
+double SelectionStats::row_spread() const {
+  return spread_pairs_ > 0 ? spread_sum_ / static_cast<double>(spread_pairs_) : kNan;
+}
 
 double megabytes_per_frame(double links, int64_t feature_floats, const MessageCost& cost, int64_t agents) {
   const double per_link =

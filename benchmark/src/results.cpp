@@ -37,6 +37,7 @@ json to_json(const MethodResult& r, bool segmentation) {
             {"mbpf", number(r.mbpf)},
             {"when2com_acc", number(r.when2com_acc)},
             {"grouping_acc", number(r.grouping_acc)},
+            {"row_spread", number(r.row_spread)},
             {"first_loss", number(r.first_loss)},
             {"last_loss", number(r.last_loss)},
             {"train_images_per_s", number(r.train_images_per_s)},
@@ -92,6 +93,7 @@ MethodResult read_method_result(const fs::path& path) {
   r.mbpf = number(j, "mbpf");
   r.when2com_acc = number(j, "when2com_acc");
   r.grouping_acc = number(j, "grouping_acc");
+  r.row_spread = number(j, "row_spread");
   r.first_loss = number(j, "first_loss");
   r.last_loss = number(j, "last_loss");
   r.train_images_per_s = number(j, "train_images_per_s");
@@ -141,7 +143,7 @@ void write_results(const fs::path& dir, const DatasetIndex& index, const BenchCo
               {"key_size", config.key_size},
               {"methods", methods}};
   if (segmentation) all["classes"] = kClassNames;  // the order of every class_iou list
-  write_text_atomic(dir / kResultFiles[0], all.dump(2) + "\n");
+  write_text_atomic(dir / kResultsJson, all.dump(2) + "\n");
 
   std::string csv =
       segmentation
@@ -157,8 +159,8 @@ void write_results(const fs::path& dir, const DatasetIndex& index, const BenchCo
       csv += fmt::format("{},{},{},{},{},{}\n", r.method, cell(r.accuracy), cell(r.accuracy_normal),
                          cell(r.links), cell(r.mbpf), cell(r.train_images_per_s));
   }
-  write_text_atomic(dir / kResultFiles[1], csv);
-  write_text_atomic(dir / kResultFiles[2], results_markdown(index, results));
+  write_text_atomic(dir / kResultsCsv, csv);
+  write_text_atomic(dir / kResultsMd, results_markdown(index, results));
 }
 
 }  // namespace mapsim::bench

@@ -53,6 +53,7 @@ NetworkOptions network_options(const DatasetIndex& index, const BenchConfig& c) 
   o.key_size = c.key_size;
   o.delta = c.delta;
   o.scale_by_sqrt_k = c.scale_by_sqrt_k;
+  o.match_bias = c.match_bias;
   return o;
 }
 
@@ -408,6 +409,7 @@ MethodResult train_method(const DatasetIndex& index, const std::string& name, co
   r.mbpf = megabytes_per_frame(r.links, feature_floats, model->message_cost(), index.num_agents());
   r.when2com_acc = e.selection.when2com_acc();
   r.grouping_acc = e.selection.grouping_acc();
+  r.row_spread = e.selection.row_spread();
   const size_t tenth = std::max<size_t>(1, s.losses.size() / 10);
   r.first_loss = mean_of(s.losses, 0, tenth);
   r.last_loss = mean_of(s.losses, s.losses.size() - tenth, s.losses.size());

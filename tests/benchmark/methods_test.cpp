@@ -110,6 +110,19 @@ TEST_P(When2comSelection, Who2comNeverChoosesItself) {
 
 INSTANTIATE_TEST_SUITE_P(Agents, When2comSelection, ::testing::Values(5, 6, 9));
 
+// The reference code's W_g q_i + b against the paper's bias-free mu_i^T W_g kappa_j.
+TEST(When2comMatch, BiasOnlyWhereMatchBiasAsksForIt) {
+  const auto has_match_bias = [](const NetworkOptions& o) {
+    return make_method("when2com", o)->named_parameters().contains("match.bias");
+  };
+  NetworkOptions o = tiny(3, Task::kSegmentation);
+  EXPECT_TRUE(has_match_bias(o));
+  o.match_bias = false;
+  EXPECT_FALSE(has_match_bias(o));
+  // w/o H-Com scores the N slots from the own key: its bias is a prior per slot, kept either way.
+  EXPECT_TRUE(make_method("when2com_no_hcom", o)->named_parameters().contains("match.bias"));
+}
+
 TEST(MethodRegistry, UnknownNameListsTheKnownOnes) {
   try {
     find_method("when3com");

@@ -92,6 +92,17 @@ TEST(SelectionStats, WhenToComAndGroupingOnAHandMadeMatrix) {
   EXPECT_DOUBLE_EQ(s.when2com_acc(), 3.0 / 4.0);   // rows 0, 1, 3 right; row 2 talks without need
   EXPECT_DOUBLE_EQ(s.grouping_acc(), 1.0 / 2.0);   // of the degraded that talk (0, 3), row 0 picks right
   EXPECT_DOUBLE_EQ(s.links(), (1 + 0 + 1 + 1) / 4.0);  // off-diagonal entries above 0.25
+  // Half the L1 distance of each pair of rows: (01) 0.8, (02) 0.5, (03) 0.7, (12) 0.9, (13) 0.8, (23) 0.5.
+  EXPECT_NEAR(s.row_spread(), 4.2 / 6, 1e-6);
+}
+
+TEST(SelectionStats, EqualRowsHaveNoSpreadWhateverTheyWeight) {
+  SelectionCase c;
+  const torch::Tensor row = torch::tensor({0.4f, 0.0f, 0.3f, 0.3f});
+  const torch::Tensor m = row.expand({1, 4, 4}).contiguous();  // every requester weights the supporters alike
+  SelectionStats s;
+  s.add(m, m, c.degraded, c.link, c.scored);
+  EXPECT_DOUBLE_EQ(s.row_spread(), 0.0);
 }
 
 TEST(SelectionStats, OnlyScoredAgentsCount) {
@@ -103,6 +114,7 @@ TEST(SelectionStats, OnlyScoredAgentsCount) {
   EXPECT_DOUBLE_EQ(s.when2com_acc(), 1.0);
   EXPECT_DOUBLE_EQ(s.grouping_acc(), 1.0);
   EXPECT_DOUBLE_EQ(s.links(), 3.0);
+  EXPECT_TRUE(std::isnan(s.row_spread()));  // one requester: no pair of rows
 }
 
 TEST(SelectionStats, WithoutALearnedMatrixOnlyLinksApply) {
@@ -112,6 +124,7 @@ TEST(SelectionStats, WithoutALearnedMatrixOnlyLinksApply) {
   EXPECT_DOUBLE_EQ(s.links(), 3.0);
   EXPECT_TRUE(std::isnan(s.when2com_acc()));
   EXPECT_TRUE(std::isnan(s.grouping_acc()));
+  EXPECT_TRUE(std::isnan(s.row_spread()));
 }
 
 }  // namespace

@@ -10,8 +10,10 @@ When2com::When2com(const NetworkOptions& o, HandshakeVariant variant)
     : Method(o, 2),
       variant_(variant),
       key_query_(register_module("key_query", KeyQuery(o.width, o.input_height, o.input_width, o.query_size, o.key_size))),
-      match_(register_module("match", torch::nn::Linear(variant.local_only ? o.key_size : o.query_size,
-                                                        variant.local_only ? o.agents : o.key_size))) {}
+      match_(register_module("match", torch::nn::Linear(torch::nn::LinearOptions(
+                                                            variant.local_only ? o.key_size : o.query_size,
+                                                            variant.local_only ? o.agents : o.key_size)
+                                                            .bias(variant.local_only || o.match_bias)))) {}
 
 MessageCost When2com::message_cost() const {
   // Without the handshake nothing is exchanged before linking.

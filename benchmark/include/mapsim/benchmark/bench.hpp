@@ -31,6 +31,7 @@ struct BenchConfig {
   int64_t srms_query_size = 8;               // Q in SRMS (the paper's)
   double delta = 0;                          // activation threshold; 0 = 1/N
   bool scale_by_sqrt_k = false;
+  bool match_bias = true;
 };
 
 // The network input of a case: shapes_input_size square for the 3D-shape case, else input_width x input_height.
@@ -53,6 +54,7 @@ struct MethodResult {
   std::map<std::string, double> noisy_by_degradation;
   double links = 0, mbpf = 0;                               // per agent per frame
   double when2com_acc = 0, grouping_acc = 0;                // 0..1
+  double row_spread = 0;                                    // SelectionStats::row_spread, 0..1
   double first_loss = 0, last_loss = 0;                     // mean training loss of the first and last tenth of steps
   double train_images_per_s = 0, train_seconds = 0;
   int64_t best_step = 0;
@@ -86,7 +88,8 @@ struct BenchOptions {
 std::vector<MethodResult> run_benchmark(const BenchOptions& options);
 
 // The files write_results puts in a run folder, beside config.yaml, log.txt and one folder per method.
-inline constexpr const char* kResultFiles[] = {"results.json", "results.csv", "results.md"};
+inline constexpr const char *kResultsJson = "results.json", *kResultsCsv = "results.csv", *kResultsMd = "results.md";
+inline constexpr const char* kResultFiles[] = {kResultsJson, kResultsCsv, kResultsMd};
 
 // results.json, results.csv and results.md in `dir` (laid out like the paper's tables).
 void write_results(const fs::path& dir, const DatasetIndex& index, const BenchConfig& config,

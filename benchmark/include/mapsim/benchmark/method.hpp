@@ -30,6 +30,7 @@ struct NetworkOptions {
   int64_t query_size = 32, key_size = 1024;     // When2com's Q and K
   double delta = 0;                             // activation threshold; 0 means 1/N (the paper's)
   bool scale_by_sqrt_k = false;                 // divide matching scores by sqrt(K) (the paper; the reference does not)
+  bool match_bias = true;                       // m_ij = k_j . (W_g q_i + b) (the reference); false: no b (the paper)
 };
 
 struct ForwardOptions {

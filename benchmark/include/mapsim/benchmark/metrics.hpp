@@ -40,9 +40,15 @@ class SelectionStats {
   // Among degraded agents that communicate, how often argmax_{j != i} M_ij is the agent holding the view
   // they need; nan without M or without such agents.
   double grouping_acc() const;
+  // How much M depends on the requester: the total-variation distance between two scored agents' rows,
+  // averaged over every pair and frame (0 = every agent weights every supporter alike, whatever its query;
+  // Who2com's masked diagonal alone keeps it above 0); nan without M or with one scored agent.
+  double row_spread() const;
 
  private:
   int64_t agents_ = 0, links_ = 0;
+  double spread_sum_ = 0;
+  int64_t spread_pairs_ = 0;
   int64_t when_total_ = 0, when_correct_ = 0;
   int64_t group_total_ = 0, group_correct_ = 0;
 };
