@@ -7,9 +7,13 @@
 
 namespace mapsim::bench {
 
-InputSize input_size(const BenchConfig& c, Task task) {
-  if (task == Task::kClassification) return {c.shapes_input_size, c.shapes_input_size};
-  return {c.input_width, c.input_height};
+BenchConfig for_task(const BenchConfig& config, Task task) {
+  BenchConfig c = config;
+  if (task == Task::kClassification) {
+    c.input_width = c.input_height = c.shapes_input_size;
+    c.iterations = c.shapes_iterations;
+  }
+  return c;
 }
 
 BenchConfig preset_config(const std::string& name) {
@@ -17,7 +21,7 @@ BenchConfig preset_config(const std::string& name) {
   if (name == "smoke") {  // seconds per method: only that every part runs
     c.input_width = c.input_height = c.shapes_input_size = 32;
     c.width = 0.125;
-    c.iterations = 4;
+    c.iterations = c.shapes_iterations = 4;
     c.eval_every = 2;
     c.checkpoint_every = 2;
     c.val_frames = 4;
@@ -31,6 +35,7 @@ BenchConfig preset_config(const std::string& name) {
     c.output_stride = 8;  // a 16 x 16 feature grid, the paper's at 512 x 512
     c.batch = 2;
     c.iterations = 2000;
+    c.shapes_iterations = 4000;  // 3D-shape steps are about a fifth of the time (docs/results/README.md)
     c.learning_rate = 1e-3;
     c.eval_every = 500;
     c.checkpoint_every = 100;
@@ -41,7 +46,7 @@ BenchConfig preset_config(const std::string& name) {
     c.shapes_input_size = 224;  // the paper dataset's own
     c.width = 1.0;
     c.batch = 2;
-    c.iterations = 200000;
+    c.iterations = c.shapes_iterations = 200000;
     c.learning_rate = 1e-5;
     c.eval_every = 5000;
     c.checkpoint_every = 1000;
@@ -63,6 +68,7 @@ void apply_config_file(BenchConfig& c, const fs::path& path) {
     throw_error("{}: output_stride: {} is not 8, 16 or 32", path.string(), c.output_stride);
   m.get("batch", c.batch, 1, 1024);
   m.get("iterations", c.iterations, int64_t{1}, int64_t{100000000});
+  m.get("shapes_iterations", c.shapes_iterations, int64_t{1}, int64_t{100000000});
   m.get("learning_rate", c.learning_rate, 1e-9, 1.0);
   m.get("seed", c.seed);
   m.get("eval_every", c.eval_every, int64_t{1}, int64_t{100000000});
@@ -89,6 +95,7 @@ std::string to_yaml(const BenchConfig& c) {
   out << YAML::Key << "output_stride" << YAML::Value << c.output_stride;
   out << YAML::Key << "batch" << YAML::Value << c.batch;
   out << YAML::Key << "iterations" << YAML::Value << c.iterations;
+  out << YAML::Key << "shapes_iterations" << YAML::Value << c.shapes_iterations;
   out << YAML::Key << "learning_rate" << YAML::Value << c.learning_rate;
   out << YAML::Key << "seed" << YAML::Value << c.seed;
   out << YAML::Key << "eval_every" << YAML::Value << c.eval_every;

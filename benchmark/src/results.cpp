@@ -127,15 +127,15 @@ std::string results_markdown(const DatasetIndex& index, const std::vector<Method
   return md;
 }
 
-void write_results(const fs::path& dir, const DatasetIndex& index, const BenchConfig& config,
+void write_results(const fs::path& dir, const DatasetIndex& index, const BenchConfig& run_config,
                    const std::vector<MethodResult>& results) {
+  const BenchConfig config = for_task(run_config, index.task);
   const bool segmentation = index.task == Task::kSegmentation;
   json methods = json::object();
   for (const MethodResult& r : results) methods[r.method] = to_json(r, segmentation);
-  const InputSize input = input_size(config, index.task);
   json all = {{"case", index.case_name},
               {"dataset", fs::absolute(index.root).lexically_normal().string()},
-              {"input_size", {input.width, input.height}},
+              {"input_size", {config.input_width, config.input_height}},
               {"iterations", config.iterations},
               {"width", config.width},
               {"output_stride", config.output_stride},

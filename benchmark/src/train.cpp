@@ -44,9 +44,8 @@ NetworkOptions network_options(const DatasetIndex& index, const BenchConfig& c) 
   o.task = index.task;
   o.agents = index.num_agents();
   o.classes = index.num_classes;
-  const InputSize input = input_size(c, index.task);
-  o.input_height = input.height;
-  o.input_width = input.width;
+  o.input_height = c.input_height;
+  o.input_width = c.input_width;
   o.width = c.width;
   o.output_stride = c.output_stride;
   o.query_size = index.case_name == "srms" ? c.srms_query_size : c.query_size;
@@ -108,9 +107,8 @@ Evaluation evaluate(Method& model, const DatasetIndex& index, const std::vector<
   model.eval();
   Evaluation e(index.num_classes);
   const std::vector<bool> scored = index.scored_agents();
-  const InputSize input = input_size(c, index.task);
   Prefetcher batches(index, evaluation_plan(frames, c.eval_batch),
-                     LoadOptions{input.width, input.height, !model.clean_data()});
+                     LoadOptions{c.input_width, c.input_height, !model.clean_data()});
   size_t k = 0;
   while (std::optional<Batch> b = batches.next()) {
     const MethodOutput out =
@@ -295,8 +293,9 @@ void keep_freed_tensors_in_the_heap() {
 
 }  // namespace
 
-MethodResult train_method(const DatasetIndex& index, const std::string& name, const BenchConfig& c,
+MethodResult train_method(const DatasetIndex& index, const std::string& name, const BenchConfig& run_config,
                           const fs::path& dir, const TrainControl& control) {
+  const BenchConfig c = for_task(run_config, index.task);
   const MethodInfo& info = find_method(name);
   if (info.shapes_only && index.task != Task::kClassification)
     throw_error("--methods: '{}' is for the 3D-shape case only, not {}", name, index.case_name);
@@ -326,9 +325,8 @@ MethodResult train_method(const DatasetIndex& index, const std::string& name, co
   const int64_t images_per_step = static_cast<int64_t>(c.batch) * index.num_agents();
   if (s.step < c.iterations) {
     model->train();
-    const InputSize input = input_size(c, index.task);
     Prefetcher batches(index, training_plan(train, c.batch, s.step, c.iterations, c.seed),
-                       LoadOptions{input.width, input.height, !model->clean_data()});
+                       LoadOptions{c.input_width, c.input_height, !model->clean_data()});
     double recent_images_per_s = 0;
     while (std::optional<Batch> b = batches.next()) {
       const auto start = Clock::now();
@@ -403,9 +401,8 @@ MethodResult train_method(const DatasetIndex& index, const std::string& name, co
   else
     r.miou_noisy = r.miou_normal = r.miou_avg = std::nan("");
   r.links = e.selection.links();
-  const InputSize input = input_size(c, index.task);
-  const int64_t feature_floats = model->feature_channels() * feature_size(input.height, c.output_stride) *
-                                 feature_size(input.width, c.output_stride);
+  const int64_t feature_floats = model->feature_channels() * feature_size(c.input_height, c.output_stride) *
+                                 feature_size(c.input_width, c.output_stride);
   r.mbpf = megabytes_per_frame(r.links, feature_floats, model->message_cost(), index.num_agents());
   r.when2com_acc = e.selection.when2com_acc();
   r.grouping_acc = e.selection.grouping_acc();

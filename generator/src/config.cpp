@@ -43,9 +43,11 @@ GenerateConfig cpu_preset() {
   c.width = c.height = 128;
   c.capture_every = 60;
   // shapes: every class, 10 models each (8 train, 2 test) at 64 x 64: a CPU benchmark trains on it in minutes.
+  // 2,000 train trials, so that the benchmark's 4,000 steps of 2 see most trials about 4 times: on 400,
+  // CatAll fits the training trials without generalising (docs/results/README.md).
   c.shapes.models_per_class = 10;
   c.shapes.size = 64;
-  c.shapes.train_trials = 400;
+  c.shapes.train_trials = 2000;
   c.shapes.val_trials = c.shapes.test_trials = 100;
   return c;
 }

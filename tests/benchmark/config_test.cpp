@@ -30,16 +30,21 @@ TEST(BenchConfig, PaperPresetIsSpecSectionNine) {
   EXPECT_EQ(c.shapes_input_size, 224);  // the paper's 3D-shape images
 }
 
-TEST(BenchConfig, ShapesTrainAtTheirOwnSizeAndTheOtherCasesAtTheInputSize) {
+TEST(BenchConfig, ShapesTrainWithTheirOwnSizeAndStepsAndTheOtherCasesWithTheGivenOnes) {
   mapsim::test::TempDir dir;
-  write_text_atomic(dir / "c.yaml", "input_width: 96\ninput_height: 48\nshapes_input_size: 40\n");
+  write_text_atomic(dir / "c.yaml",
+                    "input_width: 96\ninput_height: 48\nshapes_input_size: 40\niterations: 7\nshapes_iterations: 9\n");
   BenchConfig c = preset_config("cpu");
-  EXPECT_EQ(input_size(c, Task::kClassification).width, 64);
+  EXPECT_EQ(for_task(c, Task::kClassification).input_width, 64);
+  EXPECT_EQ(for_task(c, Task::kClassification).iterations, 4000);
   apply_config_file(c, dir / "c.yaml");
-  EXPECT_EQ(input_size(c, Task::kSegmentation).width, 96);
-  EXPECT_EQ(input_size(c, Task::kSegmentation).height, 48);
-  EXPECT_EQ(input_size(c, Task::kClassification).width, 40);
-  EXPECT_EQ(input_size(c, Task::kClassification).height, 40);
+  const BenchConfig segmentation = for_task(c, Task::kSegmentation), shapes = for_task(c, Task::kClassification);
+  EXPECT_EQ(segmentation.input_width, 96);
+  EXPECT_EQ(segmentation.input_height, 48);
+  EXPECT_EQ(segmentation.iterations, 7);
+  EXPECT_EQ(shapes.input_width, 40);
+  EXPECT_EQ(shapes.input_height, 40);
+  EXPECT_EQ(shapes.iterations, 9);
 }
 
 TEST(BenchConfig, UnknownKeyNamesFileAndKey) {

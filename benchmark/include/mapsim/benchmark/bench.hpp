@@ -15,7 +15,10 @@ namespace mapsim::bench {
 // Every setting of a run; a preset fills it, a YAML file (benchmark/examples/bench.yaml) may override keys.
 struct BenchConfig {
   int input_width = 64, input_height = 64;  // network input, pixels (the dataset is resized at load)
-  int shapes_input_size = 64;               // the 3D-shape case's square input instead (its images are small)
+  // The 3D-shape case's own: a square input at its images' size, and as many steps as its cheaper
+  // steps (a fifth of a 128 x 128 segmentation step's time at the cpu preset) allow.
+  int shapes_input_size = 64;
+  int64_t shapes_iterations = 1000;
   double width = 0.25;                      // channel multiplier (1 = the paper's ResNet18)
   int output_stride = 32;                   // encoder output stride: 32 (the paper's), 16 or 8 (dilated)
   int batch = 2;                            // frames per step, each with all N agents
@@ -34,11 +37,9 @@ struct BenchConfig {
   bool match_bias = true;
 };
 
-// The network input of a case: shapes_input_size square for the 3D-shape case, else input_width x input_height.
-struct InputSize {
-  int width = 0, height = 0;
-};
-InputSize input_size(const BenchConfig& config, Task task);
+// The settings a case trains with: for the 3D-shape case, input_width = input_height = shapes_input_size
+// and iterations = shapes_iterations; the others as given.
+BenchConfig for_task(const BenchConfig& config, Task task);
 
 BenchConfig preset_config(const std::string& name);  // smoke | cpu | paper; throws naming --preset
 void apply_config_file(BenchConfig& config, const fs::path& path);  // strict: unknown keys are errors
