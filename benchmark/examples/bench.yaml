@@ -7,7 +7,7 @@ width: 0.125             # channel multiplier of every layer (1 = the paper's Re
 output_stride: 8         # the encoder's: 32 (ResNet18, the paper's), 16 or 8 (last stages dilated)
 batch: 2                 # frames per step, each with all N agents
 iterations: 2000         # training steps per method
-shapes_iterations: 4000  # the 3D-shape case's, whose steps take about a fifth of the time
+shapes_iterations: 4000  # the 3D-shape case's, whose steps take about a third of the time
 learning_rate: 0.001     # Adam
 seed: 1337
 eval_every: 500          # steps between validations; the best checkpoint by validation is tested

@@ -35,7 +35,7 @@ BenchConfig preset_config(const std::string& name) {
     c.output_stride = 8;  // a 16 x 16 feature grid, the paper's at 512 x 512
     c.batch = 2;
     c.iterations = 2000;
-    c.shapes_iterations = 4000;  // 3D-shape steps are about a fifth of the time (docs/results/README.md)
+    c.shapes_iterations = 4000;  // a 3D-shape step takes about a third of the time (docs/benchmark.md)
     c.learning_rate = 1e-3;
     c.eval_every = 500;
     c.checkpoint_every = 100;

@@ -16,7 +16,7 @@ namespace mapsim::bench {
 struct BenchConfig {
   int input_width = 64, input_height = 64;  // network input, pixels (the dataset is resized at load)
   // The 3D-shape case's own: a square input at its images' size, and as many steps as its cheaper
-  // steps (a fifth of a 128 x 128 segmentation step's time at the cpu preset) allow.
+  // steps (a third of a 128 x 128 segmentation step's time at the cpu preset) allow.
   int shapes_input_size = 64;
   int64_t shapes_iterations = 1000;
   double width = 0.25;                      // channel multiplier (1 = the paper's ResNet18)

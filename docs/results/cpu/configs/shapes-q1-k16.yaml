@@ -1,4 +1,2 @@
-input_width: 64
-input_height: 64
 query_size: 1
 key_size: 16

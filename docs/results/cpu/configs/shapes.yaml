@@ -1,2 +1,0 @@
-input_width: 64
-input_height: 64
