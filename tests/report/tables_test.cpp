@@ -140,6 +140,12 @@ TEST(ReportTables, ByDegradationOfAnOlderRunHasNoRows) {
   EXPECT_TRUE(degradation_table(load(dir, "run", fixtures::mrms_results()), "by degradation").rows.empty());
 }
 
+TEST(ReportTables, CasesAreNamedAsThePaperNamesThem) {
+  EXPECT_EQ(case_label("mrms"), "MRMS");
+  EXPECT_EQ(case_label("srms"), "SRMS");
+  EXPECT_EQ(case_label("shapes"), "3D shapes");
+}
+
 TEST(ReportTables, MarkdownAndHtmlOfOneTable) {
   const Table t{"T", "caption", {"Model", "A|B"}, {{"When2com", "1 < 2"}}};
   EXPECT_EQ(to_markdown(t), "### T\n\ncaption\n\n| Model | A\\|B |\n|---|---|\n| When2com | 1 < 2 |\n\n");

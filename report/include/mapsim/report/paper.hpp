@@ -17,7 +17,7 @@ int paper_rank(const std::string& case_name, const std::string& method);
 // The run's methods in the paper's row order of its case.
 std::vector<const MethodFigures*> methods_in_paper_order(const BenchRun& run);
 
-// A case as the tables and plots name it: "mrms" -> "MRMS".
+// A case as the tables and plots name it: "mrms" -> "MRMS", "shapes" -> "3D shapes".
 std::string case_label(const std::string& case_name);
 
 // The paper's figures of one case as a BenchRun with no folder (figures absent from the paper are NaN).
