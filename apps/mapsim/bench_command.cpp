@@ -21,9 +21,7 @@ struct BenchFlags {
 
 void run_bench(BenchFlags& f) {
   if (f.print_config) {  // what a run would write to config.yaml, for scripts that need a resolved value
-    bench::BenchConfig c = bench::preset_config(f.options.preset);
-    if (!f.config.empty()) bench::apply_config_file(c, f.config);
-    std::printf("%s", bench::to_yaml(c).c_str());
+    std::printf("%s", bench::to_yaml(bench::resolve_config(f.options.preset, f.config)).c_str());
     return;
   }
   for (const auto& [flag, value] :

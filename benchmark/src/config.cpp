@@ -85,6 +85,12 @@ void apply_config_file(BenchConfig& c, const fs::path& path) {
   m.finish();
 }
 
+BenchConfig resolve_config(const std::string& preset, const fs::path& path) {
+  BenchConfig c = preset_config(preset);
+  if (!path.empty()) apply_config_file(c, path);
+  return c;
+}
+
 std::string to_yaml(const BenchConfig& c) {
   YAML::Emitter out;
   out << YAML::BeginMap;

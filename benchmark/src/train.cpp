@@ -83,6 +83,11 @@ struct SelectionSample {
   torch::Tensor kept;       // (N, N) the entries used at inference
 };
 
+// The case's figure of a confusion matrix: mIoU for segmentation, accuracy for shapes.
+double figure(const ConfusionMatrix& m, Task task) {
+  return task == Task::kSegmentation ? m.mean_iou() : m.accuracy();
+}
+
 struct Evaluation {
   explicit Evaluation(int classes) : noisy(classes), normal(classes) {}
   ConfusionMatrix noisy, normal;                          // agents whose own view is degraded, and the others
@@ -92,10 +97,7 @@ struct Evaluation {
 
   // One number to pick the best checkpoint: the mean of the noisy and normal figures present.
   double score(Task task) const {
-    const auto figure = [&](const ConfusionMatrix& m) {
-      return task == Task::kSegmentation ? m.mean_iou() : m.accuracy();
-    };
-    const double a = figure(noisy), b = figure(normal);
+    const double a = figure(noisy, task), b = figure(normal, task);
     if (std::isnan(a)) return std::isnan(b) ? 0 : b;
     return std::isnan(b) ? a : (a + b) / 2;
   }
@@ -395,7 +397,7 @@ MethodResult train_method(const DatasetIndex& index, const std::string& name, co
   r.accuracy = e.noisy.accuracy();
   r.accuracy_normal = e.normal.accuracy();
   for (const auto& [kind, m] : e.by_degradation)
-    r.noisy_by_degradation[kind] = index.task == Task::kSegmentation ? m.mean_iou() : m.accuracy();
+    r.noisy_by_degradation[kind] = figure(m, index.task);
   if (index.task == Task::kSegmentation)
     r.accuracy = r.accuracy_normal = std::nan("");
   else
@@ -422,8 +424,7 @@ MethodResult train_method(const DatasetIndex& index, const std::string& name, co
 
 std::vector<MethodResult> run_benchmark(const BenchOptions& o) {
   // Everything that can be refused is checked before the run folder is touched.
-  BenchConfig c = preset_config(o.preset);
-  if (!o.config.empty()) apply_config_file(c, o.config);
+  const BenchConfig c = resolve_config(o.preset, o.config);
   const DatasetIndex index = read_dataset(o.data);
   if (o.split != index.case_name)
     throw_error("--split {}: {} holds the '{}' case", o.split, o.data.string(), index.case_name);

@@ -43,6 +43,8 @@ BenchConfig for_task(const BenchConfig& config, Task task);
 
 BenchConfig preset_config(const std::string& name);  // smoke | cpu | paper; throws naming --preset
 void apply_config_file(BenchConfig& config, const fs::path& path);  // strict: unknown keys are errors
+// The preset, then the file's keys (none when `path` is empty): what a run trains with and writes.
+BenchConfig resolve_config(const std::string& preset, const fs::path& path);
 std::string to_yaml(const BenchConfig& config);
 
 // One method's test-split figures; nan where a figure does not apply.
