@@ -100,27 +100,27 @@ torch::Tensor SegmentationDecoderImpl::forward(const torch::Tensor& features, in
 }
 
 ClassifierImpl::ClassifierImpl(int64_t in, int64_t classes, double width)
-    : fc1_(register_module("fc1", nn::Linear(in, scaled(256, width)))),
-      fc2_(register_module("fc2", nn::Linear(scaled(256, width), classes))) {}
+    : fc1_(register_module("fc1", nn::Linear(nn::LinearOptions(in, scaled(256, width)).bias(false)))),
+      fc2_(register_module("fc2", nn::Linear(scaled(256, width), classes))),
+      bn_(register_module("bn", nn::BatchNorm1d(scaled(256, width)))) {}
 
-torch::Tensor ClassifierImpl::forward(const torch::Tensor& features) {
+torch::Tensor ClassifierImpl::hidden(const torch::Tensor& features) {
   const torch::Tensor pooled = features.mean({2, 3});  // (M, C)
-  return fc2_(torch::relu(fc1_(pooled)));
+  return torch::relu(bn_(fc1_(pooled)));
 }
 
-KeyQueryImpl::KeyQueryImpl(double width, int64_t input_height, int64_t input_width, int64_t query_size,
-                           int64_t key_size)
-    : trunk_(register_module("trunk", ResNet18(width))) {
+torch::Tensor ClassifierImpl::forward(const torch::Tensor& features) { return fc2_(hidden(features)); }
+
+KeyQueryImpl::KeyQueryImpl(double width, int64_t output_stride, int64_t input_height, int64_t input_width,
+                           int64_t query_size, int64_t key_size)
+    : trunk_(register_module("trunk", ResNet18(width, output_stride))) {
   const int64_t c = trunk_->out_channels(), half = c / 2;
   convs_ = register_module("convs",
                            nn::Sequential(ConvBnRelu(c, c), ConvBnRelu(c, half), ConvBnRelu(half, half, 2),
                                           ConvBnRelu(half, half), ConvBnRelu(half, half, 2)));
-  // The trunk divides by 32 (five stride-2 steps), the convs by 4 more.
-  int64_t h = input_height, w = input_width;
-  for (int k = 0; k < 7; ++k) {
-    h = halved(h);
-    w = halved(w);
-  }
+  // The convs divide the trunk's grid by 4 more.
+  const int64_t h = halved(halved(feature_size(input_height, output_stride)));
+  const int64_t w = halved(halved(feature_size(input_width, output_stride)));
   const int64_t flat = half * h * w;
   const auto mlp = [&](int64_t out) {
     return nn::Sequential(nn::Linear(flat, 256), nn::ReLU(), nn::Linear(256, 128), nn::ReLU(),

@@ -1,4 +1,4 @@
-// The shared network parts: the encoder's output stride.
+// The shared network parts: the encoder's output stride, the key/query grid, the classifier head.
 #include "mapsim/benchmark/network.hpp"
 
 #include <gtest/gtest.h>
@@ -61,6 +61,45 @@ TEST(FeatureSize, RoundsUpLikeEveryStrideTwoStep) {
   EXPECT_EQ(feature_size(96, 32), 3);
   EXPECT_EQ(feature_size(96, 8), 12);
   EXPECT_EQ(feature_size(100, 8), 13);
+}
+
+// The paper's key/query net flattens a 4 x 4 grid (512 x 512 input, stride 32); at the encoder's stride
+// 8 a 128 x 128 input keeps that grid instead of collapsing it to 1 x 1.
+TEST(KeyQuery, FlattensTheGridOfTheEncodersStride) {
+  const auto flattened = [](int64_t output_stride, int64_t size) {
+    KeyQuery net(0.125, output_stride, size, size, 4, 16);
+    return net->named_parameters()["query.0.weight"].size(1);
+  };
+  const int64_t half = scaled(512, 0.125) / 2;
+  EXPECT_EQ(flattened(32, 512), half * 4 * 4);
+  EXPECT_EQ(flattened(8, 128), half * 4 * 4);
+  EXPECT_EQ(flattened(32, 128), half * 1 * 1);
+  EXPECT_EQ(flattened(8, 64), half * 2 * 2);  // the 3D-shape case's, as the paper's 224 x 224 at stride 32
+
+  KeyQuery net(0.125, 8, 64, 96, 4, 16);
+  torch::NoGradGuard no_grad;
+  net->eval();
+  const auto [query, key] = net->forward(torch::randn({3, 3, 64, 96}));
+  EXPECT_EQ(query.sizes(), (std::vector<int64_t>{3, 4}));
+  EXPECT_EQ(key.sizes(), (std::vector<int64_t>{3, 16}));
+}
+
+// Features fused over many views (an element-wise max, a concatenation) share a large offset and vary
+// little around it. Without normalisation that offset alone decides each hidden unit's sign, so a unit
+// is on for every input or off for every input: the second kind never gets a gradient again, and that is
+// how CatAll's and MVCNN's heads died on the 3D-shape case. Each unit must tell inputs apart.
+TEST(Classifier, ASharedOffsetSwitchesNoHiddenUnitOffForTheWholeBatch) {
+  torch::manual_seed(5);
+  Classifier head(16, 40, 0.125);
+  head->train();
+  const torch::Tensor features = 50.0 + 0.1 * torch::randn({18, 16, 2, 2});  // (M, C, h, w)
+  const torch::Tensor on = (head->hidden(features) > 0).sum(0);              // (256 w,) inputs a unit is on for
+  ASSERT_EQ(on.size(0), scaled(256, 0.125));
+  for (int64_t unit = 0; unit < on.size(0); ++unit) {
+    EXPECT_GT(on[unit].item<int64_t>(), 0) << "hidden unit " << unit << " is off for every input";
+    EXPECT_LT(on[unit].item<int64_t>(), 18) << "hidden unit " << unit << " is on for every input";
+  }
+  EXPECT_EQ(head->forward(features).sizes(), (std::vector<int64_t>{18, 40}));
 }
 
 }  // namespace

@@ -78,24 +78,30 @@ class SegmentationDecoderImpl : public torch::nn::Module {
 };
 TORCH_MODULE(SegmentationDecoder);
 
-// The 3D-shape head: global average pooling, a 256 w hidden layer, class logits.
+// The 3D-shape head: global average pooling, a 256 w hidden layer, class logits. The hidden layer is
+// batch-normalised before its ReLU: fused features (a max or a concatenation over 9 views) share a
+// large offset, and without the normalisation that offset switched every hidden unit off for good.
 class ClassifierImpl : public torch::nn::Module {
  public:
   ClassifierImpl(int64_t in, int64_t classes, double width);
   torch::Tensor forward(const torch::Tensor& features);  // (M, C, h, w) -> (M, classes)
+  torch::Tensor hidden(const torch::Tensor& features);   // (M, C, h, w) -> (M, 256 w), after the ReLU
 
  private:
   torch::nn::Linear fc1_{nullptr}, fc2_{nullptr};
+  torch::nn::BatchNorm1d bn_{nullptr};
 };
 TORCH_MODULE(Classifier);
 
 // When2com's key and query generators G_k, G_q: a second ResNet18 trunk, five conv-BN-ReLU layers
 // (C -> C, C -> C/2, C/2 -> C/2 stride 2, C/2 -> C/2, C/2 -> C/2 stride 2), flattened, then two MLP heads
-// (-> 256 -> 128 -> Q and -> 256 -> 128 -> K) on one trunk. `flat` is the flattened size, fixed by the
-// input size.
+// (-> 256 -> 128 -> Q and -> 256 -> 128 -> K) on one trunk. The trunk takes the encoder's output stride,
+// so that a smaller input keeps the paper's grid (4 x 4 before flattening at 512 x 512 and stride 32);
+// at stride 32 a 128 x 128 input is flattened from 1 x 1, one descriptor with no layout to match.
 class KeyQueryImpl : public torch::nn::Module {
  public:
-  KeyQueryImpl(double width, int64_t input_height, int64_t input_width, int64_t query_size, int64_t key_size);
+  KeyQueryImpl(double width, int64_t output_stride, int64_t input_height, int64_t input_width, int64_t query_size,
+               int64_t key_size);
   // (M, 3, H, W) -> query (M, Q), key (M, K)
   std::pair<torch::Tensor, torch::Tensor> forward(const torch::Tensor& x);
 
