@@ -136,6 +136,7 @@ constexpr std::pair<const char*, double MethodFigures::*> kFigures[] = {
     {"mbpf", &MethodFigures::mbpf},
     {"when2com_acc", &MethodFigures::when2com_acc},
     {"grouping_acc", &MethodFigures::grouping_acc},
+    {"row_spread", &MethodFigures::row_spread},
     {"train_images_per_s", &MethodFigures::train_images_per_s},
     {"train_seconds", &MethodFigures::train_seconds}};
 

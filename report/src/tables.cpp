@@ -211,14 +211,17 @@ Table sweep_table(const std::vector<BenchRun>& runs, const Sweep& sweep) {
       fmt::format("{}: When2com against the {}", case_label(sweep.case_name), setting_name(sweep.setting));
   t.caption =
       segmentation
-          ? "When2com's mIoU %, WhenToCom and grouping accuracy % and bandwidth in each run of the sweep"
-          : "When2com's accuracy %, WhenToCom and grouping accuracy % and bandwidth in each run of the sweep";
+          ? "When2com's mIoU %, WhenToCom and grouping accuracy %, row spread and bandwidth in each run of the sweep"
+          : "When2com's accuracy %, WhenToCom and grouping accuracy %, row spread and bandwidth in each run of the "
+            "sweep";
+  // Row spread (0 = every agent weights the supporters alike) says whether a larger query is used at all.
+  t.caption += " (row spread: mean total-variation distance between two agents' rows of M, 0 to 1)";
   t.header = {sweep.setting == SweptSetting::kQuerySize ? "Q" : "K", "Run folder"};
   if (segmentation)
     t.header.insert(t.header.end(), {"Noisy", "Normal", "Avg"});
   else
     t.header.insert(t.header.end(), {"Degraded", "Normal"});
-  t.header.insert(t.header.end(), {"WhenToCom", "Grouping", "MBpf / links"});
+  t.header.insert(t.header.end(), {"WhenToCom", "Grouping", "Row spread", "MBpf / links"});
   for (size_t i : sweep.runs) {
     const BenchRun& r = runs[i];
     const MethodFigures absent;
@@ -230,8 +233,8 @@ Table sweep_table(const std::vector<BenchRun>& runs, const Sweep& sweep) {
                  {percent_cell(m->miou_noisy), percent_cell(m->miou_normal), percent_cell(m->miou_avg)});
     else
       row.insert(row.end(), {percent_cell(m->accuracy), percent_cell(m->accuracy_normal)});
-    row.insert(row.end(), {percent_cell(m->when2com_acc), percent_cell(m->grouping_acc)});
-    row.push_back(pair_cell(mbpf_cell(m->mbpf), links_cell(m->links)));
+    row.insert(row.end(), {percent_cell(m->when2com_acc), percent_cell(m->grouping_acc),
+                           fraction_cell(m->row_spread), pair_cell(mbpf_cell(m->mbpf), links_cell(m->links))});
     t.rows.push_back(row);
   }
   return t;

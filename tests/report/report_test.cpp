@@ -89,6 +89,7 @@ TEST(Report, QuerySweepOfThreeRunsDrawsOneCurveOfThreePointsPerSeries) {
     results["query_size"] = q;
     results["methods"]["when2com"]["miou_noisy"] = 0.4 + 0.01 * q;
     results["methods"]["when2com"]["grouping_acc"] = 0.5 + 0.02 * q;
+    results["methods"]["when2com"]["row_spread"] = 0.01 * q;
     runs.push_back(dir / std::string("q").append(std::to_string(q)));
     fixtures::write_run(runs.back(), results, fixtures::config_yaml(q, 32));
   }
@@ -99,11 +100,11 @@ TEST(Report, QuerySweepOfThreeRunsDrawsOneCurveOfThreePointsPerSeries) {
   EXPECT_NE(read_text(dir / "out/plots/mrms-query-size.svg").find("When2com grouping accuracy"),
             std::string::npos);
   EXPECT_FALSE(fs::exists(dir / "out/plots/mrms-key-size.svg"));
-  // Noisy, Normal, Avg, WhenToCom, Grouping (0.5 + 0.02 x 16), MBpf / links.
-  EXPECT_NE(
-      read_text(dir / "out/tables.md")
-          .find("| 16 | " + runs[2].string() + " | 56.00 | 58.04 | 57.28 | 90.00 | 82.00 | 0.385 / 0.77 |"),
-      std::string::npos);
+  // Noisy, Normal, Avg, WhenToCom, Grouping (0.5 + 0.02 x 16), row spread (0.01 x 16), MBpf / links.
+  EXPECT_NE(read_text(dir / "out/tables.md")
+                .find("| 16 | " + runs[2].string() +
+                      " | 56.00 | 58.04 | 57.28 | 90.00 | 82.00 | 0.160 | 0.385 / 0.77 |"),
+            std::string::npos);
 }
 
 TEST(Report, MethodWithoutSelectionsGetsANoteAndNoPicture) {

@@ -22,6 +22,7 @@ struct MethodFigures {
   double link_fraction = kUnknown;  // links / (N - 1), where given instead of N (the paper's shapes table)
   double mbpf = kUnknown;           // MB (2^20 bytes) per agent per frame
   double when2com_acc = kUnknown, grouping_acc = kUnknown;  // 0..1
+  double row_spread = kUnknown;  // how much M depends on the requester, 0..1 (docs/benchmark.md)
   double train_images_per_s = kUnknown, train_seconds = kUnknown;
   std::vector<double> class_iou_noisy, class_iou_normal;  // per class of BenchRun::classes, NaN where absent
   std::map<std::string, double> noisy_by_degradation;     // the noisy figure per degradation kind
