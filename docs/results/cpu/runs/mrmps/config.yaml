@@ -1,10 +1,12 @@
 # mapsim bench --data /work/R/data/mrmps --split mrmps --methods all --preset cpu
 input_width: 128
 input_height: 128
+shapes_input_size: 64
 width: 0.125
 output_stride: 8
 batch: 2
 iterations: 2000
+shapes_iterations: 4000
 learning_rate: 0.001
 seed: 1337
 eval_every: 500
@@ -17,3 +19,4 @@ key_size: 256
 srms_query_size: 8
 delta: 0
 scale_by_sqrt_k: false
+match_bias: true
