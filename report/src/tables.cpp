@@ -209,13 +209,11 @@ Table sweep_table(const std::vector<BenchRun>& runs, const Sweep& sweep) {
   Table t;
   t.title =
       fmt::format("{}: When2com against the {}", case_label(sweep.case_name), setting_name(sweep.setting));
-  t.caption =
-      segmentation
-          ? "When2com's mIoU %, WhenToCom and grouping accuracy %, row spread and bandwidth in each run of the sweep"
-          : "When2com's accuracy %, WhenToCom and grouping accuracy %, row spread and bandwidth in each run of the "
-            "sweep";
   // Row spread (0 = every agent weights the supporters alike) says whether a larger query is used at all.
-  t.caption += " (row spread: mean total-variation distance between two agents' rows of M, 0 to 1)";
+  t.caption = fmt::format(
+      "When2com's {} %, WhenToCom and grouping accuracy %, row spread and bandwidth in each run of the sweep "
+      "(row spread: mean total-variation distance between two agents' rows of M, 0 to 1)",
+      segmentation ? "mIoU" : "accuracy");
   t.header = {sweep.setting == SweptSetting::kQuerySize ? "Q" : "K", "Run folder"};
   if (segmentation)
     t.header.insert(t.header.end(), {"Noisy", "Normal", "Avg"});
