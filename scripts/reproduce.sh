@@ -88,13 +88,20 @@ grid=(
 # that a grid stopped part-way already has both ends of each curve. The query-size sweep at K = 16;
 # the key-size sweep at Q = 32 (its K = 16 point is the other's). The point of the preset's own Q and
 # K is the shapes table's When2com run, so it is not trained again (the report takes it from there).
+# At the cpu preset the sweep points train half the table's steps, so that the whole grid fits 3 hours
+# on 2 cores (docs/results/README.md); the preset's point is then a sweep run of its own.
 resolved=$("$mapsim" bench --preset "$preset" --print-config)
 preset_point=q$(sed -n 's/^query_size: //p' <<< "$resolved")-k$(sed -n 's/^key_size: //p' <<< "$resolved")
+sweep_keys=
+if [ "$preset" = cpu ]; then
+  sweep_keys="shapes_iterations: $(($(sed -n 's/^shapes_iterations: //p' <<< "$resolved") / 2))\n"
+  preset_point=
+fi
 sweep=(q1-k16 q128-k16 q32-k16 q32-k1024 q8-k16 q32-k64 q2-k16 q32-k256 q64-k16 q4-k16 q16-k16)
 for point in "${sweep[@]}"; do
   [ "$point" != "$preset_point" ] || continue
   [[ "$point" =~ ^q([0-9]+)-k([0-9]+)$ ]]
-  grid+=("shapes-$point|shapes|when2com|query_size: ${BASH_REMATCH[1]}\nkey_size: ${BASH_REMATCH[2]}\n")
+  grid+=("shapes-$point|shapes|when2com|query_size: ${BASH_REMATCH[1]}\nkey_size: ${BASH_REMATCH[2]}\n$sweep_keys")
 done
 
 for i in "${!grid[@]}"; do

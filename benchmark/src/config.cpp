@@ -41,6 +41,7 @@ BenchConfig preset_config(const std::string& name) {
     c.checkpoint_every = 100;
     c.val_frames = 24;
     c.key_size = 256;
+    c.self_warmup = 0.5;  // else the self entry takes SRMS's rows before any match forms (docs/benchmark.md)
   } else if (name == "paper") {  // SPEC section 9
     c.input_width = c.input_height = 512;
     c.shapes_input_size = 224;  // the paper dataset's own
@@ -82,7 +83,12 @@ void apply_config_file(BenchConfig& c, const fs::path& path) {
   m.get("delta", c.delta, 0.0, 1.0);
   m.get("scale_by_sqrt_k", c.scale_by_sqrt_k);
   m.get("match_bias", c.match_bias);
+  m.get("self_warmup", c.self_warmup, 0.0, 0.99);
   m.finish();
+}
+
+bool self_candidate_at(const BenchConfig& c, int64_t step) {
+  return static_cast<double>(step) >= c.self_warmup * static_cast<double>(c.iterations);
 }
 
 BenchConfig resolve_config(const std::string& preset, const fs::path& path) {
@@ -115,6 +121,7 @@ std::string to_yaml(const BenchConfig& c) {
   out << YAML::Key << "delta" << YAML::Value << c.delta;
   out << YAML::Key << "scale_by_sqrt_k" << YAML::Value << c.scale_by_sqrt_k;
   out << YAML::Key << "match_bias" << YAML::Value << c.match_bias;
+  out << YAML::Key << "self_warmup" << YAML::Value << c.self_warmup;
   out << YAML::EndMap;
   return std::string(out.c_str()) + "\n";
 }

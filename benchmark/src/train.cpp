@@ -332,7 +332,8 @@ MethodResult train_method(const DatasetIndex& index, const std::string& name, co
     double recent_images_per_s = 0;
     while (std::optional<Batch> b = batches.next()) {
       const auto start = Clock::now();
-      const MethodOutput out = model->forward(b->images.to(device), {Selection::kSoft, step_seed(c, s.step)});
+      const MethodOutput out = model->forward(
+          b->images.to(device), {Selection::kSoft, step_seed(c, s.step), self_candidate_at(c, s.step)});
       const torch::Tensor loss = loss_of(out, b->labels.to(device), agents);
       optimizer.zero_grad();
       loss.backward();

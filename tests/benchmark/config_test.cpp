@@ -60,6 +60,32 @@ TEST(BenchConfig, UnknownKeyNamesFileAndKey) {
   }
 }
 
+TEST(BenchConfig, SelfWarmupMasksTheFirstStepsOfItsCase) {
+  BenchConfig c = preset_config("smoke");
+  c.iterations = 10;
+  c.self_warmup = 0.5;
+  for (int64_t step = 0; step < 10; ++step) EXPECT_EQ(self_candidate_at(c, step), step >= 5) << step;
+  // Counted in the case's own steps: the 3D-shape case has more of them.
+  c.shapes_iterations = 40;
+  EXPECT_FALSE(self_candidate_at(for_task(c, Task::kClassification), 19));
+  EXPECT_TRUE(self_candidate_at(for_task(c, Task::kClassification), 20));
+  c.self_warmup = 0;
+  EXPECT_TRUE(self_candidate_at(c, 0));
+}
+
+TEST(BenchConfig, SelfWarmupOutOfRangeNamesFileAndKey) {
+  mapsim::test::TempDir dir;
+  write_text_atomic(dir / "c.yaml", "self_warmup: 1\n");
+  BenchConfig c = preset_config("cpu");
+  try {
+    apply_config_file(c, dir / "c.yaml");
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("c.yaml"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("self_warmup"), std::string::npos) << e.what();
+  }
+}
+
 TEST(BenchConfig, UnknownPresetNamesTheFlag) { EXPECT_THROW(preset_config("fast"), Error); }
 
 }  // namespace

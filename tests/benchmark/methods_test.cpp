@@ -57,14 +57,14 @@ INSTANTIATE_TEST_SUITE_P(Agents, EveryMethod, ::testing::Values(5, 6, 9));
 
 class When2comSelection : public ::testing::TestWithParam<int64_t> {
  protected:
-  MethodOutput run(const std::string& name, Selection s, double delta = 0) {
+  MethodOutput run(const std::string& name, Selection s, double delta = 0, bool self_candidate = true) {
     NetworkOptions o = tiny(GetParam(), Task::kSegmentation);
     o.delta = delta;
     torch::manual_seed(11);
     const std::shared_ptr<Method> m = make_method(name, o);
     m->eval();
     torch::NoGradGuard no_grad;
-    return m->forward(images(3, GetParam()), {s, 0});
+    return m->forward(images(3, GetParam()), {s, 0, self_candidate});
   }
 };
 
@@ -106,6 +106,22 @@ TEST_P(When2comSelection, ArgmaxKeepsExactlyOneOtherAgent) {
 TEST_P(When2comSelection, Who2comNeverChoosesItself) {
   const MethodOutput out = run("who2com", Selection::kSoft);
   EXPECT_LT(out.attention.diagonal(0, 1, 2).max().item<double>(), 1e-6);
+}
+
+// The self-entry warm-up (BenchConfig::self_warmup): the others share each row as they would once the
+// self entry is dropped from the softmax, M_ij / (1 - M_ii).
+TEST_P(When2comSelection, WithoutSelfCandidateTheOthersShareTheRow) {
+  const int64_t n = GetParam();
+  const torch::Tensor others = ~torch::eye(n, torch::kBool);
+  for (const char* name : {"when2com", "when2com_no_hcom"}) {
+    const torch::Tensor with_self = run(name, Selection::kSoft).attention;
+    const torch::Tensor without = run(name, Selection::kSoft, 0, false).attention;
+    EXPECT_LT(without.diagonal(0, 1, 2).max().item<double>(), 1e-6) << name;
+    EXPECT_GT(with_self.diagonal(0, 1, 2).min().item<double>(), 1e-6) << name;
+    const torch::Tensor renormalised = with_self / (1 - with_self.diagonal(0, 1, 2)).unsqueeze(2);
+    EXPECT_TRUE(torch::allclose(without.masked_select(others), renormalised.masked_select(others), 1e-4, 1e-6))
+        << name;
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Agents, When2comSelection, ::testing::Values(5, 6, 9));

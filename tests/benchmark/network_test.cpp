@@ -76,12 +76,17 @@ TEST(KeyQuery, FlattensTheGridOfTheEncodersStride) {
   EXPECT_EQ(flattened(32, 128), half * 1 * 1);
   EXPECT_EQ(flattened(8, 64), half * 2 * 2);  // the 3D-shape case's, as the paper's 224 x 224 at stride 32
 
-  KeyQuery net(0.125, 8, 64, 96, 4, 16);
+  EXPECT_EQ(flattened(16, 128), half * 2 * 2);
+
+  // The layers built give the grid the heads were sized for, at every stride.
   torch::NoGradGuard no_grad;
-  net->eval();
-  const auto [query, key] = net->forward(torch::randn({3, 3, 64, 96}));
-  EXPECT_EQ(query.sizes(), (std::vector<int64_t>{3, 4}));
-  EXPECT_EQ(key.sizes(), (std::vector<int64_t>{3, 16}));
+  for (int64_t output_stride : {8, 16, 32}) {
+    KeyQuery net(0.125, output_stride, 64, 96, 4, 16);
+    net->eval();
+    const auto [query, key] = net->forward(torch::randn({3, 3, 64, 96}));
+    EXPECT_EQ(query.sizes(), (std::vector<int64_t>{3, 4})) << output_stride;
+    EXPECT_EQ(key.sizes(), (std::vector<int64_t>{3, 16})) << output_stride;
+  }
 }
 
 // Features fused over many views (an element-wise max, a concatenation) share a large offset and vary

@@ -34,7 +34,8 @@ Method::Fusion When2com::fuse(const torch::Tensor& images, const torch::Tensor& 
     scores = torch::bmm(match_(query), key.transpose(1, 2));
     if (options_.scale_by_sqrt_k) scores = scores / std::sqrt(static_cast<double>(options_.key_size));
   }
-  if (variant_.exclude_self) scores = scores.masked_fill(self_mask(n, f.device()), -1e9);
+  if (variant_.exclude_self || !options.self_candidate)
+    scores = scores.masked_fill(self_mask(n, f.device()), -1e9);
   const torch::Tensor attention = torch::softmax(scores, 2);  // (B, N, N), rows sum to 1
 
   torch::Tensor kept;  // (B, N, N)

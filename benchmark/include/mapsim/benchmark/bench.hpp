@@ -35,11 +35,18 @@ struct BenchConfig {
   double delta = 0;                          // activation threshold; 0 = 1/N
   bool scale_by_sqrt_k = false;
   bool match_bias = true;
+  // Fraction of the training steps in which an agent is not a candidate of its own softmax row, so the
+  // match between agents forms before the self entry (When2com's "when") can take every row.
+  double self_warmup = 0;
 };
 
 // The settings a case trains with: for the 3D-shape case, input_width = input_height = shapes_input_size
 // and iterations = shapes_iterations; the others as given.
 BenchConfig for_task(const BenchConfig& config, Task task);
+
+// Whether training step `step` (counted from 0) lets each agent be a candidate of its own row of M:
+// not during the first self_warmup * iterations steps.
+bool self_candidate_at(const BenchConfig& config, int64_t step);
 
 BenchConfig preset_config(const std::string& name);  // smoke | cpu | paper; throws naming --preset
 void apply_config_file(BenchConfig& config, const fs::path& path);  // strict: unknown keys are errors

@@ -36,6 +36,7 @@ struct NetworkOptions {
 struct ForwardOptions {
   Selection selection = Selection::kSoft;
   uint64_t seed = 0;  // draws of the random methods (RandCom), so a resumed run repeats them
+  bool self_candidate = true;  // false: each agent is masked out of its own row of M (self_warmup)
 };
 
 struct MethodOutput {
