@@ -6,7 +6,7 @@ width: 0.125
 output_stride: 8
 batch: 2
 iterations: 2000
-shapes_iterations: 4000
+shapes_iterations: 2000
 learning_rate: 0.001
 seed: 1337
 eval_every: 500
@@ -20,3 +20,4 @@ srms_query_size: 8
 delta: 0
 scale_by_sqrt_k: false
 match_bias: true
+self_warmup: 0.5

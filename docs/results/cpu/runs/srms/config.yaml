@@ -20,3 +20,4 @@ srms_query_size: 8
 delta: 0
 scale_by_sqrt_k: false
 match_bias: true
+self_warmup: 0.5

@@ -1,0 +1,3 @@
+query_size: 32
+key_size: 256
+shapes_iterations: 2000
