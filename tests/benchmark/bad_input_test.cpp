@@ -91,6 +91,8 @@ const BadInput kCases[] = {
      {"{dir}/bench.yaml", "shapes_input_size"}},
     {"BenchConfigZeroLearningRate", [](const fs::path& d) { return with_config(d, "learning_rate: 0\n"); },
      {"{dir}/bench.yaml", "learning_rate"}},
+    {"BenchConfigSelfWarmupOne", [](const fs::path& d) { return with_config(d, "self_warmup: 1\n"); },
+     {"{dir}/bench.yaml", "self_warmup"}},
     {"BenchConfigMissing",
      [](const fs::path& d) { auto a = bench_args(d); fs::remove(d / "bench.yaml"); return a; },
      {"{dir}/bench.yaml"}},

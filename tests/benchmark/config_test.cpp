@@ -73,19 +73,6 @@ TEST(BenchConfig, SelfWarmupMasksTheFirstStepsOfItsCase) {
   EXPECT_TRUE(self_candidate_at(c, 0));
 }
 
-TEST(BenchConfig, SelfWarmupOutOfRangeNamesFileAndKey) {
-  mapsim::test::TempDir dir;
-  write_text_atomic(dir / "c.yaml", "self_warmup: 1\n");
-  BenchConfig c = preset_config("cpu");
-  try {
-    apply_config_file(c, dir / "c.yaml");
-    FAIL() << "no error";
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("c.yaml"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("self_warmup"), std::string::npos) << e.what();
-  }
-}
-
 TEST(BenchConfig, UnknownPresetNamesTheFlag) { EXPECT_THROW(preset_config("fast"), Error); }
 
 }  // namespace
