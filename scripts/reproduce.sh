@@ -4,29 +4,33 @@
 # and the H-Com ablation (when2com_no_hcom, in every table), then writes the report. Stop it at any
 # time (Ctrl-C, kill) and run the same command again to continue.
 #
-#   scripts/reproduce.sh [--preset smoke|cpu|paper] [--out DIR] [--shard I/K] [--threads N] [--mapsim PATH]
+#   scripts/reproduce.sh [--preset smoke|cpu|paper] [--out DIR] [--jobs J] [--threads N] [--shard I/K] [--mapsim PATH]
 #
-# The grid of runs (case x sweep point) is shared out by index % K == I: under `mpirun -np K` each rank
-# takes its share (OMPI_COMM_WORLD_RANK/SIZE), and `--shard I/K` runs one share (a Slurm array task:
-# --shard $SLURM_ARRAY_TASK_ID/$SLURM_ARRAY_TASK_COUNT). Generation is sharded the same way. Share 0
-# waits for the others and writes the report; a final run without --shard does too. Every training run
-# uses --threads N (default 2) whatever the split: Torch's sums depend on the thread count, so the same N
-# everywhere is what makes any split give the same figures.
+# The grid of runs (case x sweep point) is shared out by index % K == I. On its own the script runs
+# J shares side by side (default: the cores / N), each training run on N threads (default 1): one
+# run per core trains more images per second than one run on every core. Under `mpirun -np K` each
+# rank takes its share (OMPI_COMM_WORLD_RANK/SIZE), and `--shard I/K` runs one share (a Slurm array
+# task: --shard $SLURM_ARRAY_TASK_ID/$SLURM_ARRAY_TASK_COUNT). Generation is sharded the same way.
+# Share 0 waits for the others and writes the report; a final run without --shard does too. Torch's
+# sums depend on the thread count, so the same N everywhere is what makes any split give the same figures.
 set -euo pipefail
 
+arguments=("$@")
 preset=cpu
 out=
 shard=
-threads=2
+jobs=
+threads=1
 mapsim=build/apps/mapsim/mapsim
 while [ $# -gt 0 ]; do
   case "$1" in
     --preset) preset=$2; shift 2 ;;
     --out) out=$2; shift 2 ;;
     --shard) shard=$2; shift 2 ;;
+    --jobs) jobs=$2; shift 2 ;;
     --threads) threads=$2; shift 2 ;;
     --mapsim) mapsim=$2; shift 2 ;;
-    -h|--help) sed -n '2,14p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,15p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "reproduce: unknown argument '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -53,6 +57,25 @@ else
   index=0 count=1
 fi
 [[ "$threads" =~ ^[1-9][0-9]*$ ]] || { echo "reproduce: --threads $threads: expected a positive integer" >&2; exit 2; }
+jobs=${jobs:-$(( $(nproc) / threads > 1 ? $(nproc) / threads : 1 ))}
+[[ "$jobs" =~ ^[1-9][0-9]*$ ]] || { echo "reproduce: --jobs $jobs: expected a positive integer" >&2; exit 2; }
+
+# On its own: J shares of this script side by side. One failing stops the others, which would
+# otherwise wait for its runs.
+if [ "$count" -eq 1 ] && [ -z "$shard" ] && [ "$jobs" -gt 1 ]; then
+  pids=()
+  # A share's mapsim would outlive the share: stop both.
+  stop() { kill $(pgrep -P "$(IFS=,; echo "${pids[*]}")") "${pids[@]}" 2>/dev/null || true; wait; }
+  trap 'stop; exit 130' INT TERM
+  for ((i = 0; i < jobs; i++)); do
+    "$0" "${arguments[@]}" --shard "$i/$jobs" &
+    pids+=($!)
+  done
+  for ((left = jobs; left > 0; left--)); do
+    wait -n || { status=$?; echo "reproduce: a share failed (exit $status); stopping the others" >&2; stop; exit "$status"; }
+  done
+  exit 0
+fi
 mkdir -p "$out/data" "$out/runs" "$out/configs"
 timings="$out/timings.tsv"
 log() { echo "reproduce [$index/$count] $(date +%H:%M:%S) $*"; }

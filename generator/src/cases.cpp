@@ -94,11 +94,13 @@ std::string mimo_geometric_line(size_t, const CommunicationPlan& plan, const std
 }
 
 // Yaw rates differ per drone so that the cameras sweep out of step ("async_rotate" in the reference).
+// SRMS's target sweeps too: a target fixed along the road made the normal holding its image the one
+// camera looking ahead, found from that image alone without any query (docs/results/README.md).
 const std::vector<SwarmCase>& registry() {
   static const std::vector<SwarmCase> cases = {
       {"srms",
        {"target", "normal1", "normal2", "normal3", "normal4"},
-       {{0, 0, 0, 0}, {1, 0, 0, 12}, {-1, 0, 0, -12}, {0, 1, 0, 24}, {0, -1, 0, -24}},
+       {{0, 0, 0, 36}, {1, 0, 0, 12}, {-1, 0, 0, -12}, {0, 1, 0, 24}, {0, -1, 0, -24}},
        "gt_when_to_communicate.txt",
        plan_single,
        when_to_communicate_line,

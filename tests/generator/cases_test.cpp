@@ -7,6 +7,7 @@
 #include <limits>
 #include <map>
 #include <regex>
+#include <set>
 
 #include "generator_fixtures.hpp"
 #include "mapsim/generator/cases.hpp"
@@ -69,6 +70,17 @@ TEST(CommunicationPlan, SrmsDegradesTheTargetAtTheConfiguredRateAndMovesItsClean
   EXPECT_NEAR(degraded / 4000.0, 0.5, 0.03);
   ASSERT_EQ(supporters.size(), 4u);  // every normal agent, about equally often
   for (const auto& [agent, count] : supporters) EXPECT_NEAR(count / double(degraded), 0.25, 0.04) << agent;
+}
+
+// A camera that never turns looks along the road in every frame, so whichever normal holds its image
+// is told apart by that image alone (the SRMS target did, until it swept too).
+TEST(SwarmCase, EverySrmsCameraSweepsAtARateOfItsOwn) {
+  std::set<double> rates;
+  for (const AgentConfig& agent : swarm_case("srms").formation) {
+    EXPECT_NE(agent.yaw_rate_dps, 0.0);
+    rates.insert(agent.yaw_rate_dps);
+  }
+  EXPECT_EQ(rates.size(), swarm_case("srms").formation.size());
 }
 
 TEST(CommunicationPlan, FractionZeroDegradesNobodyAndFractionOneDegradesHalfTheSwarm) {

@@ -1,5 +1,6 @@
 // scripts/reproduce.sh at the smoke preset: the whole grid in one process, and split over two shares
-// running at the same time, give the same datasets and the same figures, and a report.
+// running at the same time (--jobs 2, the default on two cores), give the same datasets and the same
+// figures, and a report.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
@@ -37,16 +38,16 @@ TEST(Reproduce, TwoSharesGiveTheFiguresOfOneRun) {
   if (!MAPSIM_WITH_BENCHMARK) GTEST_SKIP() << "built with MAPSIM_WITH_BENCHMARK=OFF: no mapsim bench";
   TempDir dir;
   const std::string script = (test::source_dir() / "scripts/reproduce.sh").string();
-  const auto run = [&](const std::string& out, const std::string& shard, const std::string& log) {
-    return "'" + script + "' --preset smoke --threads 1 --mapsim '" MAPSIM_BINARY "' --out '" +
-           (dir / out).string() + "' " + shard + " > '" + (dir / log).string() + "' 2>&1";
+  const auto run = [&](const std::string& out, const std::string& jobs) {
+    const std::string log = (dir / (out + ".log")).string();
+    const std::string command = "'" + script + "' --preset smoke --threads 1 --jobs " + jobs +
+                                " --mapsim '" MAPSIM_BINARY "' --out '" + (dir / out).string() + "' > '" + log +
+                                "' 2>&1";
+    return shell(command) == 0 ? std::string() : read_text(log);  // the log where it failed
   };
-  ASSERT_EQ(shell(run("whole", "", "whole.log")), 0) << read_text(dir / "whole.log");
-  // Share 1 runs in the background; share 0 runs its half, then waits for share 1 and writes the report.
-  const int split = shell("bash -c \"(" + run("split", "--shard 1/2", "share1.log") + ") & one=\\$!; " +
-                          run("split", "--shard 0/2", "share0.log") +
-                          "; zero=\\$?; wait \\$one; exit \\$((zero | \\$?))\"");
-  ASSERT_EQ(split, 0) << read_text(dir / "share0.log") << read_text(dir / "share1.log");
+  ASSERT_EQ(run("whole", "1"), "");
+  // Share 0 runs its half, then waits for share 1 and writes the report.
+  ASSERT_EQ(run("split", "2"), "");
 
   for (const char* c : {"srms", "mrms", "mrmps", "shapes"}) {
     EXPECT_EQ(shell("diff -r '" + (dir / "whole/data" / c).string() + "' '" +
