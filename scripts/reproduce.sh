@@ -57,7 +57,8 @@ else
   index=0 count=1
 fi
 [[ "$threads" =~ ^[1-9][0-9]*$ ]] || { echo "reproduce: --threads $threads: expected a positive integer" >&2; exit 2; }
-jobs=${jobs:-$(( $(nproc) / threads > 1 ? $(nproc) / threads : 1 ))}
+cores=$(nproc)
+jobs=${jobs:-$((cores / threads > 1 ? cores / threads : 1))}
 [[ "$jobs" =~ ^[1-9][0-9]*$ ]] || { echo "reproduce: --jobs $jobs: expected a positive integer" >&2; exit 2; }
 
 # On its own: J shares of this script side by side. One failing stops the others, which would
