@@ -6,7 +6,8 @@
 #
 #   scripts/reproduce.sh [--preset smoke|cpu|paper] [--out DIR] [--jobs J] [--threads N] [--shard I/K] [--mapsim PATH]
 #
-# The grid of runs (case x sweep point) is shared out by index % K == I. On its own the script runs
+# The grid of runs (case x sweep point) is dealt to K shares longest first, each run to the share with
+# the least work so far, the same deal in every share (docs/reproduce.md). On its own the script runs
 # J shares side by side (default: the cores / N), each training run on N threads (default 1): one
 # run per core trains more images per second than one run on every core. Under `mpirun -np K` each
 # rank takes its share (OMPI_COMM_WORLD_RANK/SIZE), and `--shard I/K` runs one share (a Slurm array
@@ -101,12 +102,13 @@ for c in "${cases[@]}"; do
   until [ -f "$out/data/$c/frames.jsonl" ]; do log "waiting for the other shares to finish $out/data/$c"; sleep 10; done
 done
 
-# 2. The grid: name, case, methods, config keys (the sweep point).
+# 2. The grid: name, weight, case, methods, config keys (the sweep point). A weight is the seconds the
+# run took in the cpu grid on one core (docs/results/README.md): only their ratios matter, for the deal.
 grid=(
-  "mrms|mrms|all|"
-  "mrmps|mrmps|all|"
-  "srms|srms|all|"
-  "shapes|shapes|all|"
+  "mrms|2565|mrms|all|"
+  "mrmps|2136|mrmps|all|"
+  "srms|1806|srms|all|"
+  "shapes|1611|shapes|all|"
 )
 # The sweeps on the 3D-shape case, as the paper's ("Query and key size"), coarse points first, so
 # that a grid stopped part-way already has both ends of each curve. The query-size sweep at K = 16;
@@ -117,7 +119,9 @@ grid=(
 resolved=$("$mapsim" bench --preset "$preset" --print-config)
 preset_point=q$(sed -n 's/^query_size: //p' <<< "$resolved")-k$(sed -n 's/^key_size: //p' <<< "$resolved")
 sweep_keys=
+sweep_weight=192
 if [ "$preset" = cpu ]; then
+  sweep_weight=96
   sweep_keys="shapes_iterations: $(($(sed -n 's/^shapes_iterations: //p' <<< "$resolved") / 2))\n"
   preset_point=
 fi
@@ -125,13 +129,25 @@ sweep=(q1-k16 q128-k16 q32-k16 q32-k1024 q8-k16 q32-k64 q2-k16 q32-k256 q64-k16 
 for point in "${sweep[@]}"; do
   [ "$point" != "$preset_point" ] || continue
   [[ "$point" =~ ^q([0-9]+)-k([0-9]+)$ ]]
-  grid+=("shapes-$point|shapes|when2com|query_size: ${BASH_REMATCH[1]}\nkey_size: ${BASH_REMATCH[2]}\n$sweep_keys")
+  grid+=("shapes-$point|$sweep_weight|shapes|when2com|query_size: ${BASH_REMATCH[1]}\nkey_size: ${BASH_REMATCH[2]}\n$sweep_keys")
 done
 
-for i in "${!grid[@]}"; do
-  IFS='|' read -r name case methods keys <<< "${grid[$i]}"
+# Longest first, each to the least loaded share (the lowest index on a tie); equal weights keep the
+# grid's order. Runs already done are dealt too, so a rerun with the same K deals the same way.
+load=()
+for ((s = 0; s < count; s++)); do load[s]=0; done
+mine=()
+while read -r weight i; do
+  least=0
+  for ((s = 1; s < count; s++)); do [ "${load[s]}" -lt "${load[least]}" ] && least=$s; done
+  load[least]=$((load[least] + weight))
+  [ "$least" -ne "$index" ] || mine+=("$i")
+done < <(for i in "${!grid[@]}"; do IFS='|' read -r _ weight _ <<< "${grid[$i]}"; echo "$weight $i"; done |
+         sort -s -k1,1nr)
+
+for i in "${mine[@]}"; do
+  IFS='|' read -r name _ case methods keys <<< "${grid[$i]}"
   [ -f "$out/runs/$name/results.json" ] && continue
-  [ $((i % count)) -eq "$index" ] || continue
   args=(bench --data "$out/data/$case" --split "$case" --methods "$methods" --preset "$preset" --out "$out/runs/$name"
         --threads "$threads" --resume --quiet)
   if [ -n "$keys" ]; then

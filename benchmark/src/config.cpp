@@ -67,6 +67,9 @@ void apply_config_file(BenchConfig& c, const fs::path& path) {
   m.get("output_stride", c.output_stride, 8, 32);
   if (c.output_stride != 8 && c.output_stride != 16 && c.output_stride != 32)
     throw_error("{}: output_stride: {} is not 8, 16 or 32", path.string(), c.output_stride);
+  m.get("key_query_stride", c.key_query_stride, 0, 32);
+  if (c.key_query_stride != 0 && c.key_query_stride != 8 && c.key_query_stride != 16 && c.key_query_stride != 32)
+    throw_error("{}: key_query_stride: {} is not 0, 8, 16 or 32", path.string(), c.key_query_stride);
   m.get("batch", c.batch, 1, 1024);
   m.get("iterations", c.iterations, int64_t{1}, int64_t{100000000});
   m.get("shapes_iterations", c.shapes_iterations, int64_t{1}, int64_t{100000000});
@@ -105,6 +108,7 @@ std::string to_yaml(const BenchConfig& c) {
   out << YAML::Key << "shapes_input_size" << YAML::Value << c.shapes_input_size;
   out << YAML::Key << "width" << YAML::Value << c.width;
   out << YAML::Key << "output_stride" << YAML::Value << c.output_stride;
+  out << YAML::Key << "key_query_stride" << YAML::Value << c.key_query_stride;
   out << YAML::Key << "batch" << YAML::Value << c.batch;
   out << YAML::Key << "iterations" << YAML::Value << c.iterations;
   out << YAML::Key << "shapes_iterations" << YAML::Value << c.shapes_iterations;

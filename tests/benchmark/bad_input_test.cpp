@@ -87,6 +87,8 @@ const BadInput kCases[] = {
      {"{dir}/bench.yaml", "iteration"}},
     {"BenchConfigOutputStride12", [](const fs::path& d) { return with_config(d, "output_stride: 12\n"); },
      {"{dir}/bench.yaml", "output_stride", "8, 16 or 32"}},
+    {"BenchConfigKeyQueryStride4", [](const fs::path& d) { return with_config(d, "key_query_stride: 4\n"); },
+     {"{dir}/bench.yaml", "key_query_stride", "0, 8, 16 or 32"}},
     {"BenchConfigShapesInputSizeTooSmall", [](const fs::path& d) { return with_config(d, "shapes_input_size: 8\n"); },
      {"{dir}/bench.yaml", "shapes_input_size"}},
     {"BenchConfigZeroLearningRate", [](const fs::path& d) { return with_config(d, "learning_rate: 0\n"); },

@@ -89,6 +89,22 @@ TEST(KeyQuery, FlattensTheGridOfTheEncodersStride) {
   }
 }
 
+// When2com's key/query trunk may run at a stride of its own; the encoder's is unchanged by it.
+TEST(KeyQuery, When2comTakesTheKeyQueryStride) {
+  NetworkOptions o;
+  o.input_height = o.input_width = 128;
+  o.width = 0.125;
+  o.output_stride = 8;
+  o.query_size = 4;
+  o.key_size = 16;
+  const int64_t half = scaled(512, 0.125) / 2;
+  for (const auto& [stride, grid] : {std::pair<int64_t, int64_t>{8, 4}, {32, 1}}) {
+    o.key_query_stride = stride;
+    const auto parameters = make_method("when2com", o)->named_parameters();
+    EXPECT_EQ(parameters["key_query.query.0.weight"].size(1), half * grid * grid) << stride;
+  }
+}
+
 // Features fused over many views (an element-wise max, a concatenation) share a large offset and vary
 // little around it. Without normalisation that offset alone decides each hidden unit's sign, so a unit
 // is on for every input or off for every input: the second kind never gets a gradient again, and that is

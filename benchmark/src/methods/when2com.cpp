@@ -9,7 +9,7 @@ namespace mapsim::bench {
 When2com::When2com(const NetworkOptions& o, HandshakeVariant variant)
     : Method(o, 2),
       variant_(variant),
-      key_query_(register_module("key_query", KeyQuery(o.width, o.output_stride, o.input_height, o.input_width,
+      key_query_(register_module("key_query", KeyQuery(o.width, o.key_query_stride, o.input_height, o.input_width,
                                                        o.query_size, o.key_size))),
       match_(register_module("match", torch::nn::Linear(torch::nn::LinearOptions(
                                                             variant.local_only ? o.key_size : o.query_size,

@@ -21,6 +21,7 @@ struct BenchConfig {
   int64_t shapes_iterations = 1000;
   double width = 0.25;                      // channel multiplier (1 = the paper's ResNet18)
   int output_stride = 32;                   // encoder output stride: 32 (the paper's), 16 or 8 (dilated)
+  int key_query_stride = 0;                 // When2com's key/query trunk's: 8, 16, 32, or 0 = output_stride
   int batch = 2;                            // frames per step, each with all N agents
   int64_t iterations = 1000;                // training steps per method
   double learning_rate = 1e-3;              // Adam

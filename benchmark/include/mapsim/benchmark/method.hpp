@@ -27,6 +27,7 @@ struct NetworkOptions {
   int64_t input_height = 64, input_width = 64;  // pixels
   double width = 1.0;                           // channel multiplier of every layer
   int64_t output_stride = 32;                   // the encoder's: 32 (ResNet18), 16 or 8 (dilated)
+  int64_t key_query_stride = 32;                // When2com's key/query trunk's, as output_stride
   int64_t query_size = 32, key_size = 1024;     // When2com's Q and K
   double delta = 0;                             // activation threshold; 0 means 1/N (the paper's)
   bool scale_by_sqrt_k = false;                 // divide matching scores by sqrt(K) (the paper; the reference does not)
