@@ -103,11 +103,11 @@ for c in "${cases[@]}"; do
 done
 
 # 2. The grid: name, weight, case, methods, config keys (the sweep point). A weight is the seconds the
-# run took in the cpu grid on one core (docs/results/README.md): only their ratios matter, for the deal.
+# run takes in the cpu grid on one core (docs/results/README.md): only their ratios matter, for the deal.
 grid=(
-  "mrms|2565|mrms|all|"
-  "mrmps|2136|mrmps|all|"
-  "srms|1806|srms|all|"
+  "mrms|5130|mrms|all|"
+  "mrmps|4272|mrmps|all|"
+  "srms|3612|srms|all|"
   "shapes|1611|shapes|all|"
 )
 # The sweeps on the 3D-shape case, as the paper's ("Query and key size"), coarse points first, so

@@ -5,10 +5,10 @@ input_height: 128
 shapes_input_size: 64    # the 3D-shape case's square input instead: its images' own size (64 at cpu, 224 at paper)
 width: 0.125             # channel multiplier of every layer (1 = the paper's ResNet18, 512 channels out)
 output_stride: 8         # the encoder's: 32 (ResNet18, the paper's), 16 or 8 (last stages dilated)
-key_query_stride: 0      # When2com's key/query trunk's: 8, 16 or 32; 0 = output_stride
+key_query_stride: 32     # When2com's key/query trunk's: 8, 16 or 32; 0 = output_stride
 batch: 2                 # frames per step, each with all N agents
-iterations: 2000         # training steps per method
-shapes_iterations: 4000  # the 3D-shape case's, whose steps take about a third of the time
+iterations: 4000         # training steps per method
+shapes_iterations: 4000  # the 3D-shape case's
 learning_rate: 0.001     # Adam
 seed: 1337
 eval_every: 500          # steps between validations; the best checkpoint by validation is tested

@@ -28,14 +28,17 @@ BenchConfig preset_config(const std::string& name) {
     c.test_frames = 8;
     c.query_size = c.srms_query_size = 8;
     c.key_size = 16;  // a point of the query-size sweep (K = 16), as cpu's and paper's (Q, K) are of theirs
-  } else if (name == "cpu") {  // the whole MRMS table on 2 cores in under 45 minutes (docs/benchmark.md)
+  } else if (name == "cpu") {  // the whole grid (scripts/reproduce.sh) on 2 cores in under 3 hours
     c.input_width = c.input_height = 128;
     c.shapes_input_size = 64;  // the cpu dataset's own, not upsampled: that adds work, not information
     c.width = 0.125;
     c.output_stride = 8;  // a 16 x 16 feature grid, the paper's at 512 x 512
+    // One descriptor per image (1 x 1 before the heads): MRMS's match formed with it and not with the
+    // 4 x 4 grid of stride 8 (docs/results/README.md, "The key/query trunk's stride").
+    c.key_query_stride = 32;
     c.batch = 2;
-    c.iterations = 2000;
-    c.shapes_iterations = 4000;  // a 3D-shape step takes about a third of the time (docs/benchmark.md)
+    c.iterations = 4000;  // MRMS's match formed by 4,000 steps, not by 2,000 (docs/results/README.md)
+    c.shapes_iterations = 4000;
     c.learning_rate = 1e-3;
     c.eval_every = 500;
     c.checkpoint_every = 100;
