@@ -103,12 +103,12 @@ for c in "${cases[@]}"; do
 done
 
 # 2. The grid: name, weight, case, methods, config keys (the sweep point). A weight is the seconds the
-# run takes in the cpu grid on one core (docs/results/README.md): only their ratios matter, for the deal.
+# run took in the cpu grid on one core (docs/results/README.md): only their ratios matter, for the deal.
 grid=(
-  "mrms|5130|mrms|all|"
-  "mrmps|4272|mrmps|all|"
-  "srms|3612|srms|all|"
-  "shapes|1611|shapes|all|"
+  "mrms|4568|mrms|all|"
+  "mrmps|3855|mrmps|all|"
+  "srms|3412|srms|all|"
+  "shapes|1642|shapes|all|"
 )
 # The sweeps on the 3D-shape case, as the paper's ("Query and key size"), coarse points first, so
 # that a grid stopped part-way already has both ends of each curve. The query-size sweep at K = 16;
@@ -119,9 +119,9 @@ grid=(
 resolved=$("$mapsim" bench --preset "$preset" --print-config)
 preset_point=q$(sed -n 's/^query_size: //p' <<< "$resolved")-k$(sed -n 's/^key_size: //p' <<< "$resolved")
 sweep_keys=
-sweep_weight=192
+sweep_weight=160
 if [ "$preset" = cpu ]; then
-  sweep_weight=96
+  sweep_weight=80
   sweep_keys="shapes_iterations: $(($(sed -n 's/^shapes_iterations: //p' <<< "$resolved") / 2))\n"
   preset_point=
 fi

@@ -1,11 +1,12 @@
-# mapsim bench --data /work/R/data/srms --split srms --methods all --preset cpu
+# mapsim bench --data /work/R2/data/srms --split srms --methods all --preset cpu
 input_width: 128
 input_height: 128
 shapes_input_size: 64
 width: 0.125
 output_stride: 8
+key_query_stride: 32
 batch: 2
-iterations: 2000
+iterations: 4000
 shapes_iterations: 4000
 learning_rate: 0.001
 seed: 1337
