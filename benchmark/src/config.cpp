@@ -90,7 +90,11 @@ void apply_config_file(BenchConfig& c, const fs::path& path) {
   m.get("scale_by_sqrt_k", c.scale_by_sqrt_k);
   m.get("match_bias", c.match_bias);
   m.get("self_warmup", c.self_warmup, 0.0, 0.99);
+  m.get("concat_own", c.concat_own);
   m.finish();
+  if (!c.concat_own && c.self_warmup > 0)
+    throw_error("{}: concat_own: false needs self_warmup: 0 (is {}): during the warm-up no agent's own view would reach its decoder",
+                path.string(), c.self_warmup);
 }
 
 bool self_candidate_at(const BenchConfig& c, int64_t step) {
@@ -129,6 +133,7 @@ std::string to_yaml(const BenchConfig& c) {
   out << YAML::Key << "scale_by_sqrt_k" << YAML::Value << c.scale_by_sqrt_k;
   out << YAML::Key << "match_bias" << YAML::Value << c.match_bias;
   out << YAML::Key << "self_warmup" << YAML::Value << c.self_warmup;
+  out << YAML::Key << "concat_own" << YAML::Value << c.concat_own;
   out << YAML::EndMap;
   return std::string(out.c_str()) + "\n";
 }

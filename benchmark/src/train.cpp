@@ -54,6 +54,7 @@ NetworkOptions network_options(const DatasetIndex& index, const BenchConfig& c) 
   o.delta = c.delta;
   o.scale_by_sqrt_k = c.scale_by_sqrt_k;
   o.match_bias = c.match_bias;
+  o.concat_own = c.concat_own;
   return o;
 }
 

@@ -139,6 +139,40 @@ TEST(When2comMatch, BiasOnlyWhereMatchBiasAsksForIt) {
   EXPECT_TRUE(make_method("when2com_no_hcom", o)->named_parameters().contains("match.bias"));
 }
 
+// concat_own off (the reference code): the decoder reads only the kept agents' features. With delta = 1
+// nothing is kept, so every agent of every frame decodes the same all-zero map; with the paper's
+// concatenation each still reads its own features.
+TEST(When2comDecoderInput, WithoutConcatOwnAnAgentThatKeepsNothingDecodesNothing) {
+  const auto logits = [](const std::string& name, bool concat_own) {
+    NetworkOptions o = tiny(5, Task::kSegmentation);
+    o.delta = 1.0;
+    o.concat_own = concat_own;
+    torch::manual_seed(11);
+    const std::shared_ptr<Method> m = make_method(name, o);
+    m->eval();
+    torch::NoGradGuard no_grad;
+    return m->forward(images(2, 5), {Selection::kActivated}).logits.flatten(0, 1);  // (B N, classes, H, W)
+  };
+  for (const char* name : {"when2com", "when2com_no_hcom"}) {
+    const torch::Tensor fused_only = logits(name, false), with_own = logits(name, true);
+    EXPECT_TRUE(torch::allclose(fused_only, fused_only[0].expand_as(fused_only))) << name;
+    EXPECT_FALSE(torch::allclose(with_own, with_own[0].expand_as(with_own))) << name;
+  }
+}
+
+// Who2com never keeps an agent's own features, so it reads them beside the fused map either way.
+TEST(When2comDecoderInput, Who2comAlwaysReadsItsOwnFeatures) {
+  const auto parameters = [](const std::string& name, bool concat_own) {
+    NetworkOptions o = tiny(5, Task::kSegmentation);
+    o.concat_own = concat_own;
+    int64_t count = 0;
+    for (const torch::Tensor& p : make_method(name, o)->parameters()) count += p.numel();
+    return count;
+  };
+  EXPECT_EQ(parameters("who2com", false), parameters("who2com", true));
+  EXPECT_LT(parameters("when2com", false), parameters("when2com", true));
+}
+
 TEST(MethodRegistry, UnknownNameListsTheKnownOnes) {
   try {
     find_method("when3com");

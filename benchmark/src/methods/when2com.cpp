@@ -6,8 +6,13 @@
 
 namespace mapsim::bench {
 
+namespace {
+// Who2com's fused map never holds the agent's own features, so its decoder always reads them beside it.
+bool reads_own(const NetworkOptions& o, const HandshakeVariant& variant) { return o.concat_own || variant.exclude_self; }
+}  // namespace
+
 When2com::When2com(const NetworkOptions& o, HandshakeVariant variant)
-    : Method(o, 2),
+    : Method(o, reads_own(o, variant) ? 2 : 1),
       variant_(variant),
       key_query_(register_module("key_query", KeyQuery(o.width, o.key_query_stride, o.input_height, o.input_width,
                                                        o.query_size, o.key_size))),
@@ -55,6 +60,7 @@ Method::Fusion When2com::fuse(const torch::Tensor& images, const torch::Tensor& 
     }
   }
   const torch::Tensor fused = weighted_sum(kept, f);  // (B, N, C, h, w)
+  if (!reads_own(options_, variant_)) return {fused, attention, kept};
   return {torch::cat({f, fused}, 2), attention, kept};
 }
 

@@ -1,7 +1,8 @@
 #pragma once
 // When2com and its relatives (paper section 3): a key/query generator on every agent's observation, the
 // general attention m_ij = k_j . (W_g q_i + b) (b unless match_bias is off), a row softmax, then soft,
-// activated or argmax selection. The decoder reads [f_i ; sum_j kept_ij f_j].
+// activated or argmax selection. The decoder reads [f_i ; sum_j kept_ij f_j], or with concat_own off (the
+// reference code) the sum alone.
 #include "mapsim/benchmark/method.hpp"
 
 namespace mapsim::bench {

@@ -39,6 +39,9 @@ struct BenchConfig {
   // Fraction of the training steps in which an agent is not a candidate of its own softmax row, so the
   // match between agents forms before the self entry (When2com's "when") can take every row.
   double self_warmup = 0;
+  // When2com's decoder reads [f_i ; fused] (the paper's formula); false: the fused map alone (the reference
+  // code), so an agent's own view reaches its decoder only through m_ii and clean agents must keep it.
+  bool concat_own = true;
 };
 
 // The settings a case trains with: for the 3D-shape case, input_width = input_height = shapes_input_size

@@ -32,6 +32,7 @@ struct NetworkOptions {
   double delta = 0;                             // activation threshold; 0 means 1/N (the paper's)
   bool scale_by_sqrt_k = false;                 // divide matching scores by sqrt(K) (the paper; the reference does not)
   bool match_bias = true;                       // m_ij = k_j . (W_g q_i + b) (the reference); false: no b (the paper)
+  bool concat_own = true;                       // When2com decodes [f_i ; fused] (the paper); false: fused alone (the reference)
 };
 
 struct ForwardOptions {
