@@ -23,4 +23,4 @@ delta: 0                 # activation threshold; 0 = 1/N (the paper's)
 scale_by_sqrt_k: false   # divide matching scores by sqrt(K) (the paper does; the reference code does not)
 match_bias: true         # m_ij = k_j . (W_g q_i + b), as the reference code; false drops b, as the paper's formula
 self_warmup: 0.5         # fraction of the steps in which an agent is no candidate of its own row of M (0 = the paper's)
-concat_own: true         # When2com decodes [f_i ; fused] (the paper's formula); false: fused alone (the reference code; needs self_warmup: 0)
+concat_own: true         # When2com decodes [f_i ; fused] (the paper's formula); false: fused alone (the reference code)

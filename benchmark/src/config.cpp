@@ -92,14 +92,13 @@ void apply_config_file(BenchConfig& c, const fs::path& path) {
   m.get("self_warmup", c.self_warmup, 0.0, 0.99);
   m.get("concat_own", c.concat_own);
   m.finish();
-  if (!c.concat_own && c.self_warmup > 0)
-    throw_error("{}: concat_own: false needs self_warmup: 0 (is {}): during the warm-up no agent's own view would reach its decoder",
-                path.string(), c.self_warmup);
 }
 
 bool self_candidate_at(const BenchConfig& c, int64_t step) {
   return static_cast<double>(step) >= c.self_warmup * static_cast<double>(c.iterations);
 }
+
+int resolved_key_query_stride(const BenchConfig& c) { return c.key_query_stride == 0 ? c.output_stride : c.key_query_stride; }
 
 BenchConfig resolve_config(const std::string& preset, const fs::path& path) {
   BenchConfig c = preset_config(preset);

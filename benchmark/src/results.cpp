@@ -139,6 +139,8 @@ void write_results(const fs::path& dir, const DatasetIndex& index, const BenchCo
               {"iterations", config.iterations},
               {"width", config.width},
               {"output_stride", config.output_stride},
+              {"key_query_stride", resolved_key_query_stride(config)},
+              {"concat_own", config.concat_own},
               {"query_size", index.case_name == "srms" ? config.srms_query_size : config.query_size},
               {"key_size", config.key_size},
               {"methods", methods}};

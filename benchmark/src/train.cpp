@@ -48,7 +48,7 @@ NetworkOptions network_options(const DatasetIndex& index, const BenchConfig& c) 
   o.input_width = c.input_width;
   o.width = c.width;
   o.output_stride = c.output_stride;
-  o.key_query_stride = c.key_query_stride == 0 ? c.output_stride : c.key_query_stride;
+  o.key_query_stride = resolved_key_query_stride(c);
   o.query_size = index.case_name == "srms" ? c.srms_query_size : c.query_size;
   o.key_size = c.key_size;
   o.delta = c.delta;

@@ -239,6 +239,8 @@ TEST(BenchEndToEnd, GeneratedCiDatasetRunsEveryMethodAtTheSmokePreset) {
   ASSERT_EQ(bench.exit_code, 0) << bench.err;
   const nlohmann::json results = nlohmann::json::parse(read_text(dir / "run/results.json"));
   EXPECT_EQ(results["case"], "mrms");
+  EXPECT_EQ(results["key_query_stride"], 32);  // smoke's 0 resolved to its output_stride
+  EXPECT_EQ(results["concat_own"], true);
   EXPECT_EQ(results["methods"].size(), 11u);  // every method but the shapes-only MVCNN
   for (const auto& [name, m] : results["methods"].items()) {
     EXPECT_TRUE(m["miou_avg"].is_number()) << name;

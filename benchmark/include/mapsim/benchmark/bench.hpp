@@ -52,6 +52,9 @@ BenchConfig for_task(const BenchConfig& config, Task task);
 // not during the first self_warmup * iterations steps.
 bool self_candidate_at(const BenchConfig& config, int64_t step);
 
+// key_query_stride with 0 resolved to output_stride.
+int resolved_key_query_stride(const BenchConfig& config);
+
 BenchConfig preset_config(const std::string& name);  // smoke | cpu | paper; throws naming --preset
 void apply_config_file(BenchConfig& config, const fs::path& path);  // strict: unknown keys are errors
 // The preset, then the file's keys (none when `path` is empty): what a run trains with and writes.
