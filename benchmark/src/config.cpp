@@ -37,7 +37,8 @@ BenchConfig preset_config(const std::string& name) {
     // 4 x 4 grid of stride 8 (docs/results/README.md, "The key/query trunk's stride").
     c.key_query_stride = 32;
     c.batch = 2;
-    c.iterations = 4000;  // MRMS's match formed by 4,000 steps, not by 2,000 (docs/results/README.md)
+    // MRMS's match formed by 4,000 steps for 1 seed of 3, by 2,000 for none (docs/results/README.md).
+    c.iterations = 4000;
     c.shapes_iterations = 4000;
     c.learning_rate = 1e-3;
     c.eval_every = 500;
