@@ -99,7 +99,9 @@ bool self_candidate_at(const BenchConfig& c, int64_t step) {
   return static_cast<double>(step) >= c.self_warmup * static_cast<double>(c.iterations);
 }
 
-int resolved_key_query_stride(const BenchConfig& c) { return c.key_query_stride == 0 ? c.output_stride : c.key_query_stride; }
+int resolved_key_query_stride(const BenchConfig& c) {
+  return c.key_query_stride == 0 ? c.output_stride : c.key_query_stride;
+}
 
 BenchConfig resolve_config(const std::string& preset, const fs::path& path) {
   BenchConfig c = preset_config(preset);

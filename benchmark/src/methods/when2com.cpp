@@ -8,7 +8,9 @@ namespace mapsim::bench {
 
 namespace {
 // Who2com's fused map never holds the agent's own features, so its decoder always reads them beside it.
-bool reads_own(const NetworkOptions& o, const HandshakeVariant& variant) { return o.concat_own || variant.exclude_self; }
+bool reads_own(const NetworkOptions& o, const HandshakeVariant& variant) {
+  return o.concat_own || variant.exclude_self;
+}
 }  // namespace
 
 When2com::When2com(const NetworkOptions& o, HandshakeVariant variant)
@@ -60,8 +62,7 @@ Method::Fusion When2com::fuse(const torch::Tensor& images, const torch::Tensor& 
     }
   }
   const torch::Tensor fused = weighted_sum(kept, f);  // (B, N, C, h, w)
-  if (!reads_own(options_, variant_)) return {fused, attention, kept};
-  return {torch::cat({f, fused}, 2), attention, kept};
+  return {reads_own(options_, variant_) ? torch::cat({f, fused}, 2) : fused, attention, kept};
 }
 
 std::shared_ptr<Method> make_when2com(const NetworkOptions& options) {
