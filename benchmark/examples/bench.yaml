@@ -9,6 +9,7 @@ key_query_stride: 32     # When2com's key/query trunk's: 8, 16 or 32; 0 = output
 batch: 2                 # frames per step, each with all N agents
 iterations: 4000         # training steps per method
 shapes_iterations: 4000  # the 3D-shape case's
+mrms_iterations: 8000    # MRMS's (0 = iterations): its match between agents forms later than the others'
 learning_rate: 0.001     # Adam
 seed: 1337
 eval_every: 500          # steps between validations; the best checkpoint by validation is tested

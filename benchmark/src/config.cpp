@@ -7,11 +7,13 @@
 
 namespace mapsim::bench {
 
-BenchConfig for_task(const BenchConfig& config, Task task) {
+BenchConfig for_case(const BenchConfig& config, const DatasetIndex& index) {
   BenchConfig c = config;
-  if (task == Task::kClassification) {
+  if (index.task == Task::kClassification) {
     c.input_width = c.input_height = c.shapes_input_size;
     c.iterations = c.shapes_iterations;
+  } else if (index.case_name == "mrms" && c.mrms_iterations > 0) {
+    c.iterations = c.mrms_iterations;
   }
   return c;
 }
@@ -37,8 +39,9 @@ BenchConfig preset_config(const std::string& name) {
     // 4 x 4 grid of stride 8 (docs/results/README.md, "The key/query trunk's stride").
     c.key_query_stride = 32;
     c.batch = 2;
-    // MRMS's match formed by 4,000 steps for 1 seed of 3, by 2,000 for none (docs/results/README.md).
     c.iterations = 4000;
+    // MRMS's match formed by 8,000 steps for 3 seeds of 3, by 4,000 for 1 (docs/results/README.md).
+    c.mrms_iterations = 8000;
     c.shapes_iterations = 4000;
     c.learning_rate = 1e-3;
     c.eval_every = 500;
@@ -77,6 +80,7 @@ void apply_config_file(BenchConfig& c, const fs::path& path) {
   m.get("batch", c.batch, 1, 1024);
   m.get("iterations", c.iterations, int64_t{1}, int64_t{100000000});
   m.get("shapes_iterations", c.shapes_iterations, int64_t{1}, int64_t{100000000});
+  m.get("mrms_iterations", c.mrms_iterations, int64_t{0}, int64_t{100000000});
   m.get("learning_rate", c.learning_rate, 1e-9, 1.0);
   m.get("seed", c.seed);
   m.get("eval_every", c.eval_every, int64_t{1}, int64_t{100000000});
@@ -121,6 +125,7 @@ std::string to_yaml(const BenchConfig& c) {
   out << YAML::Key << "batch" << YAML::Value << c.batch;
   out << YAML::Key << "iterations" << YAML::Value << c.iterations;
   out << YAML::Key << "shapes_iterations" << YAML::Value << c.shapes_iterations;
+  out << YAML::Key << "mrms_iterations" << YAML::Value << c.mrms_iterations;
   out << YAML::Key << "learning_rate" << YAML::Value << c.learning_rate;
   out << YAML::Key << "seed" << YAML::Value << c.seed;
   out << YAML::Key << "eval_every" << YAML::Value << c.eval_every;

@@ -129,7 +129,7 @@ std::string results_markdown(const DatasetIndex& index, const std::vector<Method
 
 void write_results(const fs::path& dir, const DatasetIndex& index, const BenchConfig& run_config,
                    const std::vector<MethodResult>& results) {
-  const BenchConfig config = for_task(run_config, index.task);
+  const BenchConfig config = for_case(run_config, index);
   const bool segmentation = index.task == Task::kSegmentation;
   json methods = json::object();
   for (const MethodResult& r : results) methods[r.method] = to_json(r, segmentation);

@@ -299,7 +299,7 @@ void keep_freed_tensors_in_the_heap() {
 
 MethodResult train_method(const DatasetIndex& index, const std::string& name, const BenchConfig& run_config,
                           const fs::path& dir, const TrainControl& control) {
-  const BenchConfig c = for_task(run_config, index.task);
+  const BenchConfig c = for_case(run_config, index);
   const MethodInfo& info = find_method(name);
   if (info.shapes_only && index.task != Task::kClassification)
     throw_error("--methods: '{}' is for the 3D-shape case only, not {}", name, index.case_name);

@@ -30,21 +30,38 @@ TEST(BenchConfig, PaperPresetIsSpecSectionNine) {
   EXPECT_EQ(c.shapes_input_size, 224);  // the paper's 3D-shape images
 }
 
-TEST(BenchConfig, ShapesTrainWithTheirOwnSizeAndStepsAndTheOtherCasesWithTheGivenOnes) {
+DatasetIndex index_of(const std::string& case_name) {
+  DatasetIndex index;
+  index.case_name = case_name;
+  index.task = case_name == "shapes" ? Task::kClassification : Task::kSegmentation;
+  return index;
+}
+
+TEST(BenchConfig, ShapesAndMrmsTrainWithTheirOwnSettingsAndTheOtherCasesWithTheGivenOnes) {
   mapsim::test::TempDir dir;
   write_text_atomic(dir / "c.yaml",
-                    "input_width: 96\ninput_height: 48\nshapes_input_size: 40\niterations: 7\nshapes_iterations: 9\n");
+                    "input_width: 96\ninput_height: 48\nshapes_input_size: 40\niterations: 7\nshapes_iterations: 9\n"
+                    "mrms_iterations: 11\n");
   BenchConfig c = preset_config("cpu");
-  EXPECT_EQ(for_task(c, Task::kClassification).input_width, 64);
-  EXPECT_EQ(for_task(c, Task::kClassification).iterations, 4000);
+  EXPECT_EQ(for_case(c, index_of("shapes")).input_width, 64);
+  EXPECT_EQ(for_case(c, index_of("shapes")).iterations, 4000);
+  EXPECT_EQ(for_case(c, index_of("mrms")).iterations, 8000);
+  EXPECT_EQ(for_case(c, index_of("mrmps")).iterations, 4000);
   apply_config_file(c, dir / "c.yaml");
-  const BenchConfig segmentation = for_task(c, Task::kSegmentation), shapes = for_task(c, Task::kClassification);
-  EXPECT_EQ(segmentation.input_width, 96);
-  EXPECT_EQ(segmentation.input_height, 48);
-  EXPECT_EQ(segmentation.iterations, 7);
+  for (const char* name : {"srms", "mrms", "mrmps"}) {
+    const BenchConfig segmentation = for_case(c, index_of(name));
+    EXPECT_EQ(segmentation.input_width, 96) << name;
+    EXPECT_EQ(segmentation.input_height, 48) << name;
+    EXPECT_EQ(segmentation.iterations, std::string(name) == "mrms" ? 11 : 7) << name;
+  }
+  const BenchConfig shapes = for_case(c, index_of("shapes"));
   EXPECT_EQ(shapes.input_width, 40);
   EXPECT_EQ(shapes.input_height, 40);
   EXPECT_EQ(shapes.iterations, 9);
+  // 0 leaves MRMS at the other cases' count, as the smoke and paper presets do.
+  c.mrms_iterations = 0;
+  EXPECT_EQ(for_case(c, index_of("mrms")).iterations, 7);
+  EXPECT_EQ(for_case(preset_config("paper"), index_of("mrms")).iterations, 200000);
 }
 
 TEST(BenchConfig, UnknownKeyNamesFileAndKey) {
@@ -67,8 +84,8 @@ TEST(BenchConfig, SelfWarmupMasksTheFirstStepsOfItsCase) {
   for (int64_t step = 0; step < 10; ++step) EXPECT_EQ(self_candidate_at(c, step), step >= 5) << step;
   // Counted in the case's own steps: the 3D-shape case has more of them.
   c.shapes_iterations = 40;
-  EXPECT_FALSE(self_candidate_at(for_task(c, Task::kClassification), 19));
-  EXPECT_TRUE(self_candidate_at(for_task(c, Task::kClassification), 20));
+  EXPECT_FALSE(self_candidate_at(for_case(c, index_of("shapes")), 19));
+  EXPECT_TRUE(self_candidate_at(for_case(c, index_of("shapes")), 20));
   c.self_warmup = 0;
   EXPECT_TRUE(self_candidate_at(c, 0));
 }

@@ -24,6 +24,7 @@ struct BenchConfig {
   int key_query_stride = 0;                 // When2com's key/query trunk's: 8, 16, 32, or 0 = output_stride
   int batch = 2;                            // frames per step, each with all N agents
   int64_t iterations = 1000;                // training steps per method
+  int64_t mrms_iterations = 0;              // MRMS's instead, where its match needs more; 0 = iterations
   double learning_rate = 1e-3;              // Adam
   uint64_t seed = 1337;
   int64_t eval_every = 250;        // steps between validations (best checkpoint by validation score)
@@ -45,8 +46,8 @@ struct BenchConfig {
 };
 
 // The settings a case trains with: for the 3D-shape case, input_width = input_height = shapes_input_size
-// and iterations = shapes_iterations; the others as given.
-BenchConfig for_task(const BenchConfig& config, Task task);
+// and iterations = shapes_iterations; for MRMS, iterations = mrms_iterations unless 0; the others as given.
+BenchConfig for_case(const BenchConfig& config, const DatasetIndex& index);
 
 // Whether training step `step` (counted from 0) lets each agent be a candidate of its own row of M:
 // not during the first self_warmup * iterations steps.
