@@ -6,8 +6,9 @@
 #
 #   scripts/reproduce.sh [--preset smoke|cpu|paper] [--out DIR] [--jobs J] [--threads N] [--shard I/K] [--mapsim PATH]
 #
-# The grid of runs (case x sweep point) is dealt to K shares longest first, each run to the share with
-# the least work so far, the same deal in every share (docs/reproduce.md). On its own the script runs
+# The grid of runs (one per case and method, and the sweep points) is dealt to K shares longest first,
+# each run to the share with the least work so far, the same deal in every share (docs/reproduce.md);
+# the report makes one table of a case's runs. On its own the script runs
 # J shares side by side (default: the cores / N), each training run on N threads (default 1): one
 # run per core trains more images per second than one run on every core. Under `mpirun -np K` each
 # rank takes its share (OMPI_COMM_WORLD_RANK/SIZE), and `--shard I/K` runs one share (a Slurm array
@@ -31,7 +32,7 @@ while [ $# -gt 0 ]; do
     --jobs) jobs=$2; shift 2 ;;
     --threads) threads=$2; shift 2 ;;
     --mapsim) mapsim=$2; shift 2 ;;
-    -h|--help) sed -n '2,15p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,17p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "reproduce: unknown argument '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -102,24 +103,39 @@ for c in "${cases[@]}"; do
   until [ -f "$out/data/$c/frames.jsonl" ]; do log "waiting for the other shares to finish $out/data/$c"; sleep 10; done
 done
 
-# 2. The grid: name, weight, case, methods, config keys (the sweep point). A weight is the seconds the
-# run took in the cpu grid on one core (docs/results/README.md): only their ratios matter, for the deal.
-grid=(
-  "mrms|4568|mrms|all|"
-  "mrmps|3855|mrmps|all|"
-  "srms|3412|srms|all|"
-  "shapes|1642|shapes|all|"
+# 2. The grid: name|weight|case|methods|config keys, one run per case and method, then the sweep points.
+# A weight is the seconds the method trained in the cpu grid on one core (its results.json's
+# train_seconds): only their ratios matter, for the deal. A method without one (a new one) weighs its
+# case's most.
+declare -A seconds=(
+  [srms]="allnorm=269 auxattend=309 catall=284 commnet=312 nocom=256 randcom=244 tarmac=246 vain=296 when2com=331 when2com_no_hcom=341 who2com=336"
+  [mrms]="allnorm=626 auxattend=776 catall=801 commnet=778 nocom=674 randcom=687 tarmac=669 vain=666 when2com=917 when2com_no_hcom=1034 who2com=1063"
+  [mrmps]="allnorm=278 auxattend=314 catall=304 commnet=349 nocom=277 randcom=282 tarmac=276 vain=315 when2com=454 when2com_no_hcom=429 who2com=383"
+  [shapes]="allnorm=108 auxattend=119 catall=126 commnet=123 mvcnn=117 nocom=101 randcom=108 tarmac=117 vain=116 when2com=190 when2com_no_hcom=164 who2com=181"
 )
+grid=()
+for c in "${cases[@]}"; do
+  declare -A weight=()
+  most=1
+  for pair in ${seconds[$c]}; do
+    weight[${pair%=*}]=${pair#*=}
+    [ "${pair#*=}" -le "$most" ] || most=${pair#*=}
+  done
+  methods=$("$mapsim" bench --split "$c" --print-methods)
+  for m in $methods; do grid+=("$c-$m|${weight[$m]:-$most}|$c|$m|"); done
+  unset weight
+done
 # The sweeps on the 3D-shape case, as the paper's ("Query and key size"), coarse points first, so
 # that a grid stopped part-way already has both ends of each curve. The query-size sweep at K = 16;
 # the key-size sweep at Q = 32 (its K = 16 point is the other's). The point of the preset's own Q and
-# K is the shapes table's When2com run, so it is not trained again (the report takes it from there).
+# K is the shapes table's When2com run (shapes-when2com), so it is not trained again (the report takes
+# it from there).
 # At the cpu preset the sweep points train half the table's steps, so that the whole grid fits 3 hours
 # on 2 cores (docs/results/README.md); the preset's point is then a sweep run of its own.
 resolved=$("$mapsim" bench --preset "$preset" --print-config)
 preset_point=q$(sed -n 's/^query_size: //p' <<< "$resolved")-k$(sed -n 's/^key_size: //p' <<< "$resolved")
 sweep_keys=
-sweep_weight=160
+sweep_weight=190  # the shapes table's When2com's: the same steps
 if [ "$preset" = cpu ]; then
   sweep_weight=80
   sweep_keys="shapes_iterations: $(($(sed -n 's/^shapes_iterations: //p' <<< "$resolved") / 2))\n"

@@ -17,6 +17,7 @@ struct BenchFlags {
   std::string data, config, out;
   bool stats = false;
   bool print_config = false;
+  bool print_methods = false;
 };
 
 void run_bench(BenchFlags& f) {
@@ -24,9 +25,18 @@ void run_bench(BenchFlags& f) {
     std::printf("%s", bench::to_yaml(bench::resolve_config(f.options.preset, f.config)).c_str());
     return;
   }
+  if (f.print_methods) {  // what --methods all runs on the case, for scripts that split a run by method
+    const std::string& split = f.options.split;
+    if (split != "srms" && split != "mrms" && split != "mrmps" && split != "shapes")
+      throw_error("bench: --print-methods needs --split srms, mrms, mrmps or shapes (got '{}')", split);
+    const bench::Task task = split == "shapes" ? bench::Task::kClassification : bench::Task::kSegmentation;
+    for (const std::string& name : bench::all_methods(task)) std::printf("%s\n", name.c_str());
+    return;
+  }
   for (const auto& [flag, value] :
        {std::pair{"--data", f.data}, {"--split", f.options.split}, {"--out", f.out}})
-    if (value.empty()) throw_error("bench: {} is required (only --print-config runs without it)", flag);
+    if (value.empty())
+      throw_error("bench: {} is required (only --print-config and --print-methods run without it)", flag);
   f.options.data = f.data;
   f.options.config = f.config;
   f.options.out = f.out;
@@ -72,6 +82,8 @@ void add_bench_command(CLI::App& app) {
   cmd->add_flag(
       "--print-config", flags->print_config,
       "Print the resolved configuration (the preset, then --config) as config.yaml holds it, and exit");
+  cmd->add_flag("--print-methods", flags->print_methods,
+                "Print the methods --methods all runs on --split's case, one per line, and exit");
   cmd->callback([flags] { run_bench(*flags); });
 }
 

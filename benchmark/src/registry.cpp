@@ -1,5 +1,6 @@
 #include <fmt/format.h>
 
+#include "mapsim/benchmark/bench.hpp"
 #include "mapsim/common/error.hpp"
 #include "methods/methods.hpp"
 
@@ -22,6 +23,13 @@ const std::vector<MethodInfo>& method_registry() {
       {"when2com", "handshake, general attention, activated pruning", false, make_when2com},
   };
   return methods;
+}
+
+std::vector<std::string> all_methods(Task task) {
+  std::vector<std::string> names;
+  for (const MethodInfo& m : method_registry())
+    if (!m.shapes_only || task == Task::kClassification) names.push_back(m.name);
+  return names;
 }
 
 const MethodInfo& find_method(const std::string& name) {

@@ -433,8 +433,7 @@ std::vector<MethodResult> run_benchmark(const BenchOptions& o) {
     throw_error("--split {}: {} holds the '{}' case", o.split, o.data.string(), index.case_name);
   std::vector<std::string> methods;
   if (o.methods == "all") {
-    for (const MethodInfo& m : method_registry())
-      if (!m.shapes_only || index.task == Task::kClassification) methods.push_back(m.name);
+    methods = all_methods(index.task);
   } else {
     std::string name;
     std::istringstream list(o.methods);

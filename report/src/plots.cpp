@@ -51,7 +51,7 @@ std::string bandwidth_plot(const BenchRun& run, std::string& note) {
     plot.add(std::move(series));
   }
   if (points == 0) {
-    note = fmt::format("{}: no method with a bandwidth and a figure; no bandwidth plot", run.dir.string());
+    note = fmt::format("{}: no method with a bandwidth and a figure; no bandwidth plot", run.label());
     return "";
   }
   return plot.render();
@@ -99,7 +99,7 @@ std::string selection_plot(const BenchRun& run, std::string& note) {
       groups.push_back({paper_name(m->name), {100 * m->when2com_acc, 100 * m->grouping_acc}});
   if (groups.empty()) {
     note =
-        fmt::format("{}: no method reports WhenToCom or grouping accuracy; no bar chart", run.dir.string());
+        fmt::format("{}: no method reports WhenToCom or grouping accuracy; no bar chart", run.label());
     return "";
   }
   return bar_chart_svg(fmt::format("{}: WhenToCom and grouping accuracy", case_label(run.case_name)),

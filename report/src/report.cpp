@@ -127,13 +127,13 @@ class Builder {
       if (!missing_image.empty())
         add_note(fmt::format(
             "{}: the dataset's images could not be read (first: {}); the pictures show the matrix only",
-            run.dir.string(), missing_image));
+            run.label(), missing_image));
       if (!without_file.empty())
         add_note(fmt::format(
             "{}: no selections.json for {} (a run from before they were written): no graph picture",
-            run.dir.string(), names(without_file)));
+            run.label(), names(without_file)));
       if (!without_matrix.empty())
-        add_note(fmt::format("{}: no learned attention matrix in the selections of {}", run.dir.string(),
+        add_note(fmt::format("{}: no learned attention matrix in the selections of {}", run.label(),
                              names(without_matrix)));
     }
   }
@@ -151,10 +151,13 @@ class Builder {
     for (const BenchRun& r : runs_) {
       nlohmann::json methods = nlohmann::json::array(), selections = nlohmann::json::array();
       for (const MethodFigures& m : r.methods) methods.push_back(m.name);
-      for (const auto& [name, s] : r.selections)
-        selections.push_back((fs::path(name) / "selections.json").generic_string());
+      for (const auto& [name, s] : r.selections)  // relative to dir, also for another part's
+        selections.push_back(s.path.lexically_relative(r.dir).generic_string());
+      nlohmann::json parts = nlohmann::json::array();
+      for (const fs::path& part : r.parts) parts.push_back(part.string());
       inputs.push_back({{"dir", r.dir.string()},
                         {"absolute", fs::absolute(r.dir).lexically_normal().string()},
+                        {"parts", parts},
                         {"case", r.case_name},
                         {"dataset", r.dataset.string()},
                         {"query_size", r.query_size},
@@ -228,6 +231,7 @@ ReportSummary write_report(const ReportOptions& options) {
 
   std::vector<BenchRun> runs;
   for (const fs::path& dir : options.runs) runs.push_back(load_run(dir));
+  runs = merge_parts(std::move(runs));
   check_report_dir(out);
 
   Builder builder(runs);

@@ -1,6 +1,7 @@
 #include "mapsim/report/run.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -232,6 +233,21 @@ const MethodFigures* BenchRun::method(const std::string& name) const {
   return nullptr;
 }
 
+std::string BenchRun::label() const {
+  if (parts.size() < 2) return dir.string();
+  const auto folder = [](fs::path p) {  // "a/b/" names the folder "a/b"
+    p = p.lexically_normal();
+    return p.filename().empty() ? p.parent_path() : p;
+  };
+  const fs::path parent = folder(dir).parent_path();
+  const bool side_by_side = std::all_of(parts.begin(), parts.end(),
+                                        [&](const fs::path& p) { return folder(p).parent_path() == parent; });
+  std::vector<std::string> names;
+  for (const fs::path& p : parts) names.push_back(side_by_side ? folder(p).filename().string() : p.string());
+  if (!side_by_side) return fmt::format("{}", fmt::join(names, ", "));
+  return fmt::format("{}{{{}}}", parent.empty() ? "" : parent.string() + "/", fmt::join(names, ", "));
+}
+
 BenchRun load_run(const fs::path& dir) {
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) throw_error("{}: no such run folder", dir.string());
@@ -243,6 +259,7 @@ BenchRun load_run(const fs::path& dir) {
 
   BenchRun run;
   run.dir = dir;
+  run.parts = {dir};
   run.case_name = f.text("case", true);
   if (std::find(std::begin(kCases), std::end(kCases), run.case_name) == std::end(kCases))
     f.fail("case", fmt::format("'{}' is not srms, mrms, mrmps or shapes", run.case_name));
@@ -305,6 +322,32 @@ BenchRun load_run(const fs::path& dir) {
     if (const MethodFigures* catall = run.method("catall"); catall && !std::isnan(catall->links))
       run.num_agents = static_cast<int>(std::lround(catall->links)) + 1;
   return run;
+}
+
+std::vector<BenchRun> merge_parts(std::vector<BenchRun> runs) {
+  const auto one_table = [](const BenchRun& a, const BenchRun& b) {
+    if (a.case_name != b.case_name || a.dataset.lexically_normal() != b.dataset.lexically_normal() ||
+        a.settings != b.settings || a.classes != b.classes)
+      return false;
+    if (a.num_agents != 0 && b.num_agents != 0 && a.num_agents != b.num_agents) return false;
+    for (const MethodFigures& m : b.methods)
+      if (a.method(m.name)) return false;
+    return true;
+  };
+  std::vector<BenchRun> merged;
+  for (BenchRun& run : runs) {
+    const auto whole =
+        std::find_if(merged.begin(), merged.end(), [&](const BenchRun& m) { return one_table(m, run); });
+    if (whole == merged.end()) {
+      merged.push_back(std::move(run));
+      continue;
+    }
+    whole->parts.insert(whole->parts.end(), run.parts.begin(), run.parts.end());
+    whole->methods.insert(whole->methods.end(), run.methods.begin(), run.methods.end());
+    whole->selections.merge(run.selections);
+    if (whole->num_agents == 0) whole->num_agents = run.num_agents;  // a part without CatAll may not know N
+  }
+  return merged;
 }
 
 }  // namespace mapsim::report

@@ -40,7 +40,7 @@ bool reports_selection(const BenchRun& run) {
 }
 
 std::string source(const BenchRun& run) {
-  return run.dir == "the paper" ? "the paper (SPEC section 11)" : run.dir.string();
+  return run.dir == "the paper" ? "the paper (SPEC section 11)" : run.label();
 }
 
 std::string html_cell(const char* tag, const std::string& text) {
@@ -195,7 +195,7 @@ Table runs_table(const std::vector<BenchRun>& runs) {
               "Stride", "Q",          "K",    "Methods", "Dataset"};
   for (size_t i = 0; i < runs.size(); ++i) {
     const BenchRun& r = runs[i];
-    t.rows.push_back({std::to_string(i + 1), r.dir.string(), case_label(r.case_name),
+    t.rows.push_back({std::to_string(i + 1), r.label(), case_label(r.case_name),
                       r.input_width > 0 ? fmt::format("{}x{}", r.input_width, r.input_height) : "-",
                       count_cell(r.iterations), std::isnan(r.width) ? "-" : fmt::format("{}", r.width),
                       count_cell(r.output_stride), count_cell(r.query_size), count_cell(r.key_size),
@@ -225,7 +225,7 @@ Table sweep_table(const std::vector<BenchRun>& runs, const Sweep& sweep) {
     const MethodFigures absent;
     const MethodFigures* m = r.method("when2com");
     if (!m) m = &absent;
-    std::vector<std::string> row = {std::to_string(setting_value(r, sweep.setting)), r.dir.string()};
+    std::vector<std::string> row = {std::to_string(setting_value(r, sweep.setting)), r.label()};
     if (segmentation)
       row.insert(row.end(),
                  {percent_cell(m->miou_noisy), percent_cell(m->miou_normal), percent_cell(m->miou_avg)});
@@ -275,7 +275,7 @@ std::vector<Table> result_tables(const std::vector<BenchRun>& runs) {
   for (size_t i = 0; i < runs.size(); ++i) {
     if (std::find(primary.begin(), primary.end(), i) != primary.end()) continue;
     const BenchRun& r = runs[i];
-    const std::string title = fmt::format("{}: run {} ({})", case_label(r.case_name), i + 1, r.dir.string());
+    const std::string title = fmt::format("{}: run {} ({})", case_label(r.case_name), i + 1, r.label());
     if (r.case_name == "shapes")
       tables.push_back(shapes_table(r, title));
     else if (r.case_name == "srms")

@@ -10,6 +10,7 @@
 
 #include "bench_fixtures.hpp"
 #include "mapsim/benchmark/bench.hpp"
+#include "mapsim/benchmark/method.hpp"
 #include "mapsim/common/io.hpp"
 #include "test_support.hpp"
 
@@ -226,6 +227,22 @@ TEST(BenchCommand, PrintConfigGivesThePresetWithTheFileAppliedAndTouchesNothing)
   expected.key_size = 64;
   EXPECT_EQ(printed.out, to_yaml(expected));
   EXPECT_EQ(std::distance(fs::directory_iterator(dir.path()), fs::directory_iterator()), 1);  // c.yaml alone
+}
+
+TEST(BenchCommand, PrintMethodsGivesWhatAllRunsOnTheCase) {
+  for (const char* split : {"srms", "mrms", "mrmps", "shapes"}) {
+    const auto printed = mapsim::test::run_mapsim({"bench", "--split", split, "--print-methods"});
+    ASSERT_EQ(printed.exit_code, 0) << printed.err;
+    const Task task = std::string(split) == "shapes" ? Task::kClassification : Task::kSegmentation;
+    std::string expected;
+    for (const std::string& name : all_methods(task)) expected += name + "\n";
+    EXPECT_EQ(printed.out, expected) << split;
+    // Every method once, MVCNN on 3D shapes only.
+    EXPECT_EQ(all_methods(task).size(), method_registry().size() - (task == Task::kSegmentation)) << split;
+  }
+  const auto bad = mapsim::test::run_mapsim({"bench", "--split", "mrm", "--print-methods"});
+  EXPECT_EQ(bad.exit_code, 1);
+  EXPECT_NE(bad.err.find("--split srms, mrms, mrmps or shapes (got 'mrm')"), std::string::npos) << bad.err;
 }
 
 TEST(BenchEndToEnd, GeneratedCiDatasetRunsEveryMethodAtTheSmokePreset) {

@@ -56,13 +56,23 @@ TEST(Reproduce, TwoSharesGiveTheFiguresOfOneRun) {
         << c;
   }
   const nlohmann::json whole = figures(dir / "whole/runs");
-  // Four case tables, eight query sizes and three more key sizes, less the preset's own (Q = 8, K = 16):
-  // the shapes table's When2com is that point, and the report takes it from there.
-  EXPECT_EQ(whole.size(), 14u);
+  // A run per case and method (11 on each segmentation case, 12 on 3D shapes with MVCNN), eight query
+  // sizes and three more key sizes, less the preset's own (Q = 8, K = 16): the shapes table's When2com
+  // (shapes-when2com) is that point, and the report takes it from there.
+  EXPECT_EQ(whole.size(), 3 * 11 + 12 + 10u);
+  EXPECT_EQ(whole["mrms-when2com"].size(), 1u);
   EXPECT_FALSE(whole.contains("shapes-q8-k16"));
-  EXPECT_NE(
-      read_text(dir / "whole/report/tables.md").find("| 8 | " + (dir / "whole/runs/shapes").string() + " |"),
-      std::string::npos);
+  const std::string tables = read_text(dir / "whole/report/tables.md");
+  // The report makes one table of each case's runs: one run per case in its list, then the sweep points.
+  for (const char* c : {"srms", "mrms", "mrmps"})
+    EXPECT_NE(tables.find((dir / "whole/runs").string() + "/{" + c + "-allnorm, " + c + "-nocom, "),
+              std::string::npos)
+        << c;
+  EXPECT_NE(tables.find("| 8 | " + (dir / "whole/runs").string() + "/{shapes-allnorm, shapes-nocom, "),
+            std::string::npos)
+      << tables;
+  EXPECT_NE(tables.find("| 14 | "), std::string::npos);
+  EXPECT_EQ(tables.find("| 15 | "), std::string::npos);
   EXPECT_EQ(figures(dir / "split/runs"), whole);
   // The tables name each run's folder; apart from that they are the same.
   std::string split_tables = read_text(dir / "split/report/tables.md");

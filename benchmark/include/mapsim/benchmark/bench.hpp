@@ -56,6 +56,9 @@ bool self_candidate_at(const BenchConfig& config, int64_t step);
 // key_query_stride with 0 resolved to output_stride.
 int resolved_key_query_stride(const BenchConfig& config);
 
+// What `--methods all` runs on a case of `task`: every registered method, MVCNN on 3D shapes only.
+std::vector<std::string> all_methods(Task task);
+
 BenchConfig preset_config(const std::string& name);  // smoke | cpu | paper; throws naming --preset
 void apply_config_file(BenchConfig& config, const fs::path& path);  // strict: unknown keys are errors
 // The preset, then the file's keys (none when `path` is empty): what a run trains with and writes.

@@ -45,7 +45,8 @@ struct Selections {
 };
 
 struct BenchRun {
-  fs::path dir;                           // as given on the command line
+  fs::path dir;                           // as given on the command line; the first of `parts`
+  std::vector<fs::path> parts;            // every run folder merged into this one (merge_parts), dir first
   std::string case_name;                  // srms | mrms | mrmps | shapes
   fs::path dataset;                       // empty when results.json names none
   int input_width = 0, input_height = 0;  // 0 = unknown
@@ -60,11 +61,18 @@ struct BenchRun {
   std::map<std::string, std::string> settings;
 
   bool segmentation() const { return case_name != "shapes"; }
+  // The folders, for tables and notes: dir, or "PARENT/{a, b, ...}" for parts side by side.
+  std::string label() const;
   const MethodFigures* method(const std::string& name) const;  // nullptr when the run has none of that name
 };
 
 // Reads RUNDIR; throws mapsim::Error naming the file and key at fault. A method folder without
 // selections.json is not an error (the method wrote none, or the run predates them).
 BenchRun load_run(const fs::path& dir);
+
+// Runs of one case, dataset and settings that share no method are parts of one table (the grid's
+// case x method runs, scripts/reproduce.sh): each is merged into the first such run given, its methods
+// and selections appended. Runs sharing a method stay apart, as before (the first is the case's table).
+std::vector<BenchRun> merge_parts(std::vector<BenchRun> runs);
 
 }  // namespace mapsim::report
