@@ -2,6 +2,7 @@
 // docs/benchmark.md).
 #include <cstdio>
 #include <memory>
+#include <optional>
 
 #include "commands.hpp"
 #include "mapsim/benchmark/bench.hpp"
@@ -26,11 +27,10 @@ void run_bench(BenchFlags& f) {
     return;
   }
   if (f.print_methods) {  // what --methods all runs on the case, for scripts that split a run by method
-    const std::string& split = f.options.split;
-    if (split != "srms" && split != "mrms" && split != "mrmps" && split != "shapes")
-      throw_error("bench: --print-methods needs --split srms, mrms, mrmps or shapes (got '{}')", split);
-    const bench::Task task = split == "shapes" ? bench::Task::kClassification : bench::Task::kSegmentation;
-    for (const std::string& name : bench::all_methods(task)) std::printf("%s\n", name.c_str());
+    const std::optional<bench::Task> task = bench::task_of_case(f.options.split);
+    if (!task)
+      throw_error("bench: --print-methods needs --split srms, mrms, mrmps or shapes (got '{}')", f.options.split);
+    for (const std::string& name : bench::all_methods(*task)) std::printf("%s\n", name.c_str());
     return;
   }
   for (const auto& [flag, value] :

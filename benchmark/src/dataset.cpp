@@ -83,17 +83,29 @@ fs::path resolve(const fs::path& dataset, const std::string& default_root, const
   return is_file(in_root) ? in_root : direct;
 }
 
+}  // namespace
+
+std::optional<Task> task_of_case(const std::string& case_name) {
+  if (case_name == "shapes") return Task::kClassification;
+  if (case_cameras().count(case_name)) return Task::kSegmentation;
+  return std::nullopt;
+}
+
+namespace {
+
 DatasetIndex read_native(const fs::path& dir) {
   DatasetIndex index;
   index.root = dir;
   const fs::path meta_path = dir / "meta.json";
   const json meta = parse_json(read_text(meta_path), meta_path, 0);
   index.case_name = field<std::string>(meta, "case", meta_path, 1);
-  const bool shapes = index.case_name == "shapes";
-  if (!shapes && !case_cameras().count(index.case_name))
+  const std::optional<Task> task = task_of_case(index.case_name);
+  if (!task)
     throw_error("{}: case '{}' is not srms, mrms, mrmps or shapes", meta_path.string(), index.case_name);
-  index.task = shapes ? Task::kClassification : Task::kSegmentation;
-  for (const json& a : field<json>(meta, "agents", meta_path, 1)) index.agent_names.push_back(field<std::string>(a, "name", meta_path, 1));
+  index.task = *task;
+  const bool shapes = index.task == Task::kClassification;
+  for (const json& a : field<json>(meta, "agents", meta_path, 1))
+    index.agent_names.push_back(field<std::string>(a, "name", meta_path, 1));
   // Class ids index the logits; a dataset may list only the classes it uses (a ci shapes set names 6 of
   // ModelNet40's 40 by their ModelNet40 ids), so the largest id sets the count.
   const json classes = field<json>(meta, "classes", meta_path, 1);

@@ -4,6 +4,7 @@
 // (gt_mimo_communicate.txt / gt_when_to_communicate.txt, SPEC section 8). Torch-free.
 #include <cstddef>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -43,6 +44,10 @@ struct DatasetIndex {
   // The agents whose predictions are supervised and scored: only the target in srms, otherwise all.
   std::vector<bool> scored_agents() const;
 };
+
+// The task of a case: classification for shapes, segmentation for srms, mrms and mrmps; none for any
+// other name.
+std::optional<Task> task_of_case(const std::string& case_name);
 
 // Reads `dir`: a MAPSim dataset (meta.json present) or a folder holding `airsim-<case>-data/` and
 // `airsim-<case>-noise-data/`. Throws mapsim::Error naming the file at fault.
