@@ -1,4 +1,4 @@
-# mapsim bench --data /work/R2/data/mrms --split mrms --methods allnorm --preset cpu
+# mapsim bench --data /work/R3/data/mrms --split mrms --methods allnorm --preset cpu
 input_width: 128
 input_height: 128
 shapes_input_size: 64

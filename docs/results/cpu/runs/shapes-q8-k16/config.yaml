@@ -1,4 +1,4 @@
-# mapsim bench --data /work/R2/data/shapes --split shapes --methods when2com --preset cpu --config /work/R2/configs/shapes-q8-k16.yaml
+# mapsim bench --data /work/R3/data/shapes --split shapes --methods when2com --preset cpu --config /work/R3/configs/shapes-q8-k16.yaml
 input_width: 128
 input_height: 128
 shapes_input_size: 64
@@ -8,6 +8,7 @@ key_query_stride: 32
 batch: 2
 iterations: 4000
 shapes_iterations: 2000
+mrms_iterations: 8000
 learning_rate: 0.001
 seed: 1337
 eval_every: 500
@@ -22,3 +23,4 @@ delta: 0
 scale_by_sqrt_k: false
 match_bias: true
 self_warmup: 0.5
+concat_own: true
