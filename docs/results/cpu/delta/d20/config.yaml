@@ -1,0 +1,26 @@
+# mapsim bench --data /work/R3/data/mrms --split mrms --methods when2com --preset cpu --config /work/X/g3/delta/d20.yaml
+input_width: 128
+input_height: 128
+shapes_input_size: 64
+width: 0.125
+output_stride: 8
+key_query_stride: 32
+batch: 2
+iterations: 4000
+shapes_iterations: 4000
+mrms_iterations: 8000
+learning_rate: 0.001
+seed: 1337
+eval_every: 500
+checkpoint_every: 100
+val_frames: 24
+test_frames: 0
+eval_batch: 4
+query_size: 32
+key_size: 256
+srms_query_size: 8
+delta: 0.20000000000000001
+scale_by_sqrt_k: false
+match_bias: true
+self_warmup: 0.5
+concat_own: true
