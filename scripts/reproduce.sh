@@ -4,8 +4,13 @@
 # and the H-Com ablation (when2com_no_hcom, in every table), then writes the report. Stop it at any
 # time (Ctrl-C, kill) and run the same command again to continue.
 #
-#   scripts/reproduce.sh [--preset smoke|cpu|paper] [--out DIR] [--jobs J] [--threads N] [--shard I/K] [--mapsim PATH]
+#   scripts/reproduce.sh [--preset smoke|cpu|paper] [--out DIR] [--seeds K] [--variants paper,reference]
+#                        [--cases LIST] [--methods LIST] [--jobs J] [--threads N] [--shard I/K] [--mapsim PATH]
 #
+# Every run is made for K seeds (default 3 at cpu, 1 at smoke and paper): the preset's own seed, then 1,
+# 2, ..., K-1; the report shows each figure as the mean and standard deviation over the seeds. The
+# reference variant (the released code's behaviour) is run for the methods where it differs. --cases
+# and --methods (comma-separated) cut the grid down, for tests and partial reruns.
 # The grid of runs (one per case and method, and the sweep points) is dealt to K shares longest first,
 # each run to the share with the least work so far, the same deal in every share (docs/reproduce.md);
 # the report makes one table of a case's runs. On its own the script runs
@@ -23,6 +28,10 @@ out=
 shard=
 jobs=
 threads=1
+seeds=
+variants=paper,reference
+only_cases=
+only_methods=
 mapsim=build/apps/mapsim/mapsim
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -31,16 +40,26 @@ while [ $# -gt 0 ]; do
     --shard) shard=$2; shift 2 ;;
     --jobs) jobs=$2; shift 2 ;;
     --threads) threads=$2; shift 2 ;;
+    --seeds) seeds=$2; shift 2 ;;
+    --variants) variants=$2; shift 2 ;;
+    --cases) only_cases=$2; shift 2 ;;
+    --methods) only_methods=$2; shift 2 ;;
     --mapsim) mapsim=$2; shift 2 ;;
-    -h|--help) sed -n '2,17p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,23p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "reproduce: unknown argument '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
 case "$preset" in
-  smoke) generate_preset=ci ;;
-  cpu) generate_preset=cpu ;;
-  paper) generate_preset=paper ;;
+  smoke) generate_preset=ci default_seeds=1 ;;
+  cpu) generate_preset=cpu default_seeds=3 ;;
+  paper) generate_preset=paper default_seeds=1 ;;
   *) echo "reproduce: --preset $preset: expected smoke, cpu or paper" >&2; exit 2 ;;
+esac
+seeds=${seeds:-$default_seeds}
+[[ "$seeds" =~ ^[1-9][0-9]*$ ]] || { echo "reproduce: --seeds $seeds: expected a positive integer" >&2; exit 2; }
+case "$variants" in
+  paper|reference|paper,reference|reference,paper) ;;
+  *) echo "reproduce: --variants $variants: expected paper, reference or paper,reference" >&2; exit 2 ;;
 esac
 out=${out:-reproduce-$preset}
 [ -x "$mapsim" ] || { echo "reproduce: --mapsim $mapsim: not an executable (build first, see README)" >&2; exit 2; }
@@ -89,8 +108,14 @@ timed() {  # NAME COMMAND...: runs it and appends its wall time to timings.tsv
   printf '%s\t%s\t%d\t%s\t%d threads\n' "$name" "$preset" $((SECONDS - start)) "$(hostname)" "$threads" >> "$timings"
 }
 
-# 1. The four datasets, sharded like the grid; every share then waits until all are assembled.
-cases=(srms mrms mrmps shapes)
+# Whether LIST (comma-separated, empty = everything) names ITEM.
+chosen() { [ -z "$1" ] || [[ ",$1," == *",$2,"* ]]; }
+
+# 1. The four datasets (those of --cases), sharded like the grid; every share then waits until all
+# are assembled.
+cases=()
+for c in srms mrms mrmps shapes; do chosen "$only_cases" "$c" && cases+=("$c"); done
+[ "${#cases[@]}" -gt 0 ] || { echo "reproduce: --cases $only_cases: expected some of srms, mrms, mrmps, shapes" >&2; exit 2; }
 for c in "${cases[@]}"; do
   if [ ! -f "$out/data/$c/frames.jsonl" ]; then
     log "generate $c"
@@ -113,6 +138,16 @@ declare -A seconds=(
   [mrmps]="allnorm=278 auxattend=314 catall=304 commnet=349 nocom=277 randcom=282 tarmac=276 vain=315 when2com=454 when2com_no_hcom=429 who2com=383"
   [shapes]="allnorm=108 auxattend=119 catall=126 commnet=123 mvcnn=117 nocom=101 randcom=108 tarmac=117 vain=116 when2com=190 when2com_no_hcom=164 who2com=181"
 )
+resolved=$("$mapsim" bench --preset "$preset" --print-config)
+# The preset's own seed first, so that --seeds 1 is the grid of one seed as before.
+seed_list=("$(sed -n 's/^seed: //p' <<< "$resolved")")
+for ((s = 1; s < seeds; s++)); do seed_list+=("$s"); done
+# The methods whose reference variant differs from the paper's; a binary without --variant has none.
+reference_methods() {  # CASE
+  chosen "$variants" reference || return 0
+  "$mapsim" bench --split "$1" --print-methods --variant reference 2>/dev/null ||
+    log "$1: this mapsim has no bench --variant; no reference-variant runs" >&2
+}
 grid=()
 for c in "${cases[@]}"; do
   declare -A weight=()
@@ -121,18 +156,27 @@ for c in "${cases[@]}"; do
     weight[${pair%=*}]=${pair#*=}
     [ "${pair#*=}" -le "$most" ] || most=${pair#*=}
   done
-  methods=$("$mapsim" bench --split "$c" --print-methods)
-  for m in $methods; do grid+=("$c-$m|${weight[$m]:-$most}|$c|$m|"); done
+  paper_methods=
+  chosen "$variants" paper && paper_methods=$("$mapsim" bench --split "$c" --print-methods)
+  reference=$(reference_methods "$c")
+  for seed in "${seed_list[@]}"; do
+    for m in $paper_methods; do
+      chosen "$only_methods" "$m" && grid+=("$c-$m-s$seed|${weight[$m]:-$most}|$c|$m|seed: $seed\n")
+    done
+    for m in $reference; do
+      chosen "$only_methods" "$m" &&
+        grid+=("$c-$m-ref-s$seed|${weight[$m]:-$most}|$c|$m|seed: $seed\nvariant: reference\n")
+    done
+  done
   unset weight
 done
 # The sweeps on the 3D-shape case, as the paper's ("Query and key size"), coarse points first, so
 # that a grid stopped part-way already has both ends of each curve. The query-size sweep at K = 16;
 # the key-size sweep at Q = 32 (its K = 16 point is the other's). The point of the preset's own Q and
-# K is the shapes table's When2com run (shapes-when2com), so it is not trained again (the report takes
-# it from there).
+# K is the shapes table's When2com run (shapes-when2com-s<seed>), so it is not trained again (the
+# report takes it from there). Paper variant only, When2com only.
 # At the cpu preset the sweep points train half the table's steps, so that the whole grid fits 3 hours
 # on 2 cores (docs/results/README.md); the preset's point is then a sweep run of its own.
-resolved=$("$mapsim" bench --preset "$preset" --print-config)
 preset_point=q$(sed -n 's/^query_size: //p' <<< "$resolved")-k$(sed -n 's/^key_size: //p' <<< "$resolved")
 sweep_keys=
 sweep_weight=190  # the shapes table's When2com's: the same steps
@@ -142,11 +186,15 @@ if [ "$preset" = cpu ]; then
   preset_point=
 fi
 sweep=(q1-k16 q128-k16 q32-k16 q32-k1024 q8-k16 q32-k64 q2-k16 q32-k256 q64-k16 q4-k16 q16-k16)
-for point in "${sweep[@]}"; do
-  [ "$point" != "$preset_point" ] || continue
-  [[ "$point" =~ ^q([0-9]+)-k([0-9]+)$ ]]
-  grid+=("shapes-$point|$sweep_weight|shapes|when2com|query_size: ${BASH_REMATCH[1]}\nkey_size: ${BASH_REMATCH[2]}\n$sweep_keys")
-done
+if chosen "$only_cases" shapes && chosen "$only_methods" when2com && chosen "$variants" paper; then
+  for seed in "${seed_list[@]}"; do
+    for point in "${sweep[@]}"; do
+      [ "$point" != "$preset_point" ] || continue
+      [[ "$point" =~ ^q([0-9]+)-k([0-9]+)$ ]]
+      grid+=("shapes-$point-s$seed|$sweep_weight|shapes|when2com|seed: $seed\nquery_size: ${BASH_REMATCH[1]}\nkey_size: ${BASH_REMATCH[2]}\n$sweep_keys")
+    done
+  done
+fi
 
 # Longest first, each to the least loaded share (the lowest index on a tie); equal weights keep the
 # grid's order. Runs already done are dealt too, so a rerun with the same K deals the same way.
@@ -166,10 +214,8 @@ for i in "${mine[@]}"; do
   [ -f "$out/runs/$name/results.json" ] && continue
   args=(bench --data "$out/data/$case" --split "$case" --methods "$methods" --preset "$preset" --out "$out/runs/$name"
         --threads "$threads" --resume --quiet)
-  if [ -n "$keys" ]; then
-    printf "$keys" > "$out/configs/$name.yaml"
-    args+=(--config "$out/configs/$name.yaml")
-  fi
+  printf "$keys" > "$out/configs/$name.yaml"
+  args+=(--config "$out/configs/$name.yaml")
   log "bench $name ($methods)"
   timed "bench $name" "$mapsim" "${args[@]}"
 done

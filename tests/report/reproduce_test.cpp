@@ -1,11 +1,13 @@
 // scripts/reproduce.sh at the smoke preset: the whole grid in one process, and split over two shares
 // running at the same time (--jobs 2, the default on two cores), give the same datasets and the same
-// figures, and a report.
+// figures, and a report; a cut-down grid (--cases, --methods) makes every seed's and variant's runs.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
 #include <cstdlib>
 #include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
 #include <string>
 
 #include "mapsim/common/io.hpp"
@@ -34,20 +36,22 @@ int shell(const std::string& command) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
+// Runs the script at the smoke preset into dir/out with `flags`; "" on success, else its log.
+std::string reproduce(const fs::path& dir, const std::string& out, const std::string& flags) {
+  const std::string script = (test::source_dir() / "scripts/reproduce.sh").string();
+  const std::string log = (dir / (out + ".log")).string();
+  const std::string command = "'" + script + "' --preset smoke --threads 1 " + flags + " --mapsim '" MAPSIM_BINARY
+                              "' --out '" + (dir / out).string() + "' > '" + log + "' 2>&1";
+  return shell(command) == 0 ? std::string() : read_text(log);  // the log where it failed
+}
+
 TEST(Reproduce, TwoSharesGiveTheFiguresOfOneRun) {
   if (!MAPSIM_WITH_BENCHMARK) GTEST_SKIP() << "built with MAPSIM_WITH_BENCHMARK=OFF: no mapsim bench";
   TempDir dir;
-  const std::string script = (test::source_dir() / "scripts/reproduce.sh").string();
-  const auto run = [&](const std::string& out, const std::string& jobs) {
-    const std::string log = (dir / (out + ".log")).string();
-    const std::string command = "'" + script + "' --preset smoke --threads 1 --jobs " + jobs +
-                                " --mapsim '" MAPSIM_BINARY "' --out '" + (dir / out).string() + "' > '" + log +
-                                "' 2>&1";
-    return shell(command) == 0 ? std::string() : read_text(log);  // the log where it failed
-  };
-  ASSERT_EQ(run("whole", "1"), "");
+  // The paper variant only: the reference runs would add a third to a test that CI runs twice.
+  ASSERT_EQ(reproduce(dir, "whole", "--variants paper --jobs 1"), "");
   // Share 0 runs its half, then waits for share 1 and writes the report.
-  ASSERT_EQ(run("split", "2"), "");
+  ASSERT_EQ(reproduce(dir, "split", "--variants paper --jobs 2"), "");
 
   for (const char* c : {"srms", "mrms", "mrmps", "shapes"}) {
     EXPECT_EQ(shell("diff -r '" + (dir / "whole/data" / c).string() + "' '" +
@@ -60,15 +64,15 @@ TEST(Reproduce, TwoSharesGiveTheFiguresOfOneRun) {
   // sizes and three more key sizes, less the preset's own (Q = 8, K = 16): the shapes table's When2com
   // (shapes-when2com) is that point, and the report takes it from there.
   EXPECT_EQ(whole.size(), 3 * 11 + 12 + 10u);
-  EXPECT_EQ(whole["mrms-when2com"].size(), 1u);
-  EXPECT_FALSE(whole.contains("shapes-q8-k16"));
+  EXPECT_EQ(whole["mrms-when2com-s1337"].size(), 1u);
+  EXPECT_FALSE(whole.contains("shapes-q8-k16-s1337"));
   const std::string tables = read_text(dir / "whole/report/tables.md");
   // The report makes one table of each case's runs: one run per case in its list, then the sweep points.
   for (const char* c : {"srms", "mrms", "mrmps"})
-    EXPECT_NE(tables.find((dir / "whole/runs").string() + "/{" + c + "-allnorm, " + c + "-nocom, "),
+    EXPECT_NE(tables.find((dir / "whole/runs").string() + "/{" + c + "-allnorm-s1337, " + c + "-nocom-s1337, "),
               std::string::npos)
         << c;
-  EXPECT_NE(tables.find("| 8 | " + (dir / "whole/runs").string() + "/{shapes-allnorm, shapes-nocom, "),
+  EXPECT_NE(tables.find("| 8 | " + (dir / "whole/runs").string() + "/{shapes-allnorm-s1337, shapes-nocom-s1337, "),
             std::string::npos)
       << tables;
   EXPECT_NE(tables.find("| 14 | "), std::string::npos);
@@ -83,6 +87,33 @@ TEST(Reproduce, TwoSharesGiveTheFiguresOfOneRun) {
   EXPECT_EQ(split_tables, read_text(dir / "whole/report/tables.md"));
   EXPECT_TRUE(fs::exists(dir / "split/report/index.html"));
   EXPECT_TRUE(fs::exists(dir / "split/timings.tsv"));
+}
+
+TEST(Reproduce, EverySeedAndVariantGetsItsOwnRun) {
+  if (!MAPSIM_WITH_BENCHMARK) GTEST_SKIP() << "built with MAPSIM_WITH_BENCHMARK=OFF: no mapsim bench";
+  TempDir dir;
+  ASSERT_EQ(reproduce(dir, "cut", "--cases mrms --methods nocom,when2com --seeds 2 --jobs 2"), "");
+  // The methods whose reference variant differs, as the script asks; none from a binary without it.
+  const std::string listed = (dir / "reference.txt").string();
+  std::set<std::string> expected = {"mrms-nocom-s1337", "mrms-nocom-s1", "mrms-when2com-s1337",
+                                    "mrms-when2com-s1"};
+  if (shell("'" MAPSIM_BINARY "' bench --split mrms --print-methods --variant reference > '" + listed +
+            "' 2>/dev/null") == 0) {
+    std::istringstream methods(read_text(listed));
+    for (std::string m; methods >> m;)
+      if (m == "nocom" || m == "when2com")
+        for (const char* seed : {"1337", "1"}) expected.insert("mrms-" + m + "-ref-s" + seed);
+  } else {
+    EXPECT_NE(read_text(dir / "cut.log").find("no reference-variant runs"), std::string::npos);
+  }
+  std::set<std::string> made;
+  for (const auto& run : fs::directory_iterator(dir / "cut/runs")) made.insert(run.path().filename().string());
+  EXPECT_EQ(made, expected);
+  EXPECT_EQ(read_text(dir / "cut/configs/mrms-when2com-s1.yaml"), "seed: 1\n");
+  if (expected.count("mrms-when2com-ref-s1"))
+    EXPECT_EQ(read_text(dir / "cut/configs/mrms-when2com-ref-s1.yaml"), "seed: 1\nvariant: reference\n");
+  const nlohmann::json runs = figures(dir / "cut/runs");
+  EXPECT_NE(runs["mrms-when2com-s1"], runs["mrms-when2com-s1337"]) << "the seed changes the figures";
 }
 
 }  // namespace
