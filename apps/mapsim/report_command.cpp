@@ -19,6 +19,7 @@ void run_report(const ReportFlags& f) {
   options.runs.assign(f.runs.begin(), f.runs.end());
   options.out = f.out;
   const report::ReportSummary summary = report::write_report(options);
+  for (const std::string& relation : summary.relations) std::printf("relation: %s\n", relation.c_str());
   for (const std::string& note : summary.notes) std::printf("note: %s\n", note.c_str());
   std::printf("report in %s (%zu files): open %s\n", summary.out.c_str(), summary.files.size(),
               (summary.out / "index.html").c_str());

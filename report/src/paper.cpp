@@ -86,6 +86,10 @@ std::string paper_name(const std::string& method) {
   return method;
 }
 
+std::string row_name(const MethodFigures& m) {
+  return paper_name(m.name) + (m.reference() ? " (reference code)" : "");
+}
+
 int paper_rank(const std::string& case_name, const std::string& method) {
   return case_name == "shapes" ? rank_in(kShapesOrder, method) : rank_in(kSegmentationOrder, method);
 }
@@ -94,7 +98,8 @@ std::vector<const MethodFigures*> methods_in_paper_order(const BenchRun& run) {
   std::vector<const MethodFigures*> methods;
   for (const MethodFigures& m : run.methods) methods.push_back(&m);
   std::stable_sort(methods.begin(), methods.end(), [&](const MethodFigures* a, const MethodFigures* b) {
-    return paper_rank(run.case_name, a->name) < paper_rank(run.case_name, b->name);
+    return std::pair(paper_rank(run.case_name, a->name), a->reference()) <
+           std::pair(paper_rank(run.case_name, b->name), b->reference());
   });
   return methods;
 }

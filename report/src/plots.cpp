@@ -24,6 +24,12 @@ std::vector<Measure> measures(bool segmentation) {
           {"accuracy (normal)", &MethodFigures::accuracy_normal}};
 }
 
+// The error bar of a figure in percent: its standard deviation over the seeds, 0 with one seed.
+double error_of(const MethodFigures& m, double MethodFigures::*field) {
+  const double spread = seed_spread(m, [field](const MethodFigures& x) { return x.*field; });
+  return std::isnan(spread) ? 0 : 100 * spread;
+}
+
 }  // namespace
 
 std::string bandwidth_plot(const BenchRun& run, std::string& note) {
@@ -40,11 +46,11 @@ std::string bandwidth_plot(const BenchRun& run, std::string& note) {
       const double v = m->*ms[k].field;
       if (std::isnan(v) || std::isnan(m->mbpf)) continue;
       if (m->mbpf > 0) {
-        series.points.push_back(
-            {m->mbpf, 100 * v, k == 0 ? paper_name(m->name) : ""});  // one label per method
+        series.points.push_back({m->mbpf, 100 * v, k == 0 ? row_name(*m) : "",  // one label per method
+                                 error_of(*m, ms[k].field)});
         ++points;
       } else {  // no communication: a level to compare with, not a point on a log axis
-        plot.add(ReferenceLine{100 * v, fmt::format("{}, {} (0 MBpf)", paper_name(m->name), ms[k].name),
+        plot.add(ReferenceLine{100 * v, fmt::format("{}, {} (0 MBpf)", row_name(*m), ms[k].name),
                                static_cast<int>(k)});
       }
     }
@@ -78,8 +84,8 @@ std::string sweep_plot(const std::vector<BenchRun>& runs, const Sweep& sweep, st
     for (size_t i : sweep.runs) {
       const MethodFigures* w = runs[i].method("when2com");
       if (!w || std::isnan(w->*m.field)) continue;
-      series.points.push_back(
-          {static_cast<double>(setting_value(runs[i], sweep.setting)), 100 * (w->*m.field), ""});
+      series.points.push_back({static_cast<double>(setting_value(runs[i], sweep.setting)), 100 * (w->*m.field),
+                               "", error_of(*w, m.field)});
       ++points;
     }
     plot.add(std::move(series));
@@ -96,7 +102,7 @@ std::string selection_plot(const BenchRun& run, std::string& note) {
   std::vector<BarGroup> groups;
   for (const MethodFigures* m : methods_in_paper_order(run))
     if (!std::isnan(m->when2com_acc) || !std::isnan(m->grouping_acc))
-      groups.push_back({paper_name(m->name), {100 * m->when2com_acc, 100 * m->grouping_acc}});
+      groups.push_back({row_name(*m), {100 * m->when2com_acc, 100 * m->grouping_acc}});
   if (groups.empty()) {
     note =
         fmt::format("{}: no method reports WhenToCom or grouping accuracy; no bar chart", run.label());

@@ -4,6 +4,7 @@
 #include <fmt/ranges.h>
 
 #include <algorithm>
+#include <cmath>
 #include <functional>
 #include <nlohmann/json.hpp>
 
@@ -12,6 +13,7 @@
 #include "mapsim/report/graph_figure.hpp"
 #include "mapsim/report/paper.hpp"
 #include "mapsim/report/plots.hpp"
+#include "mapsim/report/relations.hpp"
 #include "mapsim/report/run.hpp"
 #include "mapsim/report/svg.hpp"
 #include "mapsim/report/sweep.hpp"
@@ -31,6 +33,41 @@ std::string file_part(std::string s) {
 
 std::vector<uint8_t> bytes_of(const std::string& text) { return {text.begin(), text.end()}; }
 
+// Each seed's own figures of a run: [{"seed", "parts", "methods": {key: {figure: value or null}}}].
+nlohmann::json seeds_json(const BenchRun& run) {
+  nlohmann::json seeds = nlohmann::json::array();
+  for (const BenchRun& s : run.seed_runs) {
+    nlohmann::json methods = nlohmann::json::object(), parts = nlohmann::json::array();
+    for (const MethodFigures& m : s.methods) {
+      nlohmann::json& figures = methods[method_key(m)] = nlohmann::json::object();
+      for (const auto& [key, field] : figure_fields())
+        figures[key] = std::isnan(m.*field) ? nlohmann::json(nullptr) : nlohmann::json(m.*field);
+    }
+    for (const fs::path& part : s.parts) parts.push_back(part.string());
+    seeds.push_back({{"seed", s.seed}, {"parts", parts}, {"methods", methods}});
+  }
+  return seeds;
+}
+
+// Every verdict: [{"case", "variant", "relation", "mean", "holds", "measured", "failing"}].
+nlohmann::json relations_json(const std::vector<CaseVerdicts>& verdicts) {
+  const auto text = [](Verdict v) {
+    return v == Verdict::kHolds ? "holds" : v == Verdict::kFails ? "fails" : "not measured";
+  };
+  nlohmann::json all = nlohmann::json::array();
+  for (const CaseVerdicts& c : verdicts)
+    for (const RelationVerdict& v : c.relations)
+      all.push_back({{"case", c.case_name},
+                     {"variant", c.variant},
+                     {"relation", v.relation->text},
+                     {"mean", text(v.mean)},
+                     {"holds", v.holds},
+                     {"measured", v.measured},
+                     {"seeds", c.seeds},
+                     {"failing", v.failing}});
+  return all;
+}
+
 // Collects the report's files, its page and its Markdown tables while the sections are made.
 class Builder {
  public:
@@ -41,6 +78,13 @@ class Builder {
     html_ += "<h2>Results</h2>\n";
     markdown_ += "## Results\n\n";
     for (const Table& t : result_tables(runs_)) add_table(t);
+  }
+
+  void relations() {
+    html_ += "<h2>The paper's relations</h2>\n";
+    markdown_ += "## The paper's relations\n\n";
+    verdicts_ = evaluate_relations(runs_);
+    for (const Table& t : relation_tables(runs_, verdicts_)) add_table(t);
   }
 
   void bandwidth_plots() {
@@ -101,9 +145,9 @@ class Builder {
       std::vector<std::string> without_file, without_matrix;
       std::string missing_image;
       for (const MethodFigures* m : methods_in_paper_order(run)) {
-        const auto it = run.selections.find(m->name);
+        const auto it = run.selections.find(method_key(*m));
         if (it == run.selections.end()) {
-          without_file.push_back(paper_name(m->name));
+          without_file.push_back(row_name(*m));
           continue;
         }
         const Selections& s = it->second;
@@ -113,13 +157,13 @@ class Builder {
           const GraphFigure figure =
               draw_graph_figure(frame, s.agents, run.dataset,
                                 fmt::format("{} {}, test frame {}", case_label(run.case_name),
-                                            paper_name(m->name), frame.frame));
+                                            row_name(*m), frame.frame));
           if (!figure.images_read && missing_image.empty()) missing_image = figure.missing;
-          add_figure(fmt::format("graphs/{}-{}-{}.png", run.case_name, file_part(m->name), ++k), figure.png,
-                     fmt::format("{} {}, test frame {}{}", case_label(run.case_name), paper_name(m->name),
+          add_figure(fmt::format("graphs/{}-{}-{}.png", run.case_name, file_part(method_key(*m)), ++k), figure.png,
+                     fmt::format("{} {}, test frame {}{}", case_label(run.case_name), row_name(*m),
                                  frame.frame, figure.images_read ? "" : " (matrix only)"));
         }
-        if (k == 0) without_matrix.push_back(paper_name(m->name));
+        if (k == 0) without_matrix.push_back(row_name(*m));
       }
       const auto names = [](const std::vector<std::string>& v) {
         return fmt::format("{}", fmt::join(v, ", "));
@@ -150,7 +194,7 @@ class Builder {
     nlohmann::json inputs = nlohmann::json::array();
     for (const BenchRun& r : runs_) {
       nlohmann::json methods = nlohmann::json::array(), selections = nlohmann::json::array();
-      for (const MethodFigures& m : r.methods) methods.push_back(m.name);
+      for (const MethodFigures& m : r.methods) methods.push_back(method_key(m));
       for (const auto& [name, s] : r.selections)  // relative to dir, also for another part's
         selections.push_back(s.path.lexically_relative(r.dir).generic_string());
       nlohmann::json parts = nlohmann::json::array();
@@ -163,7 +207,8 @@ class Builder {
                         {"query_size", r.query_size},
                         {"key_size", r.key_size},
                         {"methods", methods},
-                        {"selections", selections}});
+                        {"selections", selections},
+                        {"seeds", seeds_json(r)}});
     }
     nlohmann::json written = nlohmann::json::array();
     for (const OutputFile& f : files_) written.push_back(f.path);
@@ -172,12 +217,14 @@ class Builder {
                                    {"out", out.string()},
                                    {"inputs", inputs},
                                    {"files", written},
-                                   {"notes", notes_}};
+                                   {"notes", notes_},
+                                   {"relations", relations_json(verdicts_)}};
     files_.push_back({"report.json", bytes_of(report.dump(2) + "\n")});
 
     summary.out = out;
     for (const OutputFile& f : files_) summary.files.push_back(f.path);
     summary.notes = notes_;
+    summary.relations = relation_lines(verdicts_);
     return std::move(files_);
   }
 
@@ -218,6 +265,7 @@ class Builder {
   std::vector<OutputFile> files_;
   std::string html_, markdown_;
   std::vector<std::string> notes_;
+  std::vector<CaseVerdicts> verdicts_;
   int images_ = 0;
 };
 
@@ -231,11 +279,12 @@ ReportSummary write_report(const ReportOptions& options) {
 
   std::vector<BenchRun> runs;
   for (const fs::path& dir : options.runs) runs.push_back(load_run(dir));
-  runs = merge_parts(std::move(runs));
+  runs = average_seeds(merge_parts(std::move(runs)));
   check_report_dir(out);
 
   Builder builder(runs);
   builder.tables();
+  builder.relations();
   builder.bandwidth_plots();
   builder.selection_plots();
   builder.sweeps();

@@ -126,26 +126,11 @@ class Fields {
   std::string where_;
 };
 
-// results.json's figures of a method, by key.
-constexpr std::pair<const char*, double MethodFigures::*> kFigures[] = {
-    {"miou_noisy", &MethodFigures::miou_noisy},
-    {"miou_normal", &MethodFigures::miou_normal},
-    {"miou_avg", &MethodFigures::miou_avg},
-    {"accuracy", &MethodFigures::accuracy},
-    {"accuracy_normal", &MethodFigures::accuracy_normal},
-    {"links", &MethodFigures::links},
-    {"mbpf", &MethodFigures::mbpf},
-    {"when2com_acc", &MethodFigures::when2com_acc},
-    {"grouping_acc", &MethodFigures::grouping_acc},
-    {"row_spread", &MethodFigures::row_spread},
-    {"train_images_per_s", &MethodFigures::train_images_per_s},
-    {"train_seconds", &MethodFigures::train_seconds}};
-
 MethodFigures read_method(const std::string& name, const json& j, const fs::path& file) {
   const Fields f(j, file, "methods." + name);
   MethodFigures m;
   m.name = name;
-  for (const auto& [key, field] : kFigures) m.*field = f.number(key);
+  for (const auto& [key, field] : figure_fields()) m.*field = f.number(key);
   m.class_iou_noisy = f.numbers("class_iou_noisy");
   m.class_iou_normal = f.numbers("class_iou_normal");
   m.noisy_by_degradation = f.named_numbers("noisy_by_degradation");
@@ -216,6 +201,70 @@ std::string canonical(const std::string& value) {
   return value;
 }
 
+// Whether two runs are of one table but for their seeds and methods.
+bool same_table(const BenchRun& a, const BenchRun& b) {
+  if (a.case_name != b.case_name || a.dataset.lexically_normal() != b.dataset.lexically_normal() ||
+      a.settings != b.settings || a.classes != b.classes)
+    return false;
+  return a.num_agents == 0 || b.num_agents == 0 || a.num_agents == b.num_agents;
+}
+
+// The mean of the known (not NaN) values; NaN when none is.
+double mean_of(const std::vector<double>& values) {
+  double sum = 0;
+  int n = 0;
+  for (double v : values)
+    if (!std::isnan(v)) sum += v, ++n;
+  return n > 0 ? sum / n : kUnknown;
+}
+
+// One method's figures over seeds: each the mean of the seeds that know it, per class and per kind too.
+MethodFigures mean_figures(std::vector<MethodFigures> per_seed) {
+  MethodFigures m = per_seed.front();
+  const auto mean = [&](const std::function<double(const MethodFigures&)>& get) {
+    std::vector<double> values;
+    for (const MethodFigures& s : per_seed) values.push_back(get(s));
+    return mean_of(values);
+  };
+  for (const auto& [key, field] : figure_fields()) m.*field = mean([f = field](const MethodFigures& s) { return s.*f; });
+  const auto at = [](const std::vector<double>& v, size_t c) { return c < v.size() ? v[c] : kUnknown; };
+  for (std::vector<double> MethodFigures::*list : {&MethodFigures::class_iou_noisy, &MethodFigures::class_iou_normal}) {
+    size_t n = 0;
+    for (const MethodFigures& s : per_seed) n = std::max(n, (s.*list).size());
+    (m.*list).assign(n, kUnknown);
+    for (size_t c = 0; c < n; ++c) (m.*list)[c] = mean([&](const MethodFigures& s) { return at(s.*list, c); });
+  }
+  for (const MethodFigures& s : per_seed)
+    for (const auto& [kind, v] : s.noisy_by_degradation)
+      m.noisy_by_degradation[kind] = mean([&, k = kind](const MethodFigures& x) {
+        const auto it = x.noisy_by_degradation.find(k);
+        return it == x.noisy_by_degradation.end() ? kUnknown : it->second;
+      });
+  m.seeds = std::move(per_seed);
+  return m;
+}
+
+// The runs of one table, one per seed, as one run of their means.
+BenchRun average(std::vector<BenchRun> per_seed) {
+  BenchRun run = per_seed.front();
+  run.parts.clear();
+  run.methods.clear();
+  for (const BenchRun& s : per_seed) {
+    run.parts.insert(run.parts.end(), s.parts.begin(), s.parts.end());
+    if (run.num_agents == 0) run.num_agents = s.num_agents;
+    for (const MethodFigures& m : s.methods)
+      if (!run.method(m.name, m.variant)) run.methods.push_back(m);
+  }
+  for (MethodFigures& m : run.methods) {
+    std::vector<MethodFigures> figures;
+    for (const BenchRun& s : per_seed)
+      if (const MethodFigures* f = s.method(m.name, m.variant)) figures.push_back(*f);
+    m = mean_figures(std::move(figures));
+  }
+  run.seed_runs = std::move(per_seed);
+  return run;
+}
+
 int agents_in_dataset(const fs::path& dataset) {
   const fs::path meta = dataset / "meta.json";
   std::error_code ec;
@@ -227,9 +276,30 @@ int agents_in_dataset(const fs::path& dataset) {
 
 }  // namespace
 
-const MethodFigures* BenchRun::method(const std::string& name) const {
+std::string method_key(const MethodFigures& m) { return m.reference() ? m.name + "@reference" : m.name; }
+
+const std::vector<FigureField>& figure_fields() {
+  static const std::vector<FigureField> kFields = {
+      {"miou_noisy", &MethodFigures::miou_noisy},
+      {"miou_normal", &MethodFigures::miou_normal},
+      {"miou_avg", &MethodFigures::miou_avg},
+      {"accuracy", &MethodFigures::accuracy},
+      {"accuracy_normal", &MethodFigures::accuracy_normal},
+      {"links", &MethodFigures::links},
+      {"mbpf", &MethodFigures::mbpf},
+      {"when2com_acc", &MethodFigures::when2com_acc},
+      {"grouping_acc", &MethodFigures::grouping_acc},
+      {"grouping_chance", &MethodFigures::grouping_chance},
+      {"row_spread", &MethodFigures::row_spread},
+      {"val_last_quarter_range", &MethodFigures::val_last_quarter_range},
+      {"train_images_per_s", &MethodFigures::train_images_per_s},
+      {"train_seconds", &MethodFigures::train_seconds}};
+  return kFields;
+}
+
+const MethodFigures* BenchRun::method(const std::string& name, const std::string& of_variant) const {
   for (const MethodFigures& m : methods)
-    if (m.name == name) return &m;
+    if (m.name == name && m.variant == of_variant) return &m;
   return nullptr;
 }
 
@@ -277,8 +347,14 @@ BenchRun load_run(const fs::path& dir) {
   run.output_stride = f.integer("output_stride");
   run.width = f.number("width");
   run.classes = f.texts("classes", false);
+  if (f.has("variant")) run.variant = f.text("variant", true);
+  if (run.variant != "paper" && run.variant != "reference")
+    f.fail("variant", fmt::format("'{}' is not paper or reference", run.variant));
   if (!f.has("methods") || !f.at("methods").is_object()) f.fail("methods", "expected an object of methods");
-  for (const auto& [name, m] : f.at("methods").items()) run.methods.push_back(read_method(name, m, results));
+  for (const auto& [name, m] : f.at("methods").items()) {
+    run.methods.push_back(read_method(name, m, results));
+    run.methods.back().variant = run.variant;
+  }
 
   // Settings: config.yaml's, else what results.json says of them.
   const fs::path config = dir / "config.yaml";
@@ -295,6 +371,10 @@ BenchRun load_run(const fs::path& dir) {
        std::to_string(run.query_size));
   fill("key_size", run.key_size > 0, std::to_string(run.key_size));
   for (auto& [key, value] : run.settings) value = canonical(value);
+  // The seed and the variant tell runs of one table apart; they are not settings of it.
+  if (const auto seed = run.settings.find("seed"); seed != run.settings.end()) run.seed = seed->second;
+  run.settings.erase("seed");
+  run.settings.erase("variant");
   // An older results.json without query_size/key_size: config.yaml knows them.
   const auto setting = [&](const char* key) -> long long {
     const auto it = run.settings.find(key);
@@ -312,7 +392,7 @@ BenchRun load_run(const fs::path& dir) {
 
   for (const MethodFigures& m : run.methods) {
     const fs::path path = dir / m.name / "selections.json";
-    if (fs::is_regular_file(path, ec)) run.selections.emplace(m.name, read_selections(path));
+    if (fs::is_regular_file(path, ec)) run.selections.emplace(method_key(m), read_selections(path));
   }
 
   // N: from any selections.json, else the dataset's meta.json, else a fully connected method's links.
@@ -326,12 +406,9 @@ BenchRun load_run(const fs::path& dir) {
 
 std::vector<BenchRun> merge_parts(std::vector<BenchRun> runs) {
   const auto one_table = [](const BenchRun& a, const BenchRun& b) {
-    if (a.case_name != b.case_name || a.dataset.lexically_normal() != b.dataset.lexically_normal() ||
-        a.settings != b.settings || a.classes != b.classes)
-      return false;
-    if (a.num_agents != 0 && b.num_agents != 0 && a.num_agents != b.num_agents) return false;
+    if (!same_table(a, b) || a.seed != b.seed) return false;
     for (const MethodFigures& m : b.methods)
-      if (a.method(m.name)) return false;
+      if (a.method(m.name, m.variant)) return false;
     return true;
   };
   std::vector<BenchRun> merged;
@@ -348,6 +425,32 @@ std::vector<BenchRun> merge_parts(std::vector<BenchRun> runs) {
     if (whole->num_agents == 0) whole->num_agents = run.num_agents;  // a part without CatAll may not know N
   }
   return merged;
+}
+
+std::vector<BenchRun> average_seeds(std::vector<BenchRun> runs) {
+  std::vector<std::vector<BenchRun>> groups;
+  for (BenchRun& run : runs) {
+    auto group = std::find_if(groups.begin(), groups.end(), [&](const std::vector<BenchRun>& g) {
+      return same_table(g.front(), run) &&
+             std::none_of(g.begin(), g.end(), [&](const BenchRun& r) { return r.seed == run.seed; });
+    });
+    if (group == groups.end()) group = groups.emplace(groups.end());
+    group->push_back(std::move(run));
+  }
+  std::vector<BenchRun> averaged;
+  for (std::vector<BenchRun>& g : groups) averaged.push_back(average(std::move(g)));
+  return averaged;
+}
+
+double seed_spread(const MethodFigures& m, const std::function<double(const MethodFigures&)>& get) {
+  std::vector<double> values;
+  for (const MethodFigures& s : m.seeds)
+    if (const double v = get(s); !std::isnan(v)) values.push_back(v);
+  if (values.size() < 2) return kUnknown;
+  const double mean = mean_of(values);
+  double squares = 0;
+  for (double v : values) squares += (v - mean) * (v - mean);
+  return std::sqrt(squares / static_cast<double>(values.size() - 1));
 }
 
 }  // namespace mapsim::report

@@ -196,6 +196,8 @@ std::string SvgPlot::render() const {
       if (drawable(x_.scale, p.x) && drawable(y_.scale, p.y)) {
         xs.push_back(p.x);
         ys.push_back(p.y);
+        if (p.error > 0 && drawable(y_.scale, p.y - p.error)) ys.push_back(p.y - p.error);
+        if (p.error > 0) ys.push_back(p.y + p.error);
       }
   for (const ReferenceLine& r : references_) ys.push_back(r.y);
   const Range xr = range_of(x_, xs), yr = range_of(y_, ys);
@@ -228,6 +230,14 @@ std::string SvgPlot::render() const {
       const double px = to_pixel(x_.scale, xr, p.x, f.left, f.right),
                    py = to_pixel(y_.scale, yr, p.y, f.bottom, f.top);
       line += fmt::format("{}{:.1f},{:.1f}", line.empty() ? "" : " ", px, py);
+      if (p.error > 0 && drawable(y_.scale, p.y - p.error)) {  // ± the spread, capped at both ends
+        const double lo = to_pixel(y_.scale, yr, p.y - p.error, f.bottom, f.top),
+                     hi = to_pixel(y_.scale, yr, p.y + p.error, f.bottom, f.top);
+        marks += fmt::format(
+            "<path class=\"error-bar\" d=\"M{0:.1f},{1:.1f}V{2:.1f}M{3:.1f},{1:.1f}H{4:.1f}M{3:.1f},{2:.1f}H{4:.1f}\" "
+            "stroke=\"{5}\" fill=\"none\"/>\n",
+            px, lo, hi, px - 4, px + 4, colour(i));
+      }
       marks += fmt::format(
           "<circle class=\"point\" cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"4.5\"><title>{}</title></circle>\n", px,
           py,

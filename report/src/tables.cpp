@@ -1,6 +1,7 @@
 #include "mapsim/report/tables.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <cmath>
@@ -20,15 +21,24 @@ std::string pair_cell(const std::string& a, const std::string& b) {
   return a == "-" && b == "-" ? "-" : a + " / " + b;
 }
 std::string count_cell(long long v) { return v > 0 ? std::to_string(v) : "-"; }
+std::string seeds_cell(const BenchRun& run) {
+  std::vector<std::string> seeds;
+  for (const BenchRun& s : run.seed_runs)
+    if (!s.seed.empty()) seeds.push_back(s.seed);
+  return seeds.empty() ? "-" : fmt::format("{}", fmt::join(seeds, ", "));
+}
 
-// The methods of `runs`, in the paper's row order of `case_name`, unknown names last by name.
-std::vector<std::string> row_order(const std::vector<const BenchRun*>& runs, const std::string& case_name) {
-  std::set<std::string> names;
+// The (name, variant) of the methods of `runs`, in the paper's row order of `case_name` (a reference
+// row after its paper row), unknown names last by name.
+using RowKey = std::pair<std::string, std::string>;
+std::vector<RowKey> row_order(const std::vector<const BenchRun*>& runs, const std::string& case_name) {
+  std::set<RowKey> keys;
   for (const BenchRun* r : runs)
-    for (const MethodFigures& m : r->methods) names.insert(m.name);
-  std::vector<std::string> order(names.begin(), names.end());
-  std::stable_sort(order.begin(), order.end(), [&](const std::string& a, const std::string& b) {
-    return paper_rank(case_name, a) < paper_rank(case_name, b);
+    for (const MethodFigures& m : r->methods) keys.insert({m.name, m.variant});
+  std::vector<RowKey> order(keys.begin(), keys.end());
+  std::stable_sort(order.begin(), order.end(), [&](const RowKey& a, const RowKey& b) {
+    return std::pair(paper_rank(case_name, a.first), a.second == "reference") <
+           std::pair(paper_rank(case_name, b.first), b.second == "reference");
   });
   return order;
 }
@@ -39,9 +49,6 @@ bool reports_selection(const BenchRun& run) {
   });
 }
 
-std::string source(const BenchRun& run) {
-  return run.dir == "the paper" ? "the paper (SPEC section 11)" : run.label();
-}
 
 std::string html_cell(const char* tag, const std::string& text) {
   return fmt::format("<{}>{}</{}>", tag, xml_escape(text), tag);
@@ -52,17 +59,19 @@ std::string html_cell(const char* tag, const std::string& text) {
 Table one_run_table(const BenchRun& run, const std::string& title, const std::string& caption,
                     std::vector<std::string> header,
                     const std::function<std::vector<std::string>(const MethodFigures&)>& cells) {
-  Table t{title, caption + "; from " + source(run), std::move(header), {}};
+  Table t{title, caption + "; " + source(run), std::move(header), {}};
   const bool selection = reports_selection(run);
   if (selection) {
     t.header.insert(t.header.end(), {"WhenToCom", "Grouping"});
     t.caption += "; WhenToCom and Grouping accuracy %";
   }
-  for (const std::string& name : row_order({&run}, run.case_name)) {
-    const MethodFigures& m = *run.method(name);
-    std::vector<std::string> row = {paper_name(name)};
+  for (const auto& [name, variant] : row_order({&run}, run.case_name)) {
+    const MethodFigures& m = *run.method(name, variant);
+    std::vector<std::string> row = {row_name(m)};
     for (std::string& c : cells(m)) row.push_back(std::move(c));
-    if (selection) row.insert(row.end(), {percent_cell(m.when2com_acc), percent_cell(m.grouping_acc)});
+    if (selection)
+      row.insert(row.end(), {seed_cell(m, &MethodFigures::when2com_acc, percent_cell),
+                             seed_cell(m, &MethodFigures::grouping_acc, percent_cell)});
     t.rows.push_back(std::move(row));
   }
   return t;
@@ -77,6 +86,27 @@ std::string percent_cell(double fraction) {
 std::string mbpf_cell(double mbpf) {
   if (std::isnan(mbpf)) return "-";
   return mbpf == 0 ? "0" : fmt::format("{:.3g}", mbpf);
+}
+
+std::string seed_cell(const MethodFigures& m, const Figure& figure, std::string (*format)(double)) {
+  const double spread = seed_spread(m, figure);
+  return std::isnan(spread) ? format(figure(m)) : format(figure(m)) + " ± " + format(spread);
+}
+
+std::string seed_cell(const MethodFigures& m, double MethodFigures::*field, std::string (*format)(double)) {
+  return seed_cell(m, [field](const MethodFigures& x) { return x.*field; }, format);
+}
+
+std::string source(const BenchRun& run) {
+  if (run.dir == "the paper") return "from the paper (SPEC section 11)";
+  std::string text = "from " + run.label();
+  if (run.seed_runs.size() > 1) {
+    std::vector<std::string> seeds;
+    for (const BenchRun& s : run.seed_runs) seeds.push_back(s.seed.empty() ? "?" : s.seed);
+    text += fmt::format("; mean ± sample standard deviation over K = {} seeds ({})", seeds.size(),
+                        fmt::join(seeds, ", "));
+  }
+  return text;
 }
 
 Table segmentation_table(const BenchRun* mrms, const BenchRun* mrmps, const std::string& title) {
@@ -98,20 +128,25 @@ Table segmentation_table(const BenchRun* mrms, const BenchRun* mrmps, const std:
       t.header.push_back(c + " WhenToCom");
       t.header.push_back(c + " Grouping");
     }
-    t.caption += (r == runs.front() ? "; from " : ", ") + source(*r);
+    t.caption += "; " + case_label(r->case_name) + " " + source(*r);
   }
   if (std::find(selection.begin(), selection.end(), true) != selection.end())
     t.caption += "; WhenToCom and Grouping accuracy %";
-  for (const std::string& name : row_order(runs, "mrms")) {
-    std::vector<std::string>& row = t.rows.emplace_back(std::vector<std::string>{paper_name(name)});
+  for (const auto& [name, variant] : row_order(runs, "mrms")) {
+    MethodFigures absent;
+    absent.name = name;
+    absent.variant = variant;
+    std::vector<std::string>& row = t.rows.emplace_back(std::vector<std::string>{row_name(absent)});
     for (size_t k = 0; k < runs.size(); ++k) {
-      const MethodFigures absent;
-      const MethodFigures* m = runs[k]->method(name);
+      const MethodFigures* m = runs[k]->method(name, variant);
       if (!m) m = &absent;
-      row.push_back(pair_cell(mbpf_cell(m->mbpf), links_cell(m->links)));
-      for (double v : {m->miou_noisy, m->miou_normal, m->miou_avg}) row.push_back(percent_cell(v));
+      row.push_back(pair_cell(seed_cell(*m, &MethodFigures::mbpf, mbpf_cell),
+                              seed_cell(*m, &MethodFigures::links, links_cell)));
+      for (auto f : {&MethodFigures::miou_noisy, &MethodFigures::miou_normal, &MethodFigures::miou_avg})
+        row.push_back(seed_cell(*m, f, percent_cell));
       if (selection[k])
-        for (double v : {m->when2com_acc, m->grouping_acc}) row.push_back(percent_cell(v));
+        for (auto f : {&MethodFigures::when2com_acc, &MethodFigures::grouping_acc})
+          row.push_back(seed_cell(*m, f, percent_cell));
     }
   }
   return t;
@@ -123,10 +158,13 @@ Table shapes_table(const BenchRun& run, const std::string& title) {
       "Accuracy % on the degraded agents and on the normal ones; bandwidth as links per agent over "
       "full connectivity (N - 1) / MB per agent per frame",
       {"Model", "Bandwidth (links / MBpf)", "Degraded", "Normal"}, [&](const MethodFigures& m) {
-        double fraction = m.link_fraction;
-        if (std::isnan(fraction) && run.num_agents > 1) fraction = m.links / (run.num_agents - 1);
-        return std::vector<std::string>{pair_cell(fraction_cell(fraction), mbpf_cell(m.mbpf)),
-                                        percent_cell(m.accuracy), percent_cell(m.accuracy_normal)};
+        const auto fraction = [n = run.num_agents](const MethodFigures& x) {
+          return std::isnan(x.link_fraction) && n > 1 ? x.links / (n - 1) : x.link_fraction;
+        };
+        return std::vector<std::string>{
+            pair_cell(seed_cell(m, fraction, fraction_cell), seed_cell(m, &MethodFigures::mbpf, mbpf_cell)),
+            seed_cell(m, &MethodFigures::accuracy, percent_cell),
+            seed_cell(m, &MethodFigures::accuracy_normal, percent_cell)};
       });
 }
 
@@ -136,15 +174,17 @@ Table srms_table(const BenchRun& run, const std::string& title) {
       "mIoU % of the target agent on the test split (Noisy: degraded, Normal: the others, Avg: their "
       "mean); MB per agent per frame",
       {"Model", "MBpf", "Noisy", "Normal", "Avg"}, [](const MethodFigures& m) {
-        return std::vector<std::string>{mbpf_cell(m.mbpf), percent_cell(m.miou_noisy),
-                                        percent_cell(m.miou_normal), percent_cell(m.miou_avg)};
+        return std::vector<std::string>{seed_cell(m, &MethodFigures::mbpf, mbpf_cell),
+                                        seed_cell(m, &MethodFigures::miou_noisy, percent_cell),
+                                        seed_cell(m, &MethodFigures::miou_normal, percent_cell),
+                                        seed_cell(m, &MethodFigures::miou_avg, percent_cell)};
       });
 }
 
 Table class_iou_table(const BenchRun& run, const std::string& title) {
   Table t;
   t.title = title;
-  t.caption = "IoU % per class on the test split, noisy / normal agents (- where a class is absent); from " +
+  t.caption = "IoU % per class on the test split, noisy / normal agents (- where a class is absent); " +
               source(run);
   size_t classes = run.classes.size();
   for (const MethodFigures& m : run.methods)
@@ -155,10 +195,11 @@ Table class_iou_table(const BenchRun& run, const std::string& title) {
   const auto at = [](const std::vector<double>& v, size_t c) { return c < v.size() ? v[c] : kUnknown; };
   for (const MethodFigures* m : methods_in_paper_order(run)) {
     if (m->class_iou_noisy.empty() && m->class_iou_normal.empty()) continue;
-    std::vector<std::string>& row = t.rows.emplace_back(std::vector<std::string>{paper_name(m->name)});
+    std::vector<std::string>& row = t.rows.emplace_back(std::vector<std::string>{row_name(*m)});
     for (size_t c = 0; c < classes; ++c)
-      row.push_back(
-          pair_cell(percent_cell(at(m->class_iou_noisy, c)), percent_cell(at(m->class_iou_normal, c))));
+      row.push_back(pair_cell(
+          seed_cell(*m, [&](const MethodFigures& x) { return at(x.class_iou_noisy, c); }, percent_cell),
+          seed_cell(*m, [&](const MethodFigures& x) { return at(x.class_iou_normal, c); }, percent_cell)));
   }
   return t;
 }
@@ -170,19 +211,24 @@ Table degradation_table(const BenchRun& run, const std::string& title) {
   Table t;
   t.title = title;
   t.caption =
-      fmt::format("{} % of the degraded agents, by how their view was degraded, and of them all; from {}",
+      fmt::format("{} % of the degraded agents, by how their view was degraded, and of them all; {}",
                   run.segmentation() ? "mIoU" : "Accuracy", source(run));
   t.header = {"Model"};
   t.header.insert(t.header.end(), kinds.begin(), kinds.end());
   t.header.push_back("All degraded");
   for (const MethodFigures* m : methods_in_paper_order(run)) {
     if (m->noisy_by_degradation.empty()) continue;
-    std::vector<std::string>& row = t.rows.emplace_back(std::vector<std::string>{paper_name(m->name)});
-    for (const std::string& kind : kinds) {
-      const auto v = m->noisy_by_degradation.find(kind);
-      row.push_back(percent_cell(v == m->noisy_by_degradation.end() ? kUnknown : v->second));
-    }
-    row.push_back(percent_cell(run.segmentation() ? m->miou_noisy : m->accuracy));
+    std::vector<std::string>& row = t.rows.emplace_back(std::vector<std::string>{row_name(*m)});
+    for (const std::string& kind : kinds)
+      row.push_back(seed_cell(
+          *m,
+          [&](const MethodFigures& x) {
+            const auto v = x.noisy_by_degradation.find(kind);
+            return v == x.noisy_by_degradation.end() ? kUnknown : v->second;
+          },
+          percent_cell));
+    row.push_back(seed_cell(*m, run.segmentation() ? &MethodFigures::miou_noisy : &MethodFigures::accuracy,
+                            percent_cell));
   }
   return t;
 }
@@ -191,15 +237,16 @@ Table runs_table(const std::vector<BenchRun>& runs) {
   Table t;
   t.title = "Runs";
   t.caption = "The run folders given, as their results.json and config.yaml describe them (- = not recorded)";
-  t.header = {"#",      "Run folder", "Case", "Input",   "Iterations", "Width",
-              "Stride", "Q",          "K",    "Methods", "Dataset"};
+  t.header = {"#", "Run folder", "Case",    "Input", "Iterations", "Width", "Stride",
+              "Q", "K",          "Methods", "Seeds", "Dataset"};
   for (size_t i = 0; i < runs.size(); ++i) {
     const BenchRun& r = runs[i];
     t.rows.push_back({std::to_string(i + 1), r.label(), case_label(r.case_name),
                       r.input_width > 0 ? fmt::format("{}x{}", r.input_width, r.input_height) : "-",
                       count_cell(r.iterations), std::isnan(r.width) ? "-" : fmt::format("{}", r.width),
                       count_cell(r.output_stride), count_cell(r.query_size), count_cell(r.key_size),
-                      std::to_string(r.methods.size()), r.dataset.empty() ? "-" : r.dataset.string()});
+                      std::to_string(r.methods.size()), seeds_cell(r),
+                      r.dataset.empty() ? "-" : r.dataset.string()});
   }
   return t;
 }
@@ -214,6 +261,10 @@ Table sweep_table(const std::vector<BenchRun>& runs, const Sweep& sweep) {
       "When2com's {} %, WhenToCom and grouping accuracy %, row spread and bandwidth in each run of the sweep "
       "(row spread: mean total-variation distance between two agents' rows of M, 0 to 1)",
       segmentation ? "mIoU" : "accuracy");
+  size_t seeds = 1;
+  for (size_t i : sweep.runs) seeds = std::max(seeds, runs[i].seed_runs.size());
+  if (seeds > 1)
+    t.caption += fmt::format("; each point the mean ± sample standard deviation over its seeds (K = {})", seeds);
   t.header = {sweep.setting == SweptSetting::kQuerySize ? "Q" : "K", "Run folder"};
   if (segmentation)
     t.header.insert(t.header.end(), {"Noisy", "Normal", "Avg"});
@@ -226,13 +277,15 @@ Table sweep_table(const std::vector<BenchRun>& runs, const Sweep& sweep) {
     const MethodFigures* m = r.method("when2com");
     if (!m) m = &absent;
     std::vector<std::string> row = {std::to_string(setting_value(r, sweep.setting)), r.label()};
-    if (segmentation)
-      row.insert(row.end(),
-                 {percent_cell(m->miou_noisy), percent_cell(m->miou_normal), percent_cell(m->miou_avg)});
-    else
-      row.insert(row.end(), {percent_cell(m->accuracy), percent_cell(m->accuracy_normal)});
-    row.insert(row.end(), {percent_cell(m->when2com_acc), percent_cell(m->grouping_acc),
-                           fraction_cell(m->row_spread), pair_cell(mbpf_cell(m->mbpf), links_cell(m->links))});
+    const std::vector<double MethodFigures::*> figures =
+        segmentation ? std::vector{&MethodFigures::miou_noisy, &MethodFigures::miou_normal, &MethodFigures::miou_avg}
+                     : std::vector{&MethodFigures::accuracy, &MethodFigures::accuracy_normal};
+    for (auto f : figures) row.push_back(seed_cell(*m, f, percent_cell));
+    row.insert(row.end(), {seed_cell(*m, &MethodFigures::when2com_acc, percent_cell),
+                           seed_cell(*m, &MethodFigures::grouping_acc, percent_cell),
+                           seed_cell(*m, &MethodFigures::row_spread, fraction_cell),
+                           pair_cell(seed_cell(*m, &MethodFigures::mbpf, mbpf_cell),
+                                     seed_cell(*m, &MethodFigures::links, links_cell))});
     t.rows.push_back(row);
   }
   return t;

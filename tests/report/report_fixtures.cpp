@@ -33,15 +33,15 @@ void write_run(const fs::path& dir, const json& results, const std::string& conf
   write_text_atomic(dir / "log.txt", "fixture\n");
 }
 
-std::string config_yaml(int query_size, int key_size, int iterations) {
+std::string config_yaml(int query_size, int key_size, int iterations, int seed) {
   return fmt::format(
       "# mapsim bench --preset smoke (fixture)\ninput_width: 32\ninput_height: 32\nwidth: "
       "0.125\noutput_stride: 32\n"
-      "batch: 2\niterations: {}\nlearning_rate: 0.001\nseed: 1337\neval_every: 2\ncheckpoint_every: "
+      "batch: 2\niterations: {}\nlearning_rate: 0.001\nseed: {}\neval_every: 2\ncheckpoint_every: "
       "2\nval_frames: 4\n"
       "test_frames: 8\neval_batch: 4\nquery_size: {}\nkey_size: {}\nsrms_query_size: 8\ndelta: "
       "0\nscale_by_sqrt_k: false\n",
-      iterations, query_size, key_size);
+      iterations, seed, query_size, key_size);
 }
 
 void write_selections(const fs::path& dir, const std::string& method, bool with_attention) {

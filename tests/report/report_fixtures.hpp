@@ -21,8 +21,8 @@ json mrms_results();
 // Writes dir/results.json (and dir/config.yaml when `config_yaml` is not empty).
 void write_run(const fs::path& dir, const json& results, const std::string& config_yaml = "");
 
-// A resolved config.yaml as mapsim bench writes it, with the given Q and K.
-std::string config_yaml(int query_size, int key_size, int iterations = 4);
+// A resolved config.yaml as mapsim bench writes it, with the given Q, K and seed.
+std::string config_yaml(int query_size, int key_size, int iterations = 4, int seed = 1337);
 
 // Writes dir/<method>/selections.json with one frame of three agents, agent 1 degraded and linked to
 // agent 2, images "rgb/<agent>.png" relative to the dataset.

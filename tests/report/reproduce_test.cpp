@@ -49,9 +49,9 @@ TEST(Reproduce, TwoSharesGiveTheFiguresOfOneRun) {
   if (!MAPSIM_WITH_BENCHMARK) GTEST_SKIP() << "built with MAPSIM_WITH_BENCHMARK=OFF: no mapsim bench";
   TempDir dir;
   // The paper variant only: the reference runs would add a third to a test that CI runs twice.
-  ASSERT_EQ(reproduce(dir, "whole", "--variants paper --jobs 1"), "");
+  ASSERT_EQ(reproduce(dir.path(), "whole", "--variants paper --jobs 1"), "");
   // Share 0 runs its half, then waits for share 1 and writes the report.
-  ASSERT_EQ(reproduce(dir, "split", "--variants paper --jobs 2"), "");
+  ASSERT_EQ(reproduce(dir.path(), "split", "--variants paper --jobs 2"), "");
 
   for (const char* c : {"srms", "mrms", "mrmps", "shapes"}) {
     EXPECT_EQ(shell("diff -r '" + (dir / "whole/data" / c).string() + "' '" +
@@ -92,7 +92,7 @@ TEST(Reproduce, TwoSharesGiveTheFiguresOfOneRun) {
 TEST(Reproduce, EverySeedAndVariantGetsItsOwnRun) {
   if (!MAPSIM_WITH_BENCHMARK) GTEST_SKIP() << "built with MAPSIM_WITH_BENCHMARK=OFF: no mapsim bench";
   TempDir dir;
-  ASSERT_EQ(reproduce(dir, "cut", "--cases mrms --methods nocom,when2com --seeds 2 --jobs 2"), "");
+  ASSERT_EQ(reproduce(dir.path(), "cut", "--cases mrms --methods nocom,when2com --seeds 2 --jobs 2"), "");
   // The methods whose reference variant differs, as the script asks; none from a binary without it.
   const std::string listed = (dir / "reference.txt").string();
   std::set<std::string> expected = {"mrms-nocom-s1337", "mrms-nocom-s1", "mrms-when2com-s1337",
@@ -110,8 +110,9 @@ TEST(Reproduce, EverySeedAndVariantGetsItsOwnRun) {
   for (const auto& run : fs::directory_iterator(dir / "cut/runs")) made.insert(run.path().filename().string());
   EXPECT_EQ(made, expected);
   EXPECT_EQ(read_text(dir / "cut/configs/mrms-when2com-s1.yaml"), "seed: 1\n");
-  if (expected.count("mrms-when2com-ref-s1"))
+  if (expected.count("mrms-when2com-ref-s1")) {
     EXPECT_EQ(read_text(dir / "cut/configs/mrms-when2com-ref-s1.yaml"), "seed: 1\nvariant: reference\n");
+  }
   const nlohmann::json runs = figures(dir / "cut/runs");
   EXPECT_NE(runs["mrms-when2com-s1"], runs["mrms-when2com-s1337"]) << "the seed changes the figures";
 }

@@ -109,7 +109,7 @@ TEST(ReportTables, OlderResultsWithoutQueryAndKeySizeReadAsUnknown) {
   EXPECT_EQ(runs[0].query_size, 0);
   const Table t = runs_table(runs);
   ASSERT_EQ(t.rows.size(), 1u);
-  EXPECT_EQ(t.rows[0], (Row{"1", (dir / "run").string(), "MRMS", "32x32", "4", "-", "-", "-", "-", "4",
+  EXPECT_EQ(t.rows[0], (Row{"1", (dir / "run").string(), "MRMS", "32x32", "4", "-", "-", "-", "-", "4", "-",
                             "/nonexistent/dataset"}));
 }
 

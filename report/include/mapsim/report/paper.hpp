@@ -11,10 +11,13 @@ namespace mapsim::report {
 // The paper's row name of a benchmark method ("nocom" -> "OccDeg"); an unknown name is returned as is.
 std::string paper_name(const std::string& method);
 
+// A row's name: the paper's, with " (reference code)" for the released code's variant.
+std::string row_name(const MethodFigures& m);
+
 // The method's row in the paper's tables of `case_name`: smaller first; unknown methods sort last.
 int paper_rank(const std::string& case_name, const std::string& method);
 
-// The run's methods in the paper's row order of its case.
+// The run's methods in the paper's row order of its case, each reference-variant row after its paper row.
 std::vector<const MethodFigures*> methods_in_paper_order(const BenchRun& run);
 
 // A case as the tables and plots name it: "mrms" -> "MRMS", "shapes" -> "3D shapes".

@@ -1,7 +1,7 @@
 #pragma once
 // The report's plots of bench runs, as SVG text: bandwidth against accuracy, the query- and key-size
 // curves, and the WhenToCom and grouping accuracies. Each returns "" when there is nothing to draw,
-// with the reason in `note`.
+// with the reason in `note`. Points of runs averaged over seeds carry ± one standard deviation as error bars.
 #include <string>
 #include <vector>
 

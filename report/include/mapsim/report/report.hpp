@@ -17,7 +17,8 @@ struct ReportOptions {
 struct ReportSummary {
   fs::path out;
   std::vector<std::string> files;  // relative to out, report.json last
-  std::vector<std::string> notes;  // what could not be drawn, and why
+  std::vector<std::string> notes;      // what could not be drawn, and why
+  std::vector<std::string> relations;  // each of the paper's relations with its verdicts (relation_lines)
 };
 
 // Reads every run, makes every file in memory, then writes them into a temporary folder beside `out`

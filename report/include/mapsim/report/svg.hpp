@@ -1,6 +1,6 @@
 #pragma once
 // A small SVG plot writer: axes with ticks and labels (linear, log10 or log2), scatter and line series
-// with labelled points, horizontal reference lines, grouped bar charts, and a legend. No plotting
+// with labelled points and error bars, horizontal reference lines, grouped bar charts, and a legend. No plotting
 // library; the output is plain SVG 1.1 that browsers show as an <img>. Each point is one
 // <circle class="point">, each bar one <rect class="bar">.
 #include <string>
@@ -20,6 +20,7 @@ struct Axis {
 struct PlotPoint {
   double x = 0, y = 0;
   std::string label;  // written beside the point; may be empty
+  double error = 0;   // > 0: a vertical bar from y - error to y + error (<path class="error-bar">)
 };
 
 struct PlotSeries {

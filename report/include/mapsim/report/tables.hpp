@@ -1,6 +1,7 @@
 #pragma once
 // The report's tables, laid out like the paper's: MRMS and MRMPS side by side, the 3D-shape table and
 // SRMS. One Table model, written as Markdown (tables.md) and as HTML (index.html).
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -47,5 +48,14 @@ std::string to_html(const Table& table);
 // Cell formats shared with the plots: "-" for NaN.
 std::string percent_cell(double fraction);  // 0.5785 -> "57.85"
 std::string mbpf_cell(double mbpf);         // three significant digits: "2.5", "0.385", "0.000123"
+
+// A figure of a method, in `format`; "mean ± std" (both in `format`) when the method has two or more seeds
+// that know it.
+using Figure = std::function<double(const MethodFigures&)>;
+std::string seed_cell(const MethodFigures& m, const Figure& figure, std::string (*format)(double));
+std::string seed_cell(const MethodFigures& m, double MethodFigures::*field, std::string (*format)(double));
+
+// "from RUN", and over how many seeds where more than one: every table's source line.
+std::string source(const BenchRun& run);
 
 }  // namespace mapsim::report
