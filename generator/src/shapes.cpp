@@ -148,7 +148,8 @@ struct TrialAgent {
   int view = 0;
   int group = 0;     // the triplet
   bool degraded = false;
-  int link = 0;      // the agent holding a clean view of its model: its own index when clean
+  int link = 0;      // the first of its supporters (SPEC's single link): its own index when clean
+  std::vector<int> supporters;  // a degraded view's: both clean views of its model in its triplet
 };
 
 // Three distinct classes, a model of each, three distinct views of each model, one of them degraded;
@@ -171,10 +172,11 @@ std::vector<TrialAgent> draw_trial(const std::vector<std::vector<size_t>>& pool,
     TrialAgent& agent = agents[static_cast<size_t>(a)];
     agent.link = a;
     if (!agent.degraded) continue;
-    for (int b = 0; b < kAgents && agent.link == a; ++b)
+    for (int b = 0; b < kAgents; ++b)
       if (agents[static_cast<size_t>(b)].group == agent.group && !agents[static_cast<size_t>(b)].degraded)
-        agent.link = b;
-    MAPSIM_CHECK(agent.link != a);
+        agent.supporters.push_back(b);
+    MAPSIM_CHECK_EQ(agent.supporters.size(), size_t{kViewsPerTriplet - 1});
+    agent.link = agent.supporters.front();
   }
   return agents;
 }
@@ -282,7 +284,8 @@ double write_trial_unit(const Context& ctx, const Trial& trial, size_t unit) {
                             {"view", agent.view},
                             {"group", agent.group},
                             {"degraded", agent.degraded},
-                            {"link", agent.link}};
+                            {"link", agent.link},
+                            {"supporters", agent.supporters}};
     std::string noise_rgb = rgb;
     if (agent.degraded) {
       const Scene scene = model_scene(model, c.seed);

@@ -168,18 +168,21 @@ TEST_F(ShapesDataset, ExactlyOneViewPerTripletIsDegradedAndOnlyItsNoiseImageDiff
   }
 }
 
-TEST_F(ShapesDataset, DegradedAgentLinksToTheLowerCleanAgentOfItsGroup) {
+TEST_F(ShapesDataset, DegradedAgentsSupportersAreBothCleanMatesAndItsLinkTheLower) {
   for (const auto& trial : trials_) {
     const auto& agents = trial["agents"];
     for (size_t a = 0; a < 9; ++a) {
       if (!agents[a]["degraded"].get<bool>()) {
         EXPECT_EQ(agents[a]["link"], a);
+        EXPECT_TRUE(agents[a]["supporters"].empty());
         continue;
       }
-      int lowest = -1;
-      for (size_t b = 0; b < 9 && lowest < 0; ++b)
-        if (b != a && agents[b]["group"] == agents[a]["group"]) lowest = static_cast<int>(b);
-      EXPECT_EQ(agents[a]["link"], lowest) << trial.dump();
+      std::vector<int> mates;
+      for (size_t b = 0; b < 9; ++b)
+        if (b != a && agents[b]["group"] == agents[a]["group"]) mates.push_back(static_cast<int>(b));
+      ASSERT_EQ(mates.size(), 2u) << trial.dump();
+      EXPECT_EQ(agents[a]["supporters"].get<std::vector<int>>(), mates) << trial.dump();
+      EXPECT_EQ(agents[a]["link"], mates.front()) << trial.dump();
     }
   }
 }
