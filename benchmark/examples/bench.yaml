@@ -1,5 +1,6 @@
 # Every key of `mapsim bench --config FILE`, with the cpu preset's values. A key given here overrides
 # the preset (--preset smoke|cpu|paper); an unknown key is an error.
+backbone: resnet18       # the trunk: resnet18 (the paper's) or convnet (six conv-BN-ReLU layers with the squeezer)
 input_width: 128         # network input, pixels; the dataset is resized at load (area for RGB, nearest for labels)
 input_height: 128
 shapes_input_size: 64    # the 3D-shape case's square input instead: its images' own size (64 at cpu, 224 at paper)
@@ -11,6 +12,7 @@ iterations: 4000         # training steps per method
 shapes_iterations: 4000  # the 3D-shape case's
 mrms_iterations: 8000    # MRMS's (0 = iterations): its match between agents forms later than the others'
 learning_rate: 0.001     # Adam
+lr_schedule: constant    # constant, or cosine from learning_rate down to 0 at the last step
 seed: 1337
 eval_every: 500          # steps between validations; the best checkpoint by validation is tested
 checkpoint_every: 100    # steps between resumable checkpoints (last.pt)
@@ -20,8 +22,6 @@ eval_batch: 4
 query_size: 32           # When2com's Q
 key_size: 256            # When2com's K (the paper's is 1024)
 srms_query_size: 8       # Q in SRMS (the paper's)
-delta: 0                 # activation threshold; 0 = 1/N (the paper's)
-scale_by_sqrt_k: false   # divide matching scores by sqrt(K) (the paper does; the reference code does not)
-match_bias: true         # m_ij = k_j . (W_g q_i + b), as the reference code; false drops b, as the paper's formula
+delta: 0                 # activation threshold; 0 = the variant's: 1/N (the paper), 0.2 (the released code)
 self_warmup: 0.5         # fraction of the steps in which an agent is no candidate of its own row of M (0 = the paper's)
-concat_own: true         # When2com decodes [f_i ; fused] (the paper's formula); false: fused alone (the reference code)
+variant: paper           # paper: the paper's formulas; reference: the released code's, for the methods it has

@@ -1,7 +1,12 @@
 #include "mapsim/common/config.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
 
 #include "mapsim/benchmark/bench.hpp"
 
@@ -70,18 +75,29 @@ void apply_config_file(BenchConfig& c, const fs::path& path) {
   m.get("input_width", c.input_width, 32, 4096);
   m.get("input_height", c.input_height, 32, 4096);
   m.get("shapes_input_size", c.shapes_input_size, 32, 4096);
+  m.get("backbone", c.backbone);
+  if (c.backbone != "resnet18" && c.backbone != "convnet")
+    throw_error("{}: backbone: '{}' is not resnet18 or convnet", path.string(), c.backbone);
   m.get("width", c.width, 0.01, 4.0);
-  m.get("output_stride", c.output_stride, 8, 32);
-  if (c.output_stride != 8 && c.output_stride != 16 && c.output_stride != 32)
-    throw_error("{}: output_stride: {} is not 8, 16 or 32", path.string(), c.output_stride);
+  // ResNet18 dilates its last two stages at most; the ConvNet strides as many of its layers as asked.
+  const std::vector<int> strides = c.backbone == "resnet18" ? std::vector<int>{8, 16, 32} : std::vector<int>{4, 8, 16, 32};
+  const auto check_stride = [&](const char* key, int value, bool zero_allowed) {
+    if ((zero_allowed && value == 0) || std::find(strides.begin(), strides.end(), value) != strides.end()) return;
+    throw_error("{}: {}: {} is not {}{} (backbone {})", path.string(), key, value, zero_allowed ? "0, " : "",
+                fmt::join(strides, ", "), c.backbone);
+  };
+  m.get("output_stride", c.output_stride, 4, 32);
+  check_stride("output_stride", c.output_stride, false);
   m.get("key_query_stride", c.key_query_stride, 0, 32);
-  if (c.key_query_stride != 0 && c.key_query_stride != 8 && c.key_query_stride != 16 && c.key_query_stride != 32)
-    throw_error("{}: key_query_stride: {} is not 0, 8, 16 or 32", path.string(), c.key_query_stride);
+  check_stride("key_query_stride", c.key_query_stride, true);
   m.get("batch", c.batch, 1, 1024);
   m.get("iterations", c.iterations, int64_t{1}, int64_t{100000000});
   m.get("shapes_iterations", c.shapes_iterations, int64_t{1}, int64_t{100000000});
   m.get("mrms_iterations", c.mrms_iterations, int64_t{0}, int64_t{100000000});
   m.get("learning_rate", c.learning_rate, 1e-9, 1.0);
+  m.get("lr_schedule", c.lr_schedule);
+  if (c.lr_schedule != "constant" && c.lr_schedule != "cosine")
+    throw_error("{}: lr_schedule: '{}' is not constant or cosine", path.string(), c.lr_schedule);
   m.get("seed", c.seed);
   m.get("eval_every", c.eval_every, int64_t{1}, int64_t{100000000});
   m.get("checkpoint_every", c.checkpoint_every, int64_t{1}, int64_t{100000000});
@@ -92,15 +108,21 @@ void apply_config_file(BenchConfig& c, const fs::path& path) {
   m.get("key_size", c.key_size, int64_t{1}, int64_t{65536});
   m.get("srms_query_size", c.srms_query_size, int64_t{1}, int64_t{65536});
   m.get("delta", c.delta, 0.0, 1.0);
-  m.get("scale_by_sqrt_k", c.scale_by_sqrt_k);
-  m.get("match_bias", c.match_bias);
   m.get("self_warmup", c.self_warmup, 0.0, 0.99);
-  m.get("concat_own", c.concat_own);
+  m.get("variant", c.variant);
+  if (c.variant != "paper" && c.variant != "reference")
+    throw_error("{}: variant: '{}' is not paper or reference", path.string(), c.variant);
   m.finish();
 }
 
 bool self_candidate_at(const BenchConfig& c, int64_t step) {
   return static_cast<double>(step) >= c.self_warmup * static_cast<double>(c.iterations);
+}
+
+double learning_rate_at(const BenchConfig& c, int64_t step) {
+  if (c.lr_schedule == "constant") return c.learning_rate;
+  const double t = static_cast<double>(step) / static_cast<double>(std::max<int64_t>(1, c.iterations - 1));
+  return c.learning_rate * 0.5 * (1 + std::cos(M_PI * std::min(1.0, t)));
 }
 
 int resolved_key_query_stride(const BenchConfig& c) {
@@ -119,6 +141,7 @@ std::string to_yaml(const BenchConfig& c) {
   out << YAML::Key << "input_width" << YAML::Value << c.input_width;
   out << YAML::Key << "input_height" << YAML::Value << c.input_height;
   out << YAML::Key << "shapes_input_size" << YAML::Value << c.shapes_input_size;
+  out << YAML::Key << "backbone" << YAML::Value << c.backbone;
   out << YAML::Key << "width" << YAML::Value << c.width;
   out << YAML::Key << "output_stride" << YAML::Value << c.output_stride;
   out << YAML::Key << "key_query_stride" << YAML::Value << c.key_query_stride;
@@ -127,6 +150,7 @@ std::string to_yaml(const BenchConfig& c) {
   out << YAML::Key << "shapes_iterations" << YAML::Value << c.shapes_iterations;
   out << YAML::Key << "mrms_iterations" << YAML::Value << c.mrms_iterations;
   out << YAML::Key << "learning_rate" << YAML::Value << c.learning_rate;
+  out << YAML::Key << "lr_schedule" << YAML::Value << c.lr_schedule;
   out << YAML::Key << "seed" << YAML::Value << c.seed;
   out << YAML::Key << "eval_every" << YAML::Value << c.eval_every;
   out << YAML::Key << "checkpoint_every" << YAML::Value << c.checkpoint_every;
@@ -137,10 +161,8 @@ std::string to_yaml(const BenchConfig& c) {
   out << YAML::Key << "key_size" << YAML::Value << c.key_size;
   out << YAML::Key << "srms_query_size" << YAML::Value << c.srms_query_size;
   out << YAML::Key << "delta" << YAML::Value << c.delta;
-  out << YAML::Key << "scale_by_sqrt_k" << YAML::Value << c.scale_by_sqrt_k;
-  out << YAML::Key << "match_bias" << YAML::Value << c.match_bias;
   out << YAML::Key << "self_warmup" << YAML::Value << c.self_warmup;
-  out << YAML::Key << "concat_own" << YAML::Value << c.concat_own;
+  out << YAML::Key << "variant" << YAML::Value << c.variant;
   out << YAML::EndMap;
   return std::string(out.c_str()) + "\n";
 }

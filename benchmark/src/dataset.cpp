@@ -93,6 +93,11 @@ std::optional<Task> task_of_case(const std::string& case_name) {
 
 namespace {
 
+// The supporters a single link names: the linked agent, unless the agent links to itself.
+std::vector<int> supporters_of_link(int link, int agent) {
+  return link == agent ? std::vector<int>{} : std::vector<int>{link};
+}
+
 DatasetIndex read_native(const fs::path& dir) {
   DatasetIndex index;
   index.root = dir;
@@ -171,6 +176,11 @@ DatasetIndex read_native(const fs::path& dir) {
       if (shapes) files.class_id = field<int>(aj, "class_id", frames_path, line);
       if (files.link < 0 || files.link >= index.num_agents())
         throw_error("{}:{}: agent {} links to {}, outside 0..{}", frames_path.string(), line, a, files.link, index.num_agents() - 1);
+      files.supporters = field_or(aj, "supporters", supporters_of_link(files.link, a), frames_path, line);
+      for (int s : files.supporters)
+        if (s < 0 || s >= index.num_agents() || s == a)
+          throw_error("{}:{}: agent {} lists supporter {}, not another agent of 0..{}", frames_path.string(), line, a,
+                      s, index.num_agents() - 1);
       if (shapes && (files.class_id < 0 || files.class_id >= index.num_classes))
         throw_error("{}:{}: class_id {} outside 0..{}", frames_path.string(), line, files.class_id, index.num_classes - 1);
       frame.agents.push_back(std::move(files));
@@ -268,6 +278,7 @@ DatasetIndex read_airsim(const fs::path& dir) {
       files.link = links[a];
       if (files.link < 0 || files.link >= index.num_agents())
         throw_error("{}:{}: link {} outside 0..{}", gt.string(), line, files.link, index.num_agents() - 1);
+      files.supporters = supporters_of_link(files.link, static_cast<int>(a));
       frame.agents.push_back(std::move(files));
     }
     edges.insert(at.edge);

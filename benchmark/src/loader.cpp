@@ -61,12 +61,12 @@ Batch load_batch(const DatasetIndex& index, const std::vector<size_t>& frames, c
   batch.labels = segmentation ? torch::empty({b, n, o.height, o.width}, torch::kInt64)  // (B, N, H, W)
                               : torch::empty({b, n}, torch::kInt64);                     // (B, N)
   batch.degraded = torch::empty({b, n}, torch::kBool);  // (B, N)
-  batch.link = torch::empty({b, n}, torch::kInt64);     // (B, N)
+  batch.supporters = torch::zeros({b, n, n}, torch::kBool);  // (B, N, N)
   const int64_t image_floats = 3LL * o.height * o.width, label_pixels = static_cast<int64_t>(o.height) * o.width;
   float* images = batch.images.data_ptr<float>();
   int64_t* labels = batch.labels.data_ptr<int64_t>();
   bool* degraded = batch.degraded.data_ptr<bool>();
-  int64_t* link = batch.link.data_ptr<int64_t>();
+  bool* supporters = batch.supporters.data_ptr<bool>();
   for (int64_t i = 0; i < b; ++i) {
     const FrameFiles& frame = index.frames.at(frames[static_cast<size_t>(i)]);
     for (int64_t a = 0; a < n; ++a) {
@@ -78,7 +78,7 @@ Batch load_batch(const DatasetIndex& index, const std::vector<size_t>& frames, c
       else
         labels[slot] = files.class_id;
       degraded[slot] = files.degraded;
-      link[slot] = files.link;
+      for (int j : files.supporters) supporters[slot * n + j] = true;
     }
   }
   return batch;

@@ -4,8 +4,16 @@
 
 namespace mapsim::bench {
 
+Variant variant_from_name(const std::string& name) {
+  if (name == "paper") return Variant::kPaper;
+  if (name == "reference") return Variant::kReference;
+  throw_error("variant '{}' is not paper or reference", name);
+}
+
+const char* variant_name(Variant variant) { return variant == Variant::kPaper ? "paper" : "reference"; }
+
 Method::Method(const NetworkOptions& options, int64_t decoder_inputs)
-    : options_(options), encoder_(register_module("encoder", Encoder(options.width, options.output_stride))) {
+    : options_(options), encoder_(register_module("encoder", Encoder(options.backbone, options.width, options.output_stride))) {
   MAPSIM_CHECK(options.agents >= 2);
   const int64_t in = decoder_inputs * encoder_->channels();
   if (options.task == Task::kSegmentation)

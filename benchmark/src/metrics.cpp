@@ -69,7 +69,7 @@ int64_t ConfusionMatrix::total() const {
 }
 
 void SelectionStats::add(const torch::Tensor& attention, const torch::Tensor& kept,
-                         const torch::Tensor& degraded, const torch::Tensor& link,
+                         const torch::Tensor& degraded, const torch::Tensor& supporters,
                          const std::vector<bool>& scored) {
   const int64_t b = kept.size(0), n = kept.size(1);
   MAPSIM_CHECK_EQ(static_cast<int64_t>(scored.size()), n);
@@ -89,7 +89,8 @@ void SelectionStats::add(const torch::Tensor& attention, const torch::Tensor& ke
           spread_pairs_ += b;
         }
   }
-  const torch::Tensor deg = degraded.to(torch::kCPU), lnk = link.to(torch::kCPU, torch::kInt64);
+  const torch::Tensor deg = degraded.to(torch::kCPU), sup = supporters.to(torch::kCPU, torch::kBool);
+  MAPSIM_CHECK(sup.sizes() == kept.sizes());
   for (int64_t i = 0; i < b; ++i)
     for (int64_t a = 0; a < n; ++a) {
       if (!scored[static_cast<size_t>(a)]) continue;
@@ -101,7 +102,8 @@ void SelectionStats::add(const torch::Tensor& attention, const torch::Tensor& ke
       when_correct_ += needs == talks;
       if (needs && talks) {
         ++group_total_;
-        group_correct_ += best_other[i][a].item<int64_t>() == lnk[i][a].item<int64_t>();
+        group_correct_ += sup[i][a][best_other[i][a].item<int64_t>()].item<bool>();
+        group_chance_sum_ += sup[i][a].sum().item<double>() / static_cast<double>(n - 1);
       }
     }
 }
@@ -109,6 +111,9 @@ void SelectionStats::add(const torch::Tensor& attention, const torch::Tensor& ke
 double SelectionStats::links() const { return ratio(links_, agents_); }
 double SelectionStats::when2com_acc() const { return ratio(when_correct_, when_total_); }
 double SelectionStats::grouping_acc() const { return ratio(group_correct_, group_total_); }
+double SelectionStats::grouping_chance() const {
+  return group_total_ > 0 ? group_chance_sum_ / static_cast<double>(group_total_) : kNan;
+}
 double SelectionStats::row_spread() const {
   return spread_pairs_ > 0 ? spread_sum_ / static_cast<double>(spread_pairs_) : kNan;
 }

@@ -28,6 +28,16 @@ int64_t halved(int64_t size) { return (size - 1) / 2 + 1; }
 
 int64_t feature_size(int64_t input, int64_t output_stride) { return (input - 1) / output_stride + 1; }
 
+Backbone backbone_from_name(const std::string& name) {
+  if (name == "resnet18") return Backbone::kResNet18;
+  if (name == "convnet") return Backbone::kConvNet;
+  throw_error("backbone '{}' is not resnet18 or convnet", name);
+}
+
+const char* backbone_name(Backbone backbone) {
+  return backbone == Backbone::kResNet18 ? "resnet18" : "convnet";
+}
+
 ConvBnReluImpl::ConvBnReluImpl(int64_t in, int64_t out, int64_t stride)
     : conv_(register_module("conv", conv3x3(in, out, stride, false))),
       bn_(register_module("bn", nn::BatchNorm2d(out))) {}
@@ -79,13 +89,37 @@ ResNet18Impl::ResNet18Impl(double width, int64_t output_stride) {
 
 torch::Tensor ResNet18Impl::forward(const torch::Tensor& x) { return layers_->forward(stem_->forward(x)); }
 
-EncoderImpl::EncoderImpl(double width, int64_t output_stride)
-    : trunk_(register_module("trunk", ResNet18(width, output_stride))) {
+ConvNetImpl::ConvNetImpl(double width, int64_t output_stride) {
+  MAPSIM_CHECK(output_stride >= 2 && output_stride <= 32 && (output_stride & (output_stride - 1)) == 0);
+  constexpr int kLayers = 5;
+  const int64_t c = scaled(256, width);
+  nn::Sequential layers;
+  int64_t in = 3;
+  for (int k = 0, stride = 1; k < kLayers; ++k) {
+    const int64_t step = stride < output_stride ? 2 : 1;
+    stride *= static_cast<int>(step);
+    const int64_t out = k == 0 ? c / 2 : c;
+    layers->push_back(ConvBnRelu(in, out, step));
+    in = out;
+  }
+  layers_ = register_module("layers", layers);
+  out_channels_ = c;
+}
+
+torch::Tensor ConvNetImpl::forward(const torch::Tensor& x) { return layers_->forward(x); }
+
+std::shared_ptr<TrunkImpl> make_trunk(Backbone backbone, double width, int64_t output_stride) {
+  if (backbone == Backbone::kResNet18) return ResNet18(width, output_stride).ptr();
+  return ConvNet(width, output_stride).ptr();
+}
+
+EncoderImpl::EncoderImpl(Backbone backbone, double width, int64_t output_stride)
+    : trunk_(register_module("trunk", make_trunk(backbone, width, output_stride))) {
   channels_ = trunk_->out_channels();
   squeezer_ = register_module("squeezer", ConvBnRelu(channels_, channels_));
 }
 
-torch::Tensor EncoderImpl::forward(const torch::Tensor& x) { return squeezer_(trunk_(x)); }
+torch::Tensor EncoderImpl::forward(const torch::Tensor& x) { return squeezer_(trunk_->forward(x)); }
 
 SegmentationDecoderImpl::SegmentationDecoderImpl(int64_t in, int64_t classes, double width)
     : conv1_(register_module("conv1", conv3x3(in, scaled(256, width), 1, true))),
@@ -111,9 +145,9 @@ torch::Tensor ClassifierImpl::hidden(const torch::Tensor& features) {
 
 torch::Tensor ClassifierImpl::forward(const torch::Tensor& features) { return fc2_(hidden(features)); }
 
-KeyQueryImpl::KeyQueryImpl(double width, int64_t output_stride, int64_t input_height, int64_t input_width,
-                           int64_t query_size, int64_t key_size)
-    : trunk_(register_module("trunk", ResNet18(width, output_stride))) {
+KeyQueryImpl::KeyQueryImpl(Backbone backbone, double width, int64_t output_stride, int64_t input_height,
+                           int64_t input_width, int64_t query_size, int64_t key_size)
+    : trunk_(register_module("trunk", make_trunk(backbone, width, output_stride))) {
   const int64_t c = trunk_->out_channels(), half = c / 2;
   convs_ = register_module("convs",
                            nn::Sequential(ConvBnRelu(c, c), ConvBnRelu(c, half), ConvBnRelu(half, half, 2),
@@ -131,7 +165,7 @@ KeyQueryImpl::KeyQueryImpl(double width, int64_t output_stride, int64_t input_he
 }
 
 std::pair<torch::Tensor, torch::Tensor> KeyQueryImpl::forward(const torch::Tensor& x) {
-  const torch::Tensor flat = convs_->forward(trunk_(x)).flatten(1);  // (M, C/2 h w)
+  const torch::Tensor flat = convs_->forward(trunk_->forward(x)).flatten(1);  // (M, C/2 h w)
   return {query_->forward(flat), key_->forward(flat)};
 }
 

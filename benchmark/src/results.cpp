@@ -37,12 +37,17 @@ json to_json(const MethodResult& r, bool segmentation) {
             {"mbpf", number(r.mbpf)},
             {"when2com_acc", number(r.when2com_acc)},
             {"grouping_acc", number(r.grouping_acc)},
+            {"grouping_chance", number(r.grouping_chance)},
             {"row_spread", number(r.row_spread)},
+            {"val_last_quarter_range", number(r.val_last_quarter_range)},
             {"first_loss", number(r.first_loss)},
             {"last_loss", number(r.last_loss)},
             {"train_images_per_s", number(r.train_images_per_s)},
             {"train_seconds", number(r.train_seconds)},
             {"best_step", r.best_step}};
+  json val = json::array();
+  for (const auto& [step, score] : r.val_scores) val.push_back({step, number(score)});
+  j["val_scores"] = val;
   json kinds = json::object();
   for (const auto& [kind, v] : r.noisy_by_degradation) kinds[kind] = number(v);
   j["noisy_by_degradation"] = kinds;
@@ -93,7 +98,13 @@ MethodResult read_method_result(const fs::path& path) {
   r.mbpf = number(j, "mbpf");
   r.when2com_acc = number(j, "when2com_acc");
   r.grouping_acc = number(j, "grouping_acc");
+  r.grouping_chance = number(j, "grouping_chance");
   r.row_spread = number(j, "row_spread");
+  r.val_last_quarter_range = number(j, "val_last_quarter_range");
+  if (j.contains("val_scores") && j.at("val_scores").is_array())
+    for (const json& v : j.at("val_scores"))
+      if (v.is_array() && v.size() == 2 && v[0].is_number_integer())
+        r.val_scores.emplace_back(v[0].get<int64_t>(), v[1].is_number() ? v[1].get<double>() : std::nan(""));
   r.first_loss = number(j, "first_loss");
   r.last_loss = number(j, "last_loss");
   r.train_images_per_s = number(j, "train_images_per_s");
@@ -137,12 +148,14 @@ void write_results(const fs::path& dir, const DatasetIndex& index, const BenchCo
               {"dataset", fs::absolute(index.root).lexically_normal().string()},
               {"input_size", {config.input_width, config.input_height}},
               {"iterations", config.iterations},
+              {"backbone", config.backbone},
               {"width", config.width},
               {"output_stride", config.output_stride},
               {"key_query_stride", resolved_key_query_stride(config)},
-              {"concat_own", config.concat_own},
+              {"variant", config.variant},
               {"query_size", index.case_name == "srms" ? config.srms_query_size : config.query_size},
               {"key_size", config.key_size},
+              {"seed", config.seed},
               {"methods", methods}};
   if (segmentation) all["classes"] = kClassNames;  // the order of every class_iou list
   write_text_atomic(dir / kResultsJson, all.dump(2) + "\n");

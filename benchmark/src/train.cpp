@@ -3,6 +3,7 @@
 #include <malloc.h>
 #include <torch/torch.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <csignal>
@@ -39,22 +40,21 @@ torch::Device pick_device() {
   return torch::cuda::is_available() ? torch::Device(torch::kCUDA) : torch::Device(torch::kCPU);
 }
 
-NetworkOptions network_options(const DatasetIndex& index, const BenchConfig& c) {
+NetworkOptions network_options(const DatasetIndex& index, const BenchConfig& c, const MethodInfo& method) {
   NetworkOptions o;
   o.task = index.task;
   o.agents = index.num_agents();
   o.classes = index.num_classes;
   o.input_height = c.input_height;
   o.input_width = c.input_width;
+  o.backbone = backbone_from_name(c.backbone);
   o.width = c.width;
   o.output_stride = c.output_stride;
   o.key_query_stride = resolved_key_query_stride(c);
   o.query_size = index.case_name == "srms" ? c.srms_query_size : c.query_size;
   o.key_size = c.key_size;
   o.delta = c.delta;
-  o.scale_by_sqrt_k = c.scale_by_sqrt_k;
-  o.match_bias = c.match_bias;
-  o.concat_own = c.concat_own;
+  o.variant = method.has_reference ? variant_from_name(c.variant) : Variant::kPaper;
   return o;
 }
 
@@ -106,7 +106,7 @@ struct Evaluation {
 };
 
 Evaluation evaluate(Method& model, const DatasetIndex& index, const std::vector<size_t>& frames,
-                    const BenchConfig& c, const torch::Device& device, size_t samples = 0) {
+                    const BenchConfig& c, const torch::Device& device, Selection selection, size_t samples = 0) {
   torch::NoGradGuard no_grad;
   model.eval();
   Evaluation e(index.num_classes);
@@ -116,7 +116,7 @@ Evaluation evaluate(Method& model, const DatasetIndex& index, const std::vector<
   size_t k = 0;
   while (std::optional<Batch> b = batches.next()) {
     const MethodOutput out =
-        model.forward(b->images.to(device), {model.inference_selection(), eval_seed(c, k++)});
+        model.forward(b->images.to(device), {selection, eval_seed(c, k++)});
     const torch::Tensor predicted = out.logits.argmax(2).cpu();  // (B, N, H, W) or (B, N)
     const int64_t batch = predicted.size(0), agents = predicted.size(1);
     for (int64_t i = 0; i < batch; ++i)
@@ -130,7 +130,7 @@ Evaluation evaluate(Method& model, const DatasetIndex& index, const std::vector<
           e.by_degradation.try_emplace(files.degradation, index.num_classes)
               .first->second.add(b->labels[i][a], predicted[i][a]);
       }
-    e.selection.add(out.attention, out.kept, b->degraded, b->link, scored);
+    e.selection.add(out.attention, out.kept, b->degraded, b->supporters, scored);
     for (int64_t i = 0; i < batch && e.samples.size() < samples; ++i)
       if (b->degraded[i].any().item<bool>())
         e.samples.push_back({b->frames[static_cast<size_t>(i)],
@@ -147,7 +147,9 @@ struct TrainState {
   double best_score = -1;
   int64_t best_step = 0;
   std::vector<double> losses;  // one per step
-  double timed_seconds = 0;    // training steps after the warm-up, for images/s
+  std::vector<int64_t> val_steps;
+  std::vector<double> val_scores;  // at val_steps
+  double timed_seconds = 0;        // training steps after the warm-up, for images/s
   int64_t timed_images = 0;
 };
 
@@ -160,6 +162,8 @@ void save_checkpoint(const fs::path& path, const std::string& method, const std:
   archive.write("best_score", c10::IValue(s.best_score));
   archive.write("best_step", c10::IValue(s.best_step));
   archive.write("losses", torch::tensor(s.losses, torch::kDouble));
+  archive.write("val_steps", torch::tensor(s.val_steps, torch::kInt64));
+  archive.write("val_scores", torch::tensor(s.val_scores, torch::kDouble));
   archive.write("timed_seconds", c10::IValue(s.timed_seconds));
   archive.write("timed_images", c10::IValue(s.timed_images));
   model.save(weights);
@@ -169,6 +173,14 @@ void save_checkpoint(const fs::path& path, const std::string& method, const std:
   const fs::path tmp = path.string() + ".tmp";
   archive.save_to(tmp.string());
   fs::rename(tmp, path);
+}
+
+template <typename T>
+std::vector<T> read_vector(torch::serialize::InputArchive& archive, const char* key) {
+  torch::Tensor t;
+  archive.read(key, t);
+  t = t.cpu().contiguous();
+  return std::vector<T>(t.data_ptr<T>(), t.data_ptr<T>() + t.numel());
 }
 
 // Restores the weights (and, given `optimizer` and `state`, the rest); every mismatch names the file.
@@ -207,10 +219,9 @@ void load_checkpoint(const fs::path& path, const std::string& method, const std:
     state->timed_seconds = value.toDouble();
     archive.read("timed_images", value);
     state->timed_images = value.toInt();
-    torch::Tensor losses;
-    archive.read("losses", losses);
-    losses = losses.cpu().contiguous();
-    state->losses.assign(losses.data_ptr<double>(), losses.data_ptr<double>() + losses.numel());
+    state->losses = read_vector<double>(archive, "losses");
+    state->val_steps = read_vector<int64_t>(archive, "val_steps");
+    state->val_scores = read_vector<double>(archive, "val_scores");
   } catch (const c10::Error& e) {
     throw_error("{}: not a checkpoint of this method ({})", path.string(), e.what_without_backtrace());
   }
@@ -286,6 +297,25 @@ double mean_of(const std::vector<double>& v, size_t begin, size_t end) {
   return end > begin ? sum / static_cast<double>(end - begin) : std::nan("");
 }
 
+void set_learning_rate(torch::optim::Adam& optimizer, double lr) {
+  for (torch::optim::OptimizerParamGroup& group : optimizer.param_groups())
+    static_cast<torch::optim::AdamOptions&>(group.options()).lr(lr);
+}
+
+// How far the validation score moved from the last quarter of the steps on (nan with fewer than two
+// validations there): the convergence check of docs/benchmark.md.
+double last_quarter_range(const TrainState& s, int64_t iterations) {
+  double lo = INFINITY, hi = -INFINITY;
+  int count = 0;
+  for (size_t k = 0; k < s.val_steps.size(); ++k)
+    if (4 * s.val_steps[k] >= 3 * iterations) {
+      lo = std::min(lo, s.val_scores[k]);
+      hi = std::max(hi, s.val_scores[k]);
+      ++count;
+    }
+  return count >= 2 ? hi - lo : std::nan("");
+}
+
 // glibc hands every freed block above 128 KiB back to the OS and faults it in again on the next step;
 // keeping them in the heap more than doubles CPU training speed (docs/benchmark.md, measured).
 void keep_freed_tensors_in_the_heap() {
@@ -315,7 +345,7 @@ MethodResult train_method(const DatasetIndex& index, const std::string& name, co
 
   const torch::Device device = pick_device();
   torch::manual_seed(c.seed);
-  const std::shared_ptr<Method> model = info.make(network_options(index, c));
+  const std::shared_ptr<Method> model = info.make(network_options(index, c, info));
   model->to(device);
   torch::optim::Adam optimizer(model->parameters(), torch::optim::AdamOptions(c.learning_rate));
   const std::string config = to_yaml(c) + "case: " + index.case_name + "\n";
@@ -326,6 +356,10 @@ MethodResult train_method(const DatasetIndex& index, const std::string& name, co
   append_log(control, fmt::format("{}: {}; from step {} of {}", name, info.summary, s.step, c.iterations));
 
   const torch::Tensor agents = scored_agents_tensor(index, device);
+  // The released code picks its best checkpoint with the soft attention of training (ptsemseg/trainer.py);
+  // the paper variant with the pruning the test uses.
+  const Selection val_selection =
+      model->options().variant == Variant::kReference ? Selection::kSoft : model->inference_selection();
   const int64_t images_per_step = static_cast<int64_t>(c.batch) * index.num_agents();
   if (s.step < c.iterations) {
     model->train();
@@ -339,6 +373,7 @@ MethodResult train_method(const DatasetIndex& index, const std::string& name, co
       const torch::Tensor loss = loss_of(out, b->labels.to(device), agents);
       optimizer.zero_grad();
       loss.backward();
+      set_learning_rate(optimizer, learning_rate_at(c, s.step));
       optimizer.step();
       s.losses.push_back(loss.item<double>());
       ++s.step;
@@ -354,7 +389,11 @@ MethodResult train_method(const DatasetIndex& index, const std::string& name, co
                      recent_images_per_s);
       if (s.step % c.eval_every == 0 || s.step == c.iterations) {
         double score = s.best_score;
-        if (!val.empty()) score = evaluate(*model, index, val, c, device).score(index.task);
+        if (!val.empty()) score = evaluate(*model, index, val, c, device, val_selection).score(index.task);
+        if (!val.empty()) {
+          s.val_steps.push_back(s.step);
+          s.val_scores.push_back(score);
+        }
         const bool better = val.empty() || score > s.best_score;
         if (better) {
           s.best_score = score;
@@ -384,7 +423,7 @@ MethodResult train_method(const DatasetIndex& index, const std::string& name, co
   }
 
   load_checkpoint(best, name, config, *model, device, nullptr, nullptr);
-  const Evaluation e = evaluate(*model, index, test, c, device, kSelectionSamples);
+  const Evaluation e = evaluate(*model, index, test, c, device, model->inference_selection(), kSelectionSamples);
   write_selections(dir / "selections.json", index, name, e.samples);
   MethodResult r;
   r.method = name;
@@ -411,7 +450,10 @@ MethodResult train_method(const DatasetIndex& index, const std::string& name, co
   r.mbpf = megabytes_per_frame(r.links, feature_floats, model->message_cost(), index.num_agents());
   r.when2com_acc = e.selection.when2com_acc();
   r.grouping_acc = e.selection.grouping_acc();
+  r.grouping_chance = e.selection.grouping_chance();
   r.row_spread = e.selection.row_spread();
+  for (size_t k = 0; k < s.val_steps.size(); ++k) r.val_scores.emplace_back(s.val_steps[k], s.val_scores[k]);
+  r.val_last_quarter_range = last_quarter_range(s, c.iterations);
   const size_t tenth = std::max<size_t>(1, s.losses.size() / 10);
   r.first_loss = mean_of(s.losses, 0, tenth);
   r.last_loss = mean_of(s.losses, s.losses.size() - tenth, s.losses.size());
@@ -427,7 +469,8 @@ MethodResult train_method(const DatasetIndex& index, const std::string& name, co
 
 std::vector<MethodResult> run_benchmark(const BenchOptions& o) {
   // Everything that can be refused is checked before the run folder is touched.
-  const BenchConfig c = resolve_config(o.preset, o.config);
+  BenchConfig c = resolve_config(o.preset, o.config);
+  if (!o.variant.empty()) c.variant = o.variant;
   const DatasetIndex index = read_dataset(o.data);
   if (o.split != index.case_name)
     throw_error("--split {}: {} holds the '{}' case", o.split, o.data.string(), index.case_name);
@@ -450,8 +493,9 @@ std::vector<MethodResult> run_benchmark(const BenchOptions& o) {
     if (methods.empty()) throw_error("--methods: no method named");
   }
   const std::string header =
-      fmt::format("# mapsim bench --data {} --split {} --methods {} --preset {}{}\n", o.data.string(),
-                  o.split, o.methods, o.preset, o.config.empty() ? "" : " --config " + o.config.string());
+      fmt::format("# mapsim bench --data {} --split {} --methods {} --preset {}{}{}\n", o.data.string(), o.split,
+                  o.methods, o.preset, o.config.empty() ? "" : " --config " + o.config.string(),
+                  o.variant.empty() ? "" : " --variant " + o.variant);
   const std::string config_text = header + to_yaml(c);
   const fs::path config_path = o.out / "config.yaml";
   // --resume on a run that had not started yet (killed before its config was written) starts it.

@@ -86,9 +86,11 @@ const BadInput kCases[] = {
     {"BenchConfigUnknownKey", [](const fs::path& d) { return with_config(d, "iteration: 5\n"); },
      {"{dir}/bench.yaml", "iteration"}},
     {"BenchConfigOutputStride12", [](const fs::path& d) { return with_config(d, "output_stride: 12\n"); },
-     {"{dir}/bench.yaml", "output_stride", "8, 16 or 32"}},
+     {"{dir}/bench.yaml", "output_stride", "8, 16, 32 (backbone resnet18)"}},
     {"BenchConfigKeyQueryStride4", [](const fs::path& d) { return with_config(d, "key_query_stride: 4\n"); },
-     {"{dir}/bench.yaml", "key_query_stride", "0, 8, 16 or 32"}},
+     {"{dir}/bench.yaml", "key_query_stride", "0, 8, 16, 32 (backbone resnet18)"}},
+    {"BenchConfigUnknownBackbone", [](const fs::path& d) { return with_config(d, "backbone: vgg\n"); },
+     {"{dir}/bench.yaml", "backbone", "'vgg'", "resnet18 or convnet"}},
     {"BenchConfigShapesInputSizeTooSmall", [](const fs::path& d) { return with_config(d, "shapes_input_size: 8\n"); },
      {"{dir}/bench.yaml", "shapes_input_size"}},
     {"BenchConfigZeroLearningRate", [](const fs::path& d) { return with_config(d, "learning_rate: 0\n"); },
@@ -148,6 +150,16 @@ const BadInput kCases[] = {
        return with_record(d, "mrms", "frames.jsonl", [](auto& j) { j["agents"][0]["link"] = 2147483647; });
      },
      {"{dir}/data/frames.jsonl:1", "links to 2147483647, outside 0..5"}},
+    {"BenchFramesSupporterIsTheAgentItself",
+     [](const fs::path& d) {
+       return with_record(d, "mrms", "frames.jsonl", [](auto& j) { j["agents"][3]["supporters"] = {1, 3}; });
+     },
+     {"{dir}/data/frames.jsonl:1", "agent 3 lists supporter 3, not another agent of 0..5"}},
+    {"BenchFramesSupportersNotAList",
+     [](const fs::path& d) {
+       return with_record(d, "mrms", "frames.jsonl", [](auto& j) { j["agents"][3]["supporters"] = "1"; });
+     },
+     {"{dir}/data/frames.jsonl:1", "'supporters' has the wrong type"}},
     {"BenchSrmsLabelOutsideTheAgents",
      [](const fs::path& d) {
        return with_record(d, "srms", "frames.jsonl", [](auto& j) { j["srms_label"] = 2147483647; });

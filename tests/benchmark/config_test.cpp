@@ -42,11 +42,10 @@ TEST(BenchConfig, ShapesAndMrmsTrainWithTheirOwnSettingsAndTheOtherCasesWithTheG
   write_text_atomic(dir / "c.yaml",
                     "input_width: 96\ninput_height: 48\nshapes_input_size: 40\niterations: 7\nshapes_iterations: 9\n"
                     "mrms_iterations: 11\n");
-  BenchConfig c = preset_config("cpu");
-  EXPECT_EQ(for_case(c, index_of("shapes")).input_width, 64);
-  EXPECT_EQ(for_case(c, index_of("shapes")).iterations, 4000);
-  EXPECT_EQ(for_case(c, index_of("mrms")).iterations, 8000);
-  EXPECT_EQ(for_case(c, index_of("mrmps")).iterations, 4000);
+  BenchConfig c = preset_config("paper");
+  EXPECT_EQ(for_case(c, index_of("shapes")).input_width, 224);
+  EXPECT_EQ(for_case(c, index_of("mrmps")).input_width, 512);
+  EXPECT_EQ(for_case(c, index_of("mrms")).iterations, 200000);
   apply_config_file(c, dir / "c.yaml");
   for (const char* name : {"srms", "mrms", "mrmps"}) {
     const BenchConfig segmentation = for_case(c, index_of(name));

@@ -62,6 +62,7 @@ TEST(Dataset, AirSimRootsAloneGiveTheSameLabels) {
     for (size_t a = 0; a < 6; ++a) {
       EXPECT_EQ(airsim.frames[f].agents[a].degraded, native.frames[f].agents[a].degraded);
       EXPECT_EQ(airsim.frames[f].agents[a].link, native.frames[f].agents[a].link);
+      EXPECT_EQ(airsim.frames[f].agents[a].supporters, native.frames[f].agents[a].supporters);
       EXPECT_EQ(airsim.frames[f].agents[a].noisy_rgb, native.frames[f].agents[a].noisy_rgb);
       EXPECT_EQ(airsim.frames[f].agents[a].degradation, "");  // the AirSim-MAP roots do not say how
     }
@@ -129,7 +130,9 @@ TEST(Loader, BatchShapesNormalisationAndResize) {
   EXPECT_EQ(b.labels.sizes(), (std::vector<int64_t>{2, 6, 24, 16}));
   EXPECT_EQ(b.degraded.sizes(), (std::vector<int64_t>{2, 6}));
   EXPECT_TRUE(b.degraded[0][0].item<bool>());
-  EXPECT_EQ(b.link[0][0].item<int64_t>(), 1);
+  EXPECT_EQ(b.supporters.sizes(), (std::vector<int64_t>{2, 6, 6}));
+  EXPECT_TRUE(b.supporters[0][0][1].item<bool>());  // agent 1 holds agent 0's copy, and nobody else
+  EXPECT_EQ(b.supporters[0][0].sum().item<int64_t>(), 1);
   // (BGR - mean) / 255 stays within [-0.49, 0.61].
   EXPECT_GE(b.images.min().item<float>(), -124.0f / 255);
   EXPECT_LE(b.images.max().item<float>(), (255 - 103.9f) / 255 + 1e-6f);

@@ -26,6 +26,10 @@ torch::Tensor images(int64_t batch, int64_t agents) {
   return torch::randn({batch, agents, 3, 32, 64});  // (B, N, 3, H, W)
 }
 
+// Inputs for the handshake tests, scaled up: an untrained handshake's scores grow about with the square
+// of its input, and at unit scale the paper's unbiased, 1/sqrt(K)-scaled scores round to a uniform M.
+torch::Tensor strong_images(int64_t batch, int64_t agents) { return 10 * images(batch, agents); }
+
 class EveryMethod : public ::testing::TestWithParam<int64_t> {};
 
 TEST_P(EveryMethod, OutputShapesMatchBatchAgentsAndClasses) {
@@ -64,7 +68,7 @@ class When2comSelection : public ::testing::TestWithParam<int64_t> {
     const std::shared_ptr<Method> m = make_method(name, o);
     m->eval();
     torch::NoGradGuard no_grad;
-    return m->forward(images(3, GetParam()), {s, 0, self_candidate});
+    return m->forward(strong_images(3, GetParam()), {s, 0, self_candidate});
   }
 };
 
@@ -126,51 +130,118 @@ TEST_P(When2comSelection, WithoutSelfCandidateTheOthersShareTheRow) {
 
 INSTANTIATE_TEST_SUITE_P(Agents, When2comSelection, ::testing::Values(5, 6, 9));
 
-// The reference code's W_g q_i + b against the paper's bias-free mu_i^T W_g kappa_j.
-TEST(When2comMatch, BiasOnlyWhereMatchBiasAsksForIt) {
-  const auto has_match_bias = [](const NetworkOptions& o) {
-    return make_method("when2com", o)->named_parameters().contains("match.bias");
+NetworkOptions tiny_variant(int64_t agents, Variant variant) {
+  NetworkOptions o = tiny(agents, Task::kSegmentation);
+  o.variant = variant;
+  return o;
+}
+
+MethodOutput run_variant(const std::string& name, Variant variant, Selection selection, int64_t agents = 5,
+                         double delta = 0) {
+  NetworkOptions o = tiny_variant(agents, variant);
+  o.delta = delta;
+  torch::manual_seed(11);
+  const std::shared_ptr<Method> m = make_method(name, o);
+  m->eval();
+  torch::NoGradGuard no_grad;
+  return m->forward(strong_images(2, agents), {selection, 5});
+}
+
+// The paper's bias-free mu_i^T W_g kappa_j against the released code's W_g q_i + b.
+TEST(Variants, MatchBiasOnlyInTheReferenceCode) {
+  const auto has_match_bias = [](const std::string& name, Variant v) {
+    return make_method(name, tiny_variant(3, v))->named_parameters().contains("match.bias");
   };
-  NetworkOptions o = tiny(3, Task::kSegmentation);
-  EXPECT_TRUE(has_match_bias(o));
-  o.match_bias = false;
-  EXPECT_FALSE(has_match_bias(o));
+  EXPECT_FALSE(has_match_bias("when2com", Variant::kPaper));
+  EXPECT_TRUE(has_match_bias("when2com", Variant::kReference));
   // w/o H-Com scores the N slots from the own key: its bias is a prior per slot, kept either way.
-  EXPECT_TRUE(make_method("when2com_no_hcom", o)->named_parameters().contains("match.bias"));
+  EXPECT_TRUE(has_match_bias("when2com_no_hcom", Variant::kPaper));
 }
 
-// concat_own off (the reference code): the decoder reads only the kept agents' features. With delta = 1
-// nothing is kept, so every agent of every frame decodes the same all-zero map; with the paper's
-// concatenation each still reads its own features.
-TEST(When2comDecoderInput, WithoutConcatOwnAnAgentThatKeepsNothingDecodesNothing) {
-  const auto logits = [](const std::string& name, bool concat_own) {
-    NetworkOptions o = tiny(5, Task::kSegmentation);
-    o.delta = 1.0;
-    o.concat_own = concat_own;
-    torch::manual_seed(11);
-    const std::shared_ptr<Method> m = make_method(name, o);
-    m->eval();
-    torch::NoGradGuard no_grad;
-    return m->forward(images(2, 5), {Selection::kActivated}).logits.flatten(0, 1);  // (B N, classes, H, W)
+// The released code's When2com decodes the fused map alone. With delta = 1 nothing is kept, so every
+// agent of every frame decodes the same all-zero map; with the paper's [f_i ; fused] each still reads
+// its own features. w/o H-Com is not in the released code: the paper's in both variants.
+TEST(Variants, ReferenceWhen2comDecodesTheFusedMapAlone) {
+  const auto logits = [](const std::string& name, Variant v) {
+    return run_variant(name, v, Selection::kActivated, 5, 1.0).logits.flatten(0, 1);  // (B N, classes, H, W)
   };
-  for (const char* name : {"when2com", "when2com_no_hcom"}) {
-    const torch::Tensor fused_only = logits(name, false), with_own = logits(name, true);
-    EXPECT_TRUE(torch::allclose(fused_only, fused_only[0].expand_as(fused_only))) << name;
-    EXPECT_FALSE(torch::allclose(with_own, with_own[0].expand_as(with_own))) << name;
+  const torch::Tensor fused_only = logits("when2com", Variant::kReference);
+  EXPECT_TRUE(torch::allclose(fused_only, fused_only[0].expand_as(fused_only)));
+  for (Variant v : {Variant::kPaper, Variant::kReference}) {
+    const torch::Tensor with_own = logits("when2com_no_hcom", v);
+    EXPECT_FALSE(torch::allclose(with_own, with_own[0].expand_as(with_own))) << variant_name(v);
   }
+  const torch::Tensor paper = logits("when2com", Variant::kPaper);
+  EXPECT_FALSE(torch::allclose(paper, paper[0].expand_as(paper)));
 }
 
-// Who2com never keeps an agent's own features, so it reads them beside the fused map either way.
-TEST(When2comDecoderInput, Who2comAlwaysReadsItsOwnFeatures) {
-  const auto parameters = [](const std::string& name, bool concat_own) {
-    NetworkOptions o = tiny(5, Task::kSegmentation);
-    o.concat_own = concat_own;
+// The released code prunes at 0.2 after adding 0.001 I; the paper at 1/N.
+TEST(Variants, ActivationThresholdAndSelfTieBreak) {
+  const int64_t n = 6;
+  const MethodOutput paper = run_variant("when2com", Variant::kPaper, Selection::kActivated, n);
+  EXPECT_TRUE(torch::equal(paper.kept != 0, paper.attention > 1.0 / n));
+  const MethodOutput ref = run_variant("when2com", Variant::kReference, Selection::kActivated, n);
+  const torch::Tensor biased = ref.attention + 0.001 * torch::eye(n);
+  EXPECT_TRUE(torch::equal(ref.kept != 0, biased > 0.2));
+  EXPECT_TRUE(torch::allclose(ref.kept, biased * (biased > 0.2)));
+}
+
+// The released Who2com sends no query: every requester ranks the others by their keys alone, so the
+// ratio of two supporters' weights is the same in every row that holds both.
+TEST(Variants, ReferenceWho2comRanksByKeysAlone) {
+  const auto ratio_spread = [](Variant v) {  // max - min of the ratios, relative to their mean
+    const torch::Tensor m = run_variant("who2com", v, Selection::kSoft).attention[0];  // (N, N)
+    const torch::Tensor ratios = torch::stack({m[0][3] / m[0][4], m[1][3] / m[1][4], m[2][3] / m[2][4]});
+    return (ratios.max() - ratios.min()).item<double>() / ratios.mean().item<double>();
+  };
+  EXPECT_LT(ratio_spread(Variant::kReference), 1e-4);
+  // Nor is a query sent, so none is counted in its bandwidth.
+  EXPECT_EQ(make_method("who2com", tiny_variant(5, Variant::kReference))->message_cost().query_floats, 0);
+  EXPECT_EQ(make_method("who2com", tiny_variant(5, Variant::kPaper))->message_cost().query_floats, 4);
+}
+
+// The released AuxAttend is Who2com's network without a query, its soft attention kept at test.
+TEST(Variants, ReferenceAuxAttendKeepsSoftAttentionOverTheOthers) {
+  const MethodOutput out = run_variant("auxattend", Variant::kReference, Selection::kSoft);
+  ASSERT_TRUE(out.attention.defined());
+  EXPECT_TRUE(torch::equal(out.kept, out.attention));
+  EXPECT_LT(out.attention.diagonal(0, 1, 2).max().item<double>(), 1e-6);
+  EXPECT_FALSE(run_variant("auxattend", Variant::kPaper, Selection::kSoft).attention.defined());
+}
+
+// The released CommNet has no weights of its own and one step: [f_i ; mean of the others].
+TEST(Variants, ReferenceCommNetIsParameterFreeAndOneRound) {
+  const auto make = [](Variant v) { return make_method("commnet", tiny_variant(5, v)); };
+  EXPECT_TRUE(make(Variant::kPaper)->named_parameters().contains("self0.weight"));
+  EXPECT_FALSE(make(Variant::kReference)->named_parameters().contains("self0.weight"));
+  EXPECT_EQ(make(Variant::kPaper)->message_cost().rounds, 2);
+  EXPECT_EQ(make(Variant::kReference)->message_cost().rounds, 1);
+}
+
+// The released RandCom draws among all agents, itself included; the paper's among the others.
+TEST(Variants, ReferenceRandComMayDrawTheAgentItself) {
+  const auto self_draws = [](Variant v) {
     int64_t count = 0;
-    for (const torch::Tensor& p : make_method(name, o)->parameters()) count += p.numel();
+    const std::shared_ptr<Method> m = make_method("randcom", tiny_variant(5, v));
+    torch::NoGradGuard no_grad;
+    for (uint64_t seed = 0; seed < 20; ++seed)
+      count += m->forward(images(2, 5), {Selection::kSoft, seed}).kept.diagonal(0, 1, 2).sum().item<int64_t>();
     return count;
   };
-  EXPECT_EQ(parameters("who2com", false), parameters("who2com", true));
-  EXPECT_LT(parameters("when2com", false), parameters("when2com", true));
+  EXPECT_EQ(self_draws(Variant::kPaper), 0);
+  EXPECT_GT(self_draws(Variant::kReference), 0);  // 200 draws, each itself with chance 1/5
+}
+
+TEST(Variants, NamesRoundTripAndAnUnknownOneIsRefused) {
+  for (Variant v : {Variant::kPaper, Variant::kReference}) EXPECT_EQ(variant_from_name(variant_name(v)), v);
+  EXPECT_THROW(variant_from_name("released"), Error);
+}
+
+TEST(Variants, OnlyMethodsOfTheReleasedCodeHaveAReferenceVariant) {
+  std::vector<std::string> names;
+  for (const MethodInfo& m : method_registry())
+    if (m.has_reference) names.push_back(m.name);
+  EXPECT_EQ(names, (std::vector<std::string>{"auxattend", "commnet", "randcom", "who2com", "when2com"}));
 }
 
 TEST(MethodRegistry, UnknownNameListsTheKnownOnes) {

@@ -74,7 +74,10 @@ TEST(Bandwidth, RoundsAndSignaturesMultiplyEachLink) {
 // One frame, 4 agents. Agent 0 is degraded and its clean copy is at agent 2; agent 3 is degraded, copy at 1.
 struct SelectionCase {
   torch::Tensor degraded = torch::tensor({{true, false, false, true}});
-  torch::Tensor link = torch::tensor({{2, 1, 2, 1}}, torch::kInt64);
+  torch::Tensor supporters = torch::tensor({{{false, false, true, false},
+                                             {false, false, false, false},
+                                             {false, false, false, false},
+                                             {false, true, false, false}}});
   std::vector<bool> scored = std::vector<bool>(4, true);
 };
 
@@ -88,12 +91,27 @@ TEST(SelectionStats, WhenToComAndGroupingOnAHandMadeMatrix) {
                                           {0.5f, 0.2f, 0.0f, 0.3f}}});
   const torch::Tensor kept = m * (m > 0.25f);
   SelectionStats s;
-  s.add(m, kept, c.degraded, c.link, c.scored);
+  s.add(m, kept, c.degraded, c.supporters, c.scored);
   EXPECT_DOUBLE_EQ(s.when2com_acc(), 3.0 / 4.0);   // rows 0, 1, 3 right; row 2 talks without need
   EXPECT_DOUBLE_EQ(s.grouping_acc(), 1.0 / 2.0);   // of the degraded that talk (0, 3), row 0 picks right
+  EXPECT_DOUBLE_EQ(s.grouping_chance(), 1.0 / 3.0);  // one supporter among 3 others, for both
   EXPECT_DOUBLE_EQ(s.links(), (1 + 0 + 1 + 1) / 4.0);  // off-diagonal entries above 0.25
   // Half the L1 distance of each pair of rows: (01) 0.8, (02) 0.5, (03) 0.7, (12) 0.9, (13) 0.8, (23) 0.5.
   EXPECT_NEAR(s.row_spread(), 4.2 / 6, 1e-6);
+}
+
+// A 3D-shape-like view with two valid supporters: either pick is right, and chance is 2 of the others.
+TEST(SelectionStats, AnyOfSeveralSupportersIsARightPick) {
+  SelectionCase c;
+  c.supporters[0][3][2] = true;  // agent 3 needs agent 1's or agent 2's view
+  const torch::Tensor m = torch::tensor({{{0.1f, 0.1f, 0.7f, 0.1f},
+                                          {0.0f, 0.9f, 0.1f, 0.0f},
+                                          {0.0f, 0.1f, 0.9f, 0.0f},
+                                          {0.1f, 0.0f, 0.6f, 0.3f}}});  // row 3 takes agent 2
+  SelectionStats s;
+  s.add(m, m, c.degraded, c.supporters, c.scored);
+  EXPECT_DOUBLE_EQ(s.grouping_acc(), 1.0);
+  EXPECT_DOUBLE_EQ(s.grouping_chance(), (1.0 / 3 + 2.0 / 3) / 2);
 }
 
 TEST(SelectionStats, EqualRowsHaveNoSpreadWhateverTheyWeight) {
@@ -101,7 +119,7 @@ TEST(SelectionStats, EqualRowsHaveNoSpreadWhateverTheyWeight) {
   const torch::Tensor row = torch::tensor({0.4f, 0.0f, 0.3f, 0.3f});
   const torch::Tensor m = row.expand({1, 4, 4}).contiguous();  // every requester weights the supporters alike
   SelectionStats s;
-  s.add(m, m, c.degraded, c.link, c.scored);
+  s.add(m, m, c.degraded, c.supporters, c.scored);
   EXPECT_DOUBLE_EQ(s.row_spread(), 0.0);
 }
 
@@ -110,7 +128,7 @@ TEST(SelectionStats, OnlyScoredAgentsCount) {
   c.scored = {true, false, false, false};
   const torch::Tensor m = torch::tensor({{{0.1f, 0.1f, 0.7f, 0.1f}, {1.0f, 0.0f, 0.0f, 0.0f}, {1.0f, 0.0f, 0.0f, 0.0f}, {1.0f, 0.0f, 0.0f, 0.0f}}});
   SelectionStats s;
-  s.add(m, m, c.degraded, c.link, c.scored);
+  s.add(m, m, c.degraded, c.supporters, c.scored);
   EXPECT_DOUBLE_EQ(s.when2com_acc(), 1.0);
   EXPECT_DOUBLE_EQ(s.grouping_acc(), 1.0);
   EXPECT_DOUBLE_EQ(s.links(), 3.0);
@@ -120,7 +138,7 @@ TEST(SelectionStats, OnlyScoredAgentsCount) {
 TEST(SelectionStats, WithoutALearnedMatrixOnlyLinksApply) {
   SelectionCase c;
   SelectionStats s;
-  s.add({}, 1 - torch::eye(4).unsqueeze(0), c.degraded, c.link, c.scored);
+  s.add({}, 1 - torch::eye(4).unsqueeze(0), c.degraded, c.supporters, c.scored);
   EXPECT_DOUBLE_EQ(s.links(), 3.0);
   EXPECT_TRUE(std::isnan(s.when2com_acc()));
   EXPECT_TRUE(std::isnan(s.grouping_acc()));

@@ -5,6 +5,7 @@
 #include <torch/torch.h>
 
 #include "mapsim/benchmark/method.hpp"
+#include "mapsim/common/error.hpp"
 
 namespace mapsim::bench {
 namespace {
@@ -15,11 +16,19 @@ int64_t parameter_count(const torch::nn::Module& m) {
   return n;
 }
 
-class OutputStride : public ::testing::TestWithParam<int64_t> {};
+struct TrunkCase {
+  Backbone backbone;
+  int64_t stride;
+};
+std::ostream& operator<<(std::ostream& os, const TrunkCase& c) {
+  return os << backbone_name(c.backbone) << "/" << c.stride;
+}
+
+class OutputStride : public ::testing::TestWithParam<TrunkCase> {};
 
 TEST_P(OutputStride, GridIsTheInputDividedByTheStrideRoundedUp) {
-  const int64_t s = GetParam();
-  Encoder encoder(0.0625, s);
+  const auto [backbone, s] = GetParam();
+  Encoder encoder(backbone, 0.0625, s);
   encoder->eval();
   torch::NoGradGuard no_grad;
   for (const auto& [h, w] : {std::pair<int64_t, int64_t>{64, 96}, {50, 70}}) {
@@ -31,16 +40,19 @@ TEST_P(OutputStride, GridIsTheInputDividedByTheStrideRoundedUp) {
   }
 }
 
-TEST_P(OutputStride, DilationKeepsEveryWeight) {
-  EXPECT_EQ(parameter_count(*Encoder(0.125, GetParam())), parameter_count(*Encoder(0.125, 32)));
+TEST_P(OutputStride, ResNetDilationKeepsEveryWeight) {
+  const auto [backbone, s] = GetParam();
+  if (backbone != Backbone::kResNet18) GTEST_SKIP() << "only ResNet18 dilates";
+  EXPECT_EQ(parameter_count(*Encoder(backbone, 0.125, s)), parameter_count(*Encoder(backbone, 0.125, 32)));
 }
 
-TEST_P(OutputStride, EveryMethodRunsOnTheFinerGrid) {
+TEST_P(OutputStride, EveryMethodRunsOnTheGrid) {
   NetworkOptions o;
   o.agents = 5;
   o.input_height = o.input_width = 64;
+  o.backbone = GetParam().backbone;
   o.width = 0.0625;
-  o.output_stride = GetParam();
+  o.output_stride = o.key_query_stride = GetParam().stride;
   o.query_size = 4;
   o.key_size = 16;
   torch::NoGradGuard no_grad;
@@ -54,7 +66,32 @@ TEST_P(OutputStride, EveryMethodRunsOnTheFinerGrid) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Strides, OutputStride, ::testing::Values(8, 16, 32));
+INSTANTIATE_TEST_SUITE_P(Strides, OutputStride,
+                         ::testing::Values(TrunkCase{Backbone::kResNet18, 8}, TrunkCase{Backbone::kResNet18, 16},
+                                           TrunkCase{Backbone::kResNet18, 32}, TrunkCase{Backbone::kConvNet, 4},
+                                           TrunkCase{Backbone::kConvNet, 16}, TrunkCase{Backbone::kConvNet, 32}),
+                         [](const auto& info) {
+                           return std::string(backbone_name(info.param.backbone)) + std::to_string(info.param.stride);
+                         });
+
+// The cpu preset's ConvNet: five layers of 256 w channels (the first of half that), the first log2(s)
+// of them strided, so at 64 x 64 and stride 4 a 32-channel 16 x 16 map.
+TEST(ConvNet, FiveLayersTheFirstOnesStrided) {
+  ConvNet net(0.125, 4);
+  int64_t convs = 0;
+  for (const auto& item : net->named_parameters())
+    if (item.key().find("conv.weight") != std::string::npos) ++convs;
+  EXPECT_EQ(convs, 5);
+  EXPECT_EQ(net->out_channels(), 32);
+  torch::NoGradGuard no_grad;
+  net->eval();
+  EXPECT_EQ(net->forward(torch::randn({1, 3, 64, 64})).sizes(), (std::vector<int64_t>{1, 32, 16, 16}));
+}
+
+TEST(Backbone, NamesRoundTripAndAnUnknownOneIsRefused) {
+  for (Backbone b : {Backbone::kResNet18, Backbone::kConvNet}) EXPECT_EQ(backbone_from_name(backbone_name(b)), b);
+  EXPECT_THROW(backbone_from_name("vgg"), Error);
+}
 
 TEST(FeatureSize, RoundsUpLikeEveryStrideTwoStep) {
   EXPECT_EQ(feature_size(512, 32), 16);  // the paper's 512 x 16 x 16 map
@@ -67,7 +104,7 @@ TEST(FeatureSize, RoundsUpLikeEveryStrideTwoStep) {
 // 8 a 128 x 128 input keeps that grid instead of collapsing it to 1 x 1.
 TEST(KeyQuery, FlattensTheGridOfTheEncodersStride) {
   const auto flattened = [](int64_t output_stride, int64_t size) {
-    KeyQuery net(0.125, output_stride, size, size, 4, 16);
+    KeyQuery net(Backbone::kResNet18, 0.125, output_stride, size, size, 4, 16);
     return net->named_parameters()["query.0.weight"].size(1);
   };
   const int64_t half = scaled(512, 0.125) / 2;
@@ -81,7 +118,7 @@ TEST(KeyQuery, FlattensTheGridOfTheEncodersStride) {
   // The layers built give the grid the heads were sized for, at every stride.
   torch::NoGradGuard no_grad;
   for (int64_t output_stride : {8, 16, 32}) {
-    KeyQuery net(0.125, output_stride, 64, 96, 4, 16);
+    KeyQuery net(Backbone::kResNet18, 0.125, output_stride, 64, 96, 4, 16);
     net->eval();
     const auto [query, key] = net->forward(torch::randn({3, 3, 64, 96}));
     EXPECT_EQ(query.sizes(), (std::vector<int64_t>{3, 4})) << output_stride;

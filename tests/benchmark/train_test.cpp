@@ -257,11 +257,17 @@ TEST(BenchEndToEnd, GeneratedCiDatasetRunsEveryMethodAtTheSmokePreset) {
   const nlohmann::json results = nlohmann::json::parse(read_text(dir / "run/results.json"));
   EXPECT_EQ(results["case"], "mrms");
   EXPECT_EQ(results["key_query_stride"], 32);  // smoke's 0 resolved to its output_stride
-  EXPECT_EQ(results["concat_own"], true);
+  EXPECT_EQ(results["variant"], "paper");
+  EXPECT_EQ(results["backbone"], "resnet18");
+  EXPECT_EQ(results["seed"], 1337);
   EXPECT_EQ(results["methods"].size(), 11u);  // every method but the shapes-only MVCNN
   for (const auto& [name, m] : results["methods"].items()) {
     EXPECT_TRUE(m["miou_avg"].is_number()) << name;
     EXPECT_TRUE(m["mbpf"].is_number()) << name;
+    // smoke validates at steps 2 and 4 of 4: both in the last quarter's reach (from step 3 on) only for 4.
+    ASSERT_EQ(m["val_scores"].size(), 2u) << name;
+    EXPECT_EQ(m["val_scores"][1][0], 4) << name;
+    EXPECT_TRUE(m["val_last_quarter_range"].is_null()) << name;  // one validation in the last quarter
   }
   EXPECT_TRUE(results["methods"]["when2com"]["when2com_acc"].is_number());
   EXPECT_NE(bench.out.find("| when2com |"), std::string::npos) << bench.out;

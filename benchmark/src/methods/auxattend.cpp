@@ -1,5 +1,9 @@
 // AuxAttend: attention over the other agents from their keys alone (no query), decoder input [aux ; own].
+// The paper's: a score from each agent's pooled features. The released code's (MIMOcomWho in
+// ptsemseg/models/agent.py, query = ones): Who2com's handshake network with every query ones, the soft
+// attention over the others kept at test.
 #include "methods.hpp"
+#include "when2com.hpp"
 
 namespace mapsim::bench {
 
@@ -25,6 +29,13 @@ class AuxAttend : public Method {
 
 }  // namespace
 
-std::shared_ptr<Method> make_auxattend(const NetworkOptions& options) { return std::make_shared<AuxAttend>(options); }
+std::shared_ptr<Method> make_auxattend(const NetworkOptions& options) {
+  if (options.variant == Variant::kReference)
+    return std::make_shared<When2com>(options, HandshakeVariant{.exclude_self = true,
+                                                                .local_only = false,
+                                                                .query = false,
+                                                                .inference = Selection::kSoft});
+  return std::make_shared<AuxAttend>(options);
+}
 
 }  // namespace mapsim::bench

@@ -5,8 +5,11 @@
 
 namespace mapsim::bench {
 
+// The released code has no such ablation: it is the paper's formula in both variants.
 std::shared_ptr<Method> make_when2com_no_hcom(const NetworkOptions& options) {
-  return std::make_shared<When2com>(options, HandshakeVariant{.exclude_self = false, .local_only = true, .inference = Selection::kActivated});
+  NetworkOptions paper = options;
+  paper.variant = Variant::kPaper;
+  return std::make_shared<When2com>(paper, HandshakeVariant{.exclude_self = false, .local_only = true, .inference = Selection::kActivated});
 }
 
 }  // namespace mapsim::bench

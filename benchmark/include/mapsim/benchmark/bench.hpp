@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "mapsim/benchmark/dataset.hpp"
@@ -19,13 +20,15 @@ struct BenchConfig {
   // steps (a third of a 128 x 128 segmentation step's time at the cpu preset) allow.
   int shapes_input_size = 64;
   int64_t shapes_iterations = 1000;
+  std::string backbone = "resnet18";        // the trunk: resnet18 (the paper's) or convnet (docs/benchmark.md)
   double width = 0.25;                      // channel multiplier (1 = the paper's ResNet18)
-  int output_stride = 32;                   // encoder output stride: 32 (the paper's), 16 or 8 (dilated)
-  int key_query_stride = 0;                 // When2com's key/query trunk's: 8, 16, 32, or 0 = output_stride
+  int output_stride = 32;                   // encoder output stride: resnet18 32 (the paper's), 16 or 8 (dilated); convnet 4 to 32
+  int key_query_stride = 0;                 // When2com's key/query trunk's, as output_stride, or 0 = output_stride
   int batch = 2;                            // frames per step, each with all N agents
   int64_t iterations = 1000;                // training steps per method
   int64_t mrms_iterations = 0;              // MRMS's instead, where its match needs more; 0 = iterations
   double learning_rate = 1e-3;              // Adam
+  std::string lr_schedule = "constant";     // constant, or cosine: from learning_rate down to 0 at the last step
   uint64_t seed = 1337;
   int64_t eval_every = 250;        // steps between validations (best checkpoint by validation score)
   int64_t checkpoint_every = 100;  // steps between resumable checkpoints
@@ -34,15 +37,13 @@ struct BenchConfig {
   int eval_batch = 4;
   int64_t query_size = 32, key_size = 1024;  // When2com's Q and K
   int64_t srms_query_size = 8;               // Q in SRMS (the paper's)
-  double delta = 0;                          // activation threshold; 0 = 1/N
-  bool scale_by_sqrt_k = false;
-  bool match_bias = true;
+  double delta = 0;                          // activation threshold; 0 = the variant's (1/N paper, 0.2 reference)
   // Fraction of the training steps in which an agent is not a candidate of its own softmax row, so the
   // match between agents forms before the self entry (When2com's "when") can take every row.
   double self_warmup = 0;
-  // When2com's decoder reads [f_i ; fused] (the paper's formula); false: the fused map alone (the reference
-  // code), so an agent's own view reaches its decoder only through m_ii and clean agents must keep it.
-  bool concat_own = true;
+  // paper: the paper's formulas; reference: the authors' released code's where it differs, for the
+  // methods it has (docs/benchmark.md, "Variants").
+  std::string variant = "paper";
 };
 
 // The settings a case trains with: for the 3D-shape case, input_width = input_height = shapes_input_size
@@ -53,11 +54,15 @@ BenchConfig for_case(const BenchConfig& config, const DatasetIndex& index);
 // not during the first self_warmup * iterations steps.
 bool self_candidate_at(const BenchConfig& config, int64_t step);
 
+// The learning rate of training step `step` (counted from 0) under lr_schedule.
+double learning_rate_at(const BenchConfig& config, int64_t step);
+
 // key_query_stride with 0 resolved to output_stride.
 int resolved_key_query_stride(const BenchConfig& config);
 
-// What `--methods all` runs on a case of `task`: every registered method, MVCNN on 3D shapes only.
-std::vector<std::string> all_methods(Task task);
+// What `--methods all` runs on a case of `task`: every registered method, MVCNN on 3D shapes only;
+// with `reference_only`, those of them that the reference variant changes.
+std::vector<std::string> all_methods(Task task, bool reference_only = false);
 
 BenchConfig preset_config(const std::string& name);  // smoke | cpu | paper; throws naming --preset
 void apply_config_file(BenchConfig& config, const fs::path& path);  // strict: unknown keys are errors
@@ -75,7 +80,11 @@ struct MethodResult {
   std::map<std::string, double> noisy_by_degradation;
   double links = 0, mbpf = 0;                               // per agent per frame
   double when2com_acc = 0, grouping_acc = 0;                // 0..1
+  double grouping_chance = 0;                               // SelectionStats::grouping_chance, 0..1
   double row_spread = 0;                                    // SelectionStats::row_spread, 0..1
+  std::vector<std::pair<int64_t, double>> val_scores;       // (step, validation score) at every evaluation
+  // max - min of the validation scores from the last quarter of the steps on: under 0.01 is "converged".
+  double val_last_quarter_range = 0;
   double first_loss = 0, last_loss = 0;                     // mean training loss of the first and last tenth of steps
   double train_images_per_s = 0, train_seconds = 0;
   int64_t best_step = 0;
@@ -99,6 +108,7 @@ struct BenchOptions {
   std::string methods = "all"; // all, or names separated by commas
   std::string preset = "smoke";
   fs::path config;             // optional YAML overriding the preset
+  std::string variant;         // paper | reference over the config's; empty: the config's
   fs::path out;
   int threads = 0;             // intra-op threads (0 = the cores)
   bool resume = false;

@@ -21,6 +21,9 @@ struct AgentFiles {
   bool degraded = false;             // its own view is degraded in the noisy experiment
   std::string degradation;           // how (frames.jsonl's degradation.name); empty when not, or unknown
   int link = 0;                      // the agent holding the view it needs (own index when none does)
+  // Every agent holding a view it needs (frames.jsonl's `supporters`: both clean mates of a degraded
+  // 3D-shape view), else {link} where link is another agent; empty when it needs none.
+  std::vector<int> supporters;
   int class_id = -1;                 // shapes: the class of the model it sees
 };
 

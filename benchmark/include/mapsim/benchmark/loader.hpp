@@ -20,7 +20,7 @@ struct Batch {
   torch::Tensor images;    // (B, N, 3, H, W) float32, BGR, (value - mean) / 255 (SPEC section 7)
   torch::Tensor labels;    // segmentation (B, N, H, W) int64 class ids; shapes (B, N) int64
   torch::Tensor degraded;  // (B, N) bool: the agent's own view is degraded
-  torch::Tensor link;      // (B, N) int64: the agent holding the view it needs (own index when none)
+  torch::Tensor supporters;  // (B, N, N) bool: [b][i][j] = agent j holds a view agent i needs
   std::vector<size_t> frames;
 };
 

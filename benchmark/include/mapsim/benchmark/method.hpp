@@ -20,19 +20,24 @@ enum class Selection {
   kArgmax,     // exactly one other agent, the best match (Who2com inference)
 };
 
+// Whose formulas a method follows where the paper and the authors' released code differ
+// (docs/benchmark.md, "Variants"): the paper's, or the released code's.
+enum class Variant { kPaper, kReference };
+Variant variant_from_name(const std::string& name);  // paper | reference; throws naming both
+const char* variant_name(Variant variant);
+
 struct NetworkOptions {
   Task task = Task::kSegmentation;
   int64_t agents = 6;
   int64_t classes = 11;
   int64_t input_height = 64, input_width = 64;  // pixels
+  Backbone backbone = Backbone::kResNet18;      // the trunk of the encoder and of When2com's key/query net
   double width = 1.0;                           // channel multiplier of every layer
-  int64_t output_stride = 32;                   // the encoder's: 32 (ResNet18), 16 or 8 (dilated)
+  int64_t output_stride = 32;                   // the encoder's: ResNet18 32 (itself), 16 or 8 (dilated)
   int64_t key_query_stride = 32;                // When2com's key/query trunk's, as output_stride
   int64_t query_size = 32, key_size = 1024;     // When2com's Q and K
-  double delta = 0;                             // activation threshold; 0 means 1/N (the paper's)
-  bool scale_by_sqrt_k = false;                 // divide matching scores by sqrt(K) (the paper; the reference does not)
-  bool match_bias = true;                       // m_ij = k_j . (W_g q_i + b) (the reference); false: no b (the paper)
-  bool concat_own = true;                       // When2com decodes [f_i ; fused] (the paper); false: fused alone (the reference)
+  double delta = 0;                             // activation threshold; 0: the variant's (1/N paper, 0.2 reference)
+  Variant variant = Variant::kPaper;
 };
 
 struct ForwardOptions {
@@ -96,6 +101,9 @@ struct MethodInfo {
   std::string summary;
   bool shapes_only = false;  // MVCNN: max over every view only makes sense for one object per agent
   std::shared_ptr<Method> (*make)(const NetworkOptions&);
+  // The released code has this method and it differs from the paper's formula: Variant::kReference
+  // changes it. Every other method is the paper's in both variants.
+  bool has_reference = false;
 };
 
 const std::vector<MethodInfo>& method_registry();

@@ -32,14 +32,18 @@ class ConfusionMatrix {
 // Running sums of the communication metrics over the scored agents of a split.
 class SelectionStats {
  public:
-  // attention (B, N, N) may be undefined (no learned selection); kept (B, N, N); degraded, link (B, N).
+  // attention (B, N, N) may be undefined (no learned selection); kept (B, N, N); degraded (B, N);
+  // supporters (B, N, N) bool, [b][i][j]: agent j holds a view agent i needs.
   void add(const torch::Tensor& attention, const torch::Tensor& kept, const torch::Tensor& degraded,
-           const torch::Tensor& link, const std::vector<bool>& scored);
+           const torch::Tensor& supporters, const std::vector<bool>& scored);
   double links() const;         // off-diagonal nonzero entries of `kept` per agent
   double when2com_acc() const;  // how often "argmax_j M_ij != i" equals "agent i is degraded"; nan without M
-  // Among degraded agents that communicate, how often argmax_{j != i} M_ij is the agent holding the view
-  // they need; nan without M or without such agents.
+  // Among degraded agents that communicate, how often argmax_{j != i} M_ij is an agent holding a view
+  // they need (any of their supporters); nan without M or without such agents.
   double grouping_acc() const;
+  // grouping_acc of a uniform pick among the N - 1 others over the same agents: the mean of
+  // |supporters| / (N - 1), from the data.
+  double grouping_chance() const;
   // How much M depends on the requester: the total-variation distance between two scored agents' rows,
   // averaged over every pair and frame (0 = every agent weights every supporter alike, whatever its query;
   // Who2com's masked diagonal alone keeps it above 0); nan without M or with one scored agent.
@@ -51,6 +55,7 @@ class SelectionStats {
   int64_t spread_pairs_ = 0;
   int64_t when_total_ = 0, when_correct_ = 0;
   int64_t group_total_ = 0, group_correct_ = 0;
+  double group_chance_sum_ = 0;
 };
 
 // MB (2^20 bytes) per agent per frame: links x rounds x (the feature map + floats_per_link) plus, to and
