@@ -1,22 +1,22 @@
 # Every key of `mapsim bench --config FILE`, with the cpu preset's values. A key given here overrides
 # the preset (--preset smoke|cpu|paper); an unknown key is an error.
-backbone: resnet18       # the trunk: resnet18 (the paper's) or convnet (six conv-BN-ReLU layers with the squeezer)
-input_width: 128         # network input, pixels; the dataset is resized at load (area for RGB, nearest for labels)
-input_height: 128
+backbone: convnet        # the trunk: resnet18 (the paper's) or convnet (six conv-BN-ReLU layers with the squeezer)
+input_width: 64          # network input, pixels; the dataset is resized at load (area for RGB, nearest for labels)
+input_height: 64
 shapes_input_size: 64    # the 3D-shape case's square input instead: its images' own size (64 at cpu, 224 at paper)
 width: 0.125             # channel multiplier of every layer (1 = the paper's ResNet18, 512 channels out)
-output_stride: 8         # the encoder's: 32 (ResNet18, the paper's), 16 or 8 (last stages dilated)
-key_query_stride: 32     # When2com's key/query trunk's: 8, 16 or 32; 0 = output_stride
+output_stride: 4         # the encoder's: resnet18 32 (the paper's), 16 or 8 (last stages dilated); convnet 4 to 32
+key_query_stride: 16     # When2com's key/query trunk's, as output_stride; 0 = output_stride
 batch: 2                 # frames per step, each with all N agents
-iterations: 4000         # training steps per method
-shapes_iterations: 4000  # the 3D-shape case's
-mrms_iterations: 8000    # MRMS's (0 = iterations): its match between agents forms later than the others'
+iterations: 3000         # training steps per method
+shapes_iterations: 3000  # the 3D-shape case's
+mrms_iterations: 0       # MRMS's (0 = iterations)
 learning_rate: 0.001     # Adam
-lr_schedule: constant    # constant, or cosine from learning_rate down to 0 at the last step
+lr_schedule: cosine      # constant, or cosine from learning_rate down to 0 at the last step
 seed: 1337
-eval_every: 500          # steps between validations; the best checkpoint by validation is tested
-checkpoint_every: 100    # steps between resumable checkpoints (last.pt)
-val_frames: 24           # validation frames used (0 = the whole split)
+eval_every: 250          # steps between validations; the best checkpoint by validation is tested
+checkpoint_every: 250    # steps between resumable checkpoints (last.pt)
+val_frames: 0            # validation frames used (0 = the whole split)
 test_frames: 0           # test frames used (0 = the whole split)
 eval_batch: 4
 query_size: 32           # When2com's Q

@@ -35,23 +35,21 @@ BenchConfig preset_config(const std::string& name) {
     c.test_frames = 8;
     c.query_size = c.srms_query_size = 8;
     c.key_size = 16;  // a point of the query-size sweep (K = 16), as cpu's and paper's (Q, K) are of theirs
-  } else if (name == "cpu") {  // the whole grid (scripts/reproduce.sh) on 2 cores in under 3 hours
-    c.input_width = c.input_height = 128;
-    c.shapes_input_size = 64;  // the cpu dataset's own, not upsampled: that adds work, not information
-    c.width = 0.125;
-    c.output_stride = 8;  // a 16 x 16 feature grid, the paper's at 512 x 512
-    // One descriptor per image (1 x 1 before the heads): MRMS's match formed with it and not with the
-    // 4 x 4 grid of stride 8 (docs/results/README.md, "The key/query trunk's stride").
-    c.key_query_stride = 32;
+  } else if (name == "cpu") {  // one seed of the whole grid (scripts/reproduce.sh) on 2 cores in an hour
+    // A six-layer ConvNet at 64 x 64 instead of ResNet18 (docs/benchmark.md, "Presets"): its 16 x 16
+    // grid is the paper's, and a method trains in about a minute and a half on one core.
+    c.backbone = "convnet";
+    c.input_width = c.input_height = c.shapes_input_size = 64;
+    c.width = 0.125;       // 32 channels
+    c.output_stride = 4;   // a 16 x 16 feature grid, the paper's at 512 x 512
+    c.key_query_stride = 16;  // 4 x 4 before the key/query convs, one descriptor (1 x 1) after them
     c.batch = 2;
-    c.iterations = 4000;
-    // MRMS's match formed by 8,000 steps for 3 seeds of 3, by 4,000 for 1 (docs/results/README.md).
-    c.mrms_iterations = 8000;
-    c.shapes_iterations = 4000;
+    c.iterations = c.shapes_iterations = 3000;
     c.learning_rate = 1e-3;
-    c.eval_every = 500;
-    c.checkpoint_every = 100;
-    c.val_frames = 24;
+    c.lr_schedule = "cosine";  // the last quarter's validation scores settle (the convergence check)
+    c.eval_every = 250;
+    c.checkpoint_every = 250;
+    c.val_frames = 0;  // the whole validation split chooses the best checkpoint
     c.key_size = 256;
     c.self_warmup = 0.5;  // else the self entry takes SRMS's rows before any match forms (docs/benchmark.md)
   } else if (name == "paper") {  // SPEC section 9
