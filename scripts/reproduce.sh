@@ -175,8 +175,9 @@ done
 # the key-size sweep at Q = 32 (its K = 16 point is the other's). The point of the preset's own Q and
 # K is the shapes table's When2com run (shapes-when2com-s<seed>), so it is not trained again (the
 # report takes it from there). Paper variant only, When2com only.
-# At the cpu preset the sweep points train half the table's steps, so that the whole grid fits 3 hours
-# on 2 cores (docs/results/README.md); the preset's point is then a sweep run of its own.
+# At the cpu preset the sweep points train half the table's steps, so that a seed of the whole grid
+# fits an hour on 2 cores (docs/results/notes/2026-12-18-convnet-cpu-preset.md); the preset's point is
+# then a sweep run of its own.
 preset_point=q$(sed -n 's/^query_size: //p' <<< "$resolved")-k$(sed -n 's/^key_size: //p' <<< "$resolved")
 sweep_keys=
 sweep_weight=190  # the shapes table's When2com's: the same steps

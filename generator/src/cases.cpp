@@ -95,7 +95,7 @@ std::string mimo_geometric_line(size_t, const CommunicationPlan& plan, const std
 
 // Yaw rates differ per drone so that the cameras sweep out of step ("async_rotate" in the reference).
 // SRMS's target sweeps too: a target fixed along the road made the normal holding its image the one
-// camera looking ahead, found from that image alone without any query (docs/results/README.md).
+// camera looking ahead, found from that image alone without any query (docs/results/notes/2026-12-18-resnet18-cpu-grids.md).
 const std::vector<SwarmCase>& registry() {
   static const std::vector<SwarmCase> cases = {
       {"srms",

@@ -44,7 +44,7 @@ GenerateConfig cpu_preset() {
   c.capture_every = 60;
   // shapes: every class, 10 models each (8 train, 2 test) at 64 x 64: a CPU benchmark trains on it in minutes.
   // 2,000 train trials, so that the benchmark's 4,000 steps of 2 see most trials about 4 times: on 400,
-  // CatAll fits the training trials without generalising (docs/results/README.md).
+  // CatAll fits the training trials without generalising (docs/results/notes/2026-12-18-resnet18-cpu-grids.md).
   c.shapes.models_per_class = 10;
   c.shapes.size = 64;
   c.shapes.train_trials = 2000;

@@ -90,7 +90,7 @@ Verdict near_tarmac(const F& f, std::initializer_list<double M::*> fields, doubl
 
 std::vector<Relation> make_relations() {
   return {
-      // MRMS (the paper's table 1), docs/results/README.md's rows and issue 22's targets.
+      // MRMS (the paper's table 1), docs/results/notes/2026-12-18-resnet18-cpu-grids.md's relation rows and issue 22's targets.
       {"mrms", "AllNorm is the ceiling: its avg above every other method's", {{"allnorm", kAvg}},
        [](const F& f) { return against_others(f, "allnorm", kAvg, any_method, above); }},
       {"mrms", "degradation hurts: OccDeg noisy more than 10 points below its normal",

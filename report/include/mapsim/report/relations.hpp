@@ -1,6 +1,6 @@
 #pragma once
-// The paper's relations between methods (the "relation in the paper" rows of docs/results/README.md and
-// the targets of issue 22), kept as data beside the paper's numbers (paper.cpp), and their verdicts on a
+// The paper's relations between methods (the "relation in the paper" rows of
+// docs/results/notes/2026-12-18-resnet18-cpu-grids.md and the targets of issue 22), kept as data beside the paper's numbers (paper.cpp), and their verdicts on a
 // set of runs: in each seed, and on the means over the seeds.
 #include <map>
 #include <string>

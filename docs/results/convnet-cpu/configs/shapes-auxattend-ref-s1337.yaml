@@ -1,0 +1,2 @@
+seed: 1337
+variant: reference

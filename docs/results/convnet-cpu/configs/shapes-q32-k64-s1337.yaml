@@ -1,0 +1,4 @@
+seed: 1337
+query_size: 32
+key_size: 64
+shapes_iterations: 1500
