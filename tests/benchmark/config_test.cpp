@@ -15,6 +15,16 @@ TEST(BenchConfig, ExampleFileHoldsTheCpuPreset) {
   EXPECT_EQ(to_yaml(c), to_yaml(preset_config("cpu")));
 }
 
+TEST(BenchConfig, CosineScheduleFallsFromTheLearningRateToZero) {
+  BenchConfig c = preset_config("cpu");
+  c.iterations = 101;
+  EXPECT_DOUBLE_EQ(learning_rate_at(c, 0), c.learning_rate);
+  EXPECT_NEAR(learning_rate_at(c, 50), c.learning_rate / 2, 1e-12);
+  EXPECT_NEAR(learning_rate_at(c, 100), 0.0, 1e-12);
+  c.lr_schedule = "constant";
+  EXPECT_DOUBLE_EQ(learning_rate_at(c, 100), c.learning_rate);
+}
+
 TEST(BenchConfig, PaperPresetIsSpecSectionNine) {
   const BenchConfig c = preset_config("paper");
   EXPECT_EQ(c.input_width, 512);

@@ -45,6 +45,24 @@ TEST(Training, FixedSeedRunLearnsAndBeatsChance) {
               fs::exists(dir / "run/result.json"));
 }
 
+// Every validation is kept with its step; the convergence figure spans those of the last quarter.
+TEST(Training, RecordsEveryValidationAndTheLastQuartersRange) {
+  TempDir dir;
+  test::write_fixture(dir / "data");
+  BenchConfig c = tiny_config();
+  c.eval_every = 5;
+  const MethodResult r = train_method(read_dataset(dir / "data"), "nocom", c, dir / "run", {.quiet = true, .log = {}});
+  ASSERT_EQ(r.val_scores.size(), 6u);
+  for (size_t k = 0; k < 6; ++k) EXPECT_EQ(r.val_scores[k].first, static_cast<int64_t>(5 * (k + 1)));
+  // From step 22.5 of 30 on: the validations of steps 25 and 30.
+  EXPECT_DOUBLE_EQ(r.val_last_quarter_range, std::abs(r.val_scores[4].second - r.val_scores[5].second));
+  const nlohmann::json written = nlohmann::json::parse(read_text(dir / "run/result.json"));
+  EXPECT_EQ(written["val_scores"].size(), 6u);
+  c.eval_every = 10;  // steps 10, 20, 30: one in the last quarter, no range
+  EXPECT_TRUE(std::isnan(
+      train_method(read_dataset(dir / "data"), "nocom", c, dir / "run10", {.quiet = true, .log = {}}).val_last_quarter_range));
+}
+
 TEST(Training, NoisyFigureIsSplitByDegradationKind) {
   TempDir dir;
   test::write_fixture(dir / "two", {.degradations = {"gaussian_noise", "occlusion"}});
@@ -240,6 +258,14 @@ TEST(BenchCommand, PrintMethodsGivesWhatAllRunsOnTheCase) {
     // Every method once, MVCNN on 3D shapes only.
     EXPECT_EQ(all_methods(task).size(), method_registry().size() - (task == Task::kSegmentation)) << split;
   }
+  // With --variant reference only the methods the released code has and changes, for reproduce.sh.
+  const auto reference =
+      mapsim::test::run_mapsim({"bench", "--split", "mrms", "--print-methods", "--variant", "reference"});
+  ASSERT_EQ(reference.exit_code, 0) << reference.err;
+  EXPECT_EQ(reference.out, "auxattend\ncommnet\nrandcom\nwho2com\nwhen2com\n");
+  const auto config = mapsim::test::run_mapsim({"bench", "--preset", "cpu", "--print-config", "--variant", "reference"});
+  ASSERT_EQ(config.exit_code, 0) << config.err;
+  EXPECT_NE(config.out.find("variant: reference\n"), std::string::npos) << config.out;
   const auto bad = mapsim::test::run_mapsim({"bench", "--split", "mrm", "--print-methods"});
   EXPECT_EQ(bad.exit_code, 1);
   EXPECT_NE(bad.err.find("--split srms, mrms, mrmps or shapes (got 'mrm')"), std::string::npos) << bad.err;
@@ -264,10 +290,9 @@ TEST(BenchEndToEnd, GeneratedCiDatasetRunsEveryMethodAtTheSmokePreset) {
   for (const auto& [name, m] : results["methods"].items()) {
     EXPECT_TRUE(m["miou_avg"].is_number()) << name;
     EXPECT_TRUE(m["mbpf"].is_number()) << name;
-    // smoke validates at steps 2 and 4 of 4: both in the last quarter's reach (from step 3 on) only for 4.
-    ASSERT_EQ(m["val_scores"].size(), 2u) << name;
-    EXPECT_EQ(m["val_scores"][1][0], 4) << name;
-    EXPECT_TRUE(m["val_last_quarter_range"].is_null()) << name;  // one validation in the last quarter
+    // The ci dataset flies train edges only: nothing to validate on, so no convergence figure.
+    EXPECT_TRUE(m["val_scores"].empty()) << name;
+    EXPECT_TRUE(m["val_last_quarter_range"].is_null()) << name;
   }
   EXPECT_TRUE(results["methods"]["when2com"]["when2com_acc"].is_number());
   EXPECT_NE(bench.out.find("| when2com |"), std::string::npos) << bench.out;
