@@ -1,0 +1,26 @@
+# mapsim bench --data /work/G1/data/mrms --split mrms --methods when2com_no_hcom --preset cpu --config /work/G1/configs/mrms-when2com_no_hcom-s1.yaml
+input_width: 64
+input_height: 64
+shapes_input_size: 64
+backbone: convnet
+width: 0.125
+output_stride: 4
+key_query_stride: 16
+batch: 2
+iterations: 3000
+shapes_iterations: 3000
+mrms_iterations: 0
+learning_rate: 0.001
+lr_schedule: cosine
+seed: 1
+eval_every: 250
+checkpoint_every: 250
+val_frames: 0
+test_frames: 0
+eval_batch: 4
+query_size: 32
+key_size: 256
+srms_query_size: 8
+delta: 0
+self_warmup: 0.5
+variant: paper
