@@ -31,7 +31,8 @@ void run_bench(BenchFlags& f) {
   if (f.print_methods) {  // what --methods all runs on the case, for scripts that split a run by method
     const std::optional<bench::Task> task = bench::task_of_case(f.options.split);
     if (!task)
-      throw_error("bench: --print-methods needs --split srms, mrms, mrmps or shapes (got '{}')", f.options.split);
+      throw_error("bench: --print-methods needs --split srms, mrms, mrmps or shapes (got '{}')",
+                  f.options.split);
     for (const std::string& name : bench::all_methods(*task, f.options.variant == "reference"))
       std::printf("%s\n", name.c_str());
     return;
@@ -74,9 +75,10 @@ void add_bench_command(CLI::App& app) {
                   "YAML overriding the preset's keys (benchmark/examples/bench.yaml)");
   cmd->add_option("--out", flags->out,
                   "Run folder: new or empty, a killed run's with --resume, or any with --force");
-  cmd->add_option("--variant", flags->options.variant,
-                  "paper (the paper's formulas) or reference (the released code's, for the methods it has), "
-                  "over the config's; with --print-methods, lists only the methods the reference variant changes")
+  cmd->add_option(
+         "--variant", flags->options.variant,
+         "paper (the paper's formulas) or reference (the released code's, for the methods it has), "
+         "over the config's; with --print-methods, lists only the methods the reference variant changes")
       ->check(CLI::IsMember({"paper", "reference"}));
   cmd->add_option("--threads", flags->options.threads, "Intra-op threads (0 = the cores)")
       ->capture_default_str()

@@ -40,8 +40,8 @@ BenchConfig preset_config(const std::string& name) {
     // grid is the paper's, and a method trains in about a minute and a half on one core.
     c.backbone = "convnet";
     c.input_width = c.input_height = c.shapes_input_size = 64;
-    c.width = 0.125;       // 32 channels
-    c.output_stride = 4;   // a 16 x 16 feature grid, the paper's at 512 x 512
+    c.width = 0.125;          // 32 channels
+    c.output_stride = 4;      // a 16 x 16 feature grid, the paper's at 512 x 512
     c.key_query_stride = 16;  // 4 x 4 before the key/query convs, one descriptor (1 x 1) after them
     c.batch = 2;
     c.iterations = c.shapes_iterations = 3000;
@@ -78,9 +78,11 @@ void apply_config_file(BenchConfig& c, const fs::path& path) {
     throw_error("{}: backbone: '{}' is not resnet18 or convnet", path.string(), c.backbone);
   m.get("width", c.width, 0.01, 4.0);
   // ResNet18 dilates its last two stages at most; the ConvNet strides as many of its layers as asked.
-  const std::vector<int> strides = c.backbone == "resnet18" ? std::vector<int>{8, 16, 32} : std::vector<int>{4, 8, 16, 32};
+  const std::vector<int> strides =
+      c.backbone == "resnet18" ? std::vector<int>{8, 16, 32} : std::vector<int>{4, 8, 16, 32};
   const auto check_stride = [&](const char* key, int value, bool zero_allowed) {
-    if ((zero_allowed && value == 0) || std::find(strides.begin(), strides.end(), value) != strides.end()) return;
+    if ((zero_allowed && value == 0) || std::find(strides.begin(), strides.end(), value) != strides.end())
+      return;
     throw_error("{}: {}: {} is not {}{} (backbone {})", path.string(), key, value, zero_allowed ? "0, " : "",
                 fmt::join(strides, ", "), c.backbone);
   };

@@ -29,10 +29,11 @@ const std::map<std::string, std::vector<std::string>>& case_cameras() {
 }
 
 // An SRMS frame's label: -1 (the target needs no help) or which normal agent, 0-based, holds its view.
-void check_srms_label(int label, const DatasetIndex& index, const char* key, const fs::path& file, size_t line) {
+void check_srms_label(int label, const DatasetIndex& index, const char* key, const fs::path& file,
+                      size_t line) {
   if (label < -1 || label > index.num_agents() - 2)
-    throw_error("{}:{}: {} {} outside -1..{} (-1, or the normal agent holding the copy)", file.string(), line, key,
-                label, index.num_agents() - 2);
+    throw_error("{}:{}: {} {} outside -1..{} (-1, or the normal agent holding the copy)", file.string(), line,
+                key, label, index.num_agents() - 2);
 }
 
 json parse_json(const std::string& text, const fs::path& file, size_t line) {
@@ -70,7 +71,8 @@ bool is_file(const fs::path& path) {
 }
 
 fs::path existing(const fs::path& path, const fs::path& listed_in, size_t line) {
-  if (!is_file(path)) throw_error("{}:{}: names {}, which does not exist", listed_in.string(), line, path.string());
+  if (!is_file(path))
+    throw_error("{}:{}: names {}, which does not exist", listed_in.string(), line, path.string());
   return path;
 }
 
@@ -119,7 +121,8 @@ DatasetIndex read_native(const fs::path& dir) {
   for (const json& c : classes) {
     if (!c.is_object() || !c.contains("id")) continue;
     const int id = field<int>(c, "id", meta_path, 1);
-    if (id < 0 || id > kMaxClassId) throw_error("{}: classes: id {} outside 0..{}", meta_path.string(), id, kMaxClassId);
+    if (id < 0 || id > kMaxClassId)
+      throw_error("{}: classes: id {} outside 0..{}", meta_path.string(), id, kMaxClassId);
     index.num_classes = std::max(index.num_classes, id + 1);
   }
   const json size = field<json>(meta, "image_size", meta_path, 1);
@@ -144,7 +147,8 @@ DatasetIndex read_native(const fs::path& dir) {
     const json agents = field<json>(j, "agents", frames_path, line);
     if (!agents.is_array()) throw_error("{}:{}: key 'agents' is not a list", frames_path.string(), line);
     if (static_cast<int>(agents.size()) != index.num_agents())
-      throw_error("{}:{}: {} agents, meta.json lists {}", frames_path.string(), line, agents.size(), index.num_agents());
+      throw_error("{}:{}: {} agents, meta.json lists {}", frames_path.string(), line, agents.size(),
+                  index.num_agents());
     const int srms_label = field_or(j, "srms_label", -1, frames_path, line);
     if (index.case_name == "srms") check_srms_label(srms_label, index, "srms_label", frames_path, line);
     const std::vector<int> best = field_or(j, "best_supporter", std::vector<int>{}, frames_path, line);
@@ -152,7 +156,8 @@ DatasetIndex read_native(const fs::path& dir) {
       const json& aj = agents[static_cast<size_t>(a)];
       AgentFiles files;
       const auto path = [&](const json& holder, const char* key, const std::string& root) {
-        return existing(resolve(dir, root, field<std::string>(holder, key, frames_path, line)), frames_path, line);
+        return existing(resolve(dir, root, field<std::string>(holder, key, frames_path, line)), frames_path,
+                        line);
       };
       files.clean_rgb = path(aj, "rgb", clean_root);
       if (!shapes) files.clean_labels = path(aj, "segmentation", clean_root);
@@ -169,20 +174,25 @@ DatasetIndex read_native(const fs::path& dir) {
         files.degradation = field<std::string>(aj.at("degradation"), "name", frames_path, line);
       files.link = field_or(aj, "link", a, frames_path, line);
       if (index.case_name == "srms") files.link = a == 0 && srms_label >= 0 ? srms_label + 1 : a;
-      if (index.case_name == "mrmps" && files.degraded) {  // the geometric best overlap, per agent or per frame
-        if (aj.contains("best_supporter")) files.link = field<int>(aj, "best_supporter", frames_path, line);
-        else if (a < static_cast<int>(best.size())) files.link = best[static_cast<size_t>(a)];
+      if (index.case_name == "mrmps" &&
+          files.degraded) {  // the geometric best overlap, per agent or per frame
+        if (aj.contains("best_supporter"))
+          files.link = field<int>(aj, "best_supporter", frames_path, line);
+        else if (a < static_cast<int>(best.size()))
+          files.link = best[static_cast<size_t>(a)];
       }
       if (shapes) files.class_id = field<int>(aj, "class_id", frames_path, line);
       if (files.link < 0 || files.link >= index.num_agents())
-        throw_error("{}:{}: agent {} links to {}, outside 0..{}", frames_path.string(), line, a, files.link, index.num_agents() - 1);
+        throw_error("{}:{}: agent {} links to {}, outside 0..{}", frames_path.string(), line, a, files.link,
+                    index.num_agents() - 1);
       files.supporters = field_or(aj, "supporters", supporters_of_link(files.link, a), frames_path, line);
       for (int s : files.supporters)
         if (s < 0 || s >= index.num_agents() || s == a)
-          throw_error("{}:{}: agent {} lists supporter {}, not another agent of 0..{}", frames_path.string(), line, a,
-                      s, index.num_agents() - 1);
+          throw_error("{}:{}: agent {} lists supporter {}, not another agent of 0..{}", frames_path.string(),
+                      line, a, s, index.num_agents() - 1);
       if (shapes && (files.class_id < 0 || files.class_id >= index.num_classes))
-        throw_error("{}:{}: class_id {} outside 0..{}", frames_path.string(), line, files.class_id, index.num_classes - 1);
+        throw_error("{}:{}: class_id {} outside 0..{}", frames_path.string(), line, files.class_id,
+                    index.num_classes - 1);
       frame.agents.push_back(std::move(files));
     }
     index.frames.push_back(std::move(frame));
@@ -193,7 +203,8 @@ DatasetIndex read_native(const fs::path& dir) {
 
 // "(0, 1, 0)" -> {0, 1, 0}
 std::vector<int> parse_tuple(const std::string& text, const fs::path& file, size_t line) {
-  if (text.size() < 2 || text.front() != '(' || text.back() != ')') throw_error("{}:{}: expected '(n, ...)', got '{}'", file.string(), line, text);
+  if (text.size() < 2 || text.front() != '(' || text.back() != ')')
+    throw_error("{}:{}: expected '(n, ...)', got '{}'", file.string(), line, text);
   std::vector<int> values;
   std::istringstream in(text.substr(1, text.size() - 2));
   std::string item;
@@ -214,7 +225,8 @@ struct EdgeFrame {
 // One label line's edge and frame: the path's last three components are edge/camera/frame.
 EdgeFrame edge_and_frame(const std::string& path, const fs::path& file, size_t line) {
   const fs::path p(path);
-  if (!p.has_parent_path() || !p.parent_path().has_parent_path()) throw_error("{}:{}: path '{}' has no edge/camera/frame", file.string(), line, path);
+  if (!p.has_parent_path() || !p.parent_path().has_parent_path())
+    throw_error("{}:{}: path '{}' has no edge/camera/frame", file.string(), line, path);
   return {p.parent_path().parent_path().filename().string(), p.filename().replace_extension().string()};
 }
 
@@ -249,7 +261,8 @@ DatasetIndex read_airsim(const fs::path& dir) {
     if (srms) {
       std::istringstream in(text);
       int unit = 0, label = 0;
-      if (!(in >> unit >> label >> path)) throw_error("{}:{}: expected '<index> <label> <path>'", gt.string(), line);
+      if (!(in >> unit >> label >> path))
+        throw_error("{}:{}: expected '<index> <label> <path>'", gt.string(), line);
       check_srms_label(label, index, "label", gt, line);
       noisy[0] = label >= 0;
       links[0] = label >= 0 ? label + 1 : 0;
@@ -267,7 +280,8 @@ DatasetIndex read_airsim(const fs::path& dir) {
     const EdgeFrame at = edge_and_frame(path, gt, line);
     for (size_t a = 0; a < index.agent_names.size(); ++a) {
       const auto file = [&](const fs::path& root, const char* modality) {
-        return existing(root / modality / kWeather / at.edge / index.agent_names[a] / (at.frame + ".png"), gt, line);
+        return existing(root / modality / kWeather / at.edge / index.agent_names[a] / (at.frame + ".png"), gt,
+                        line);
       };
       AgentFiles files;
       files.clean_rgb = file(clean, "scene");
@@ -289,9 +303,11 @@ DatasetIndex read_airsim(const fs::path& dir) {
   // The roots carry no split: whole edges, in name order, go 70% / 15% / 15% to train / val / test.
   const std::vector<std::string> ordered(edges.begin(), edges.end());
   const size_t e = ordered.size();
-  const size_t val_start = std::max<size_t>(1, e * 70 / 100), test_start = std::max(val_start + (e > 2), e * 85 / 100);
+  const size_t val_start = std::max<size_t>(1, e * 70 / 100),
+               test_start = std::max(val_start + (e > 2), e * 85 / 100);
   for (size_t f = 0; f < index.frames.size(); ++f) {
-    const size_t k = static_cast<size_t>(std::lower_bound(ordered.begin(), ordered.end(), frame_edges[f]) - ordered.begin());
+    const size_t k = static_cast<size_t>(std::lower_bound(ordered.begin(), ordered.end(), frame_edges[f]) -
+                                         ordered.begin());
     index.frames[f].split = k < val_start ? "train" : k < test_start ? "val" : "test";
   }
   const Image<Rgb8> first = read_png_rgb(index.frames[0].agents[0].clean_rgb);

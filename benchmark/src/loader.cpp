@@ -2,11 +2,10 @@
 
 #include <algorithm>
 #include <numeric>
-#include <random>
-
 #include <opencv2/core/utility.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <random>
 
 #include "mapsim/common/error.hpp"
 
@@ -26,13 +25,15 @@ cv::Mat read_image(const fs::path& path, int flags) {
 // Writes the image's (3, H, W) normalised planes at `out`.
 void load_rgb(const fs::path& path, const LoadOptions& o, float* out) {
   cv::Mat bgr = read_image(path, cv::IMREAD_COLOR);
-  if (bgr.cols != o.width || bgr.rows != o.height) cv::resize(bgr, bgr, cv::Size(o.width, o.height), 0, 0, cv::INTER_AREA);
+  if (bgr.cols != o.width || bgr.rows != o.height)
+    cv::resize(bgr, bgr, cv::Size(o.width, o.height), 0, 0, cv::INTER_AREA);
   const size_t plane = static_cast<size_t>(o.width) * static_cast<size_t>(o.height);
   for (int y = 0; y < o.height; ++y) {
     const uint8_t* row = bgr.ptr<uint8_t>(y);
     for (int x = 0; x < o.width; ++x) {
       const size_t p = static_cast<size_t>(y) * static_cast<size_t>(o.width) + static_cast<size_t>(x);
-      for (int c = 0; c < 3; ++c) out[c * plane + p] = (static_cast<float>(row[3 * x + c]) - kMeanBgr[c]) / 255.0f;
+      for (int c = 0; c < 3; ++c)
+        out[c * plane + p] = (static_cast<float>(row[3 * x + c]) - kMeanBgr[c]) / 255.0f;
     }
   }
 }
@@ -42,10 +43,12 @@ void load_labels(const fs::path& path, const LoadOptions& o, int64_t* out) {
   cv::Mat labels = read_image(path, cv::IMREAD_UNCHANGED);
   if (labels.depth() != CV_8U) throw_error("{}: labels must be 8-bit", path.string());
   if (labels.channels() > 1) cv::extractChannel(labels, labels, 0);
-  if (labels.cols != o.width || labels.rows != o.height) cv::resize(labels, labels, cv::Size(o.width, o.height), 0, 0, cv::INTER_NEAREST);
+  if (labels.cols != o.width || labels.rows != o.height)
+    cv::resize(labels, labels, cv::Size(o.width, o.height), 0, 0, cv::INTER_NEAREST);
   for (int y = 0; y < o.height; ++y) {
     const uint8_t* row = labels.ptr<uint8_t>(y);
-    for (int x = 0; x < o.width; ++x) out[static_cast<size_t>(y) * static_cast<size_t>(o.width) + static_cast<size_t>(x)] = row[x];
+    for (int x = 0; x < o.width; ++x)
+      out[static_cast<size_t>(y) * static_cast<size_t>(o.width) + static_cast<size_t>(x)] = row[x];
   }
 }
 
@@ -57,12 +60,13 @@ Batch load_batch(const DatasetIndex& index, const std::vector<size_t>& frames, c
   const bool segmentation = index.task == Task::kSegmentation;
   Batch batch;
   batch.frames = frames;
-  batch.images = torch::empty({b, n, 3, o.height, o.width});  // (B, N, 3, H, W)
+  batch.images = torch::empty({b, n, 3, o.height, o.width});                            // (B, N, 3, H, W)
   batch.labels = segmentation ? torch::empty({b, n, o.height, o.width}, torch::kInt64)  // (B, N, H, W)
-                              : torch::empty({b, n}, torch::kInt64);                     // (B, N)
-  batch.degraded = torch::empty({b, n}, torch::kBool);  // (B, N)
-  batch.supporters = torch::zeros({b, n, n}, torch::kBool);  // (B, N, N)
-  const int64_t image_floats = 3LL * o.height * o.width, label_pixels = static_cast<int64_t>(o.height) * o.width;
+                              : torch::empty({b, n}, torch::kInt64);                    // (B, N)
+  batch.degraded = torch::empty({b, n}, torch::kBool);                                  // (B, N)
+  batch.supporters = torch::zeros({b, n, n}, torch::kBool);                             // (B, N, N)
+  const int64_t image_floats = 3LL * o.height * o.width,
+                label_pixels = static_cast<int64_t>(o.height) * o.width;
   float* images = batch.images.data_ptr<float>();
   int64_t* labels = batch.labels.data_ptr<int64_t>();
   bool* degraded = batch.degraded.data_ptr<bool>();
@@ -84,8 +88,8 @@ Batch load_batch(const DatasetIndex& index, const std::vector<size_t>& frames, c
   return batch;
 }
 
-std::vector<std::vector<size_t>> training_plan(const std::vector<size_t>& frames, int batch, int64_t first_step,
-                                               int64_t steps, uint64_t seed) {
+std::vector<std::vector<size_t>> training_plan(const std::vector<size_t>& frames, int batch,
+                                               int64_t first_step, int64_t steps, uint64_t seed) {
   MAPSIM_CHECK(!frames.empty() && batch > 0);
   const int64_t per_epoch = std::max<int64_t>(1, static_cast<int64_t>(frames.size()) / batch);
   std::vector<std::vector<size_t>> plan;
@@ -100,7 +104,8 @@ std::vector<std::vector<size_t>> training_plan(const std::vector<size_t>& frames
     }
     const size_t start = static_cast<size_t>((step % per_epoch) * batch);
     std::vector<size_t> frames_of_step;
-    for (size_t k = 0; k < static_cast<size_t>(batch); ++k) frames_of_step.push_back(order[(start + k) % order.size()]);
+    for (size_t k = 0; k < static_cast<size_t>(batch); ++k)
+      frames_of_step.push_back(order[(start + k) % order.size()]);
     plan.push_back(std::move(frames_of_step));
   }
   return plan;
@@ -110,11 +115,13 @@ std::vector<std::vector<size_t>> evaluation_plan(const std::vector<size_t>& fram
   std::vector<std::vector<size_t>> plan;
   for (size_t start = 0; start < frames.size(); start += static_cast<size_t>(batch))
     plan.emplace_back(frames.begin() + static_cast<std::ptrdiff_t>(start),
-                      frames.begin() + static_cast<std::ptrdiff_t>(std::min(frames.size(), start + static_cast<size_t>(batch))));
+                      frames.begin() + static_cast<std::ptrdiff_t>(
+                                           std::min(frames.size(), start + static_cast<size_t>(batch))));
   return plan;
 }
 
-Prefetcher::Prefetcher(const DatasetIndex& index, std::vector<std::vector<size_t>> plan, LoadOptions options, size_t depth)
+Prefetcher::Prefetcher(const DatasetIndex& index, std::vector<std::vector<size_t>> plan, LoadOptions options,
+                       size_t depth)
     : index_(index), plan_(std::move(plan)), options_(options), depth_(depth) {
   // Loading runs beside training on one thread: OpenCV's own worker pool would take LibTorch's cores.
   cv::setNumThreads(1);

@@ -13,7 +13,8 @@ Variant variant_from_name(const std::string& name) {
 const char* variant_name(Variant variant) { return variant == Variant::kPaper ? "paper" : "reference"; }
 
 Method::Method(const NetworkOptions& options, int64_t decoder_inputs)
-    : options_(options), encoder_(register_module("encoder", Encoder(options.backbone, options.width, options.output_stride))) {
+    : options_(options),
+      encoder_(register_module("encoder", Encoder(options.backbone, options.width, options.output_stride))) {
   MAPSIM_CHECK(options.agents >= 2);
   const int64_t in = decoder_inputs * encoder_->channels();
   if (options.task == Task::kSegmentation)
@@ -26,14 +27,15 @@ MethodOutput Method::forward(const torch::Tensor& images, const ForwardOptions& 
   MAPSIM_CHECK_EQ(images.dim(), 5);
   const int64_t b = images.size(0), n = images.size(1), height = images.size(3), width = images.size(4);
   MAPSIM_CHECK_EQ(n, options_.agents);
-  const torch::Tensor encoded = encoder_(images.flatten(0, 1));                                   // (B N, C, h, w)
-  const torch::Tensor f = encoded.view({b, n, encoded.size(1), encoded.size(2), encoded.size(3)});  // (B, N, C, h, w)
+  const torch::Tensor encoded = encoder_(images.flatten(0, 1));  // (B N, C, h, w)
+  const torch::Tensor f =
+      encoded.view({b, n, encoded.size(1), encoded.size(2), encoded.size(3)});  // (B, N, C, h, w)
   Fusion fusion = fuse(images, f, options);
   const torch::Tensor flat = fusion.features.flatten(0, 1);  // (B N, C', h, w)
   MethodOutput out;
   if (decoder_) {
     const torch::Tensor logits = decoder_->forward(flat, height, width);  // (B N, classes, H, W)
-    out.logits = logits.view({b, n, logits.size(1), height, width});     // (B, N, classes, H, W)
+    out.logits = logits.view({b, n, logits.size(1), height, width});      // (B, N, classes, H, W)
   } else {
     out.logits = classifier_(flat).view({b, n, -1});  // (B, N, classes)
   }
@@ -51,11 +53,15 @@ torch::Tensor self_mask(int64_t agents, const torch::Device& device) {
 }
 
 torch::Tensor all_others(int64_t batch, int64_t agents, const torch::Device& device) {
-  return (1 - torch::eye(agents, torch::TensorOptions().device(device))).expand({batch, agents, agents}).contiguous();
+  return (1 - torch::eye(agents, torch::TensorOptions().device(device)))
+      .expand({batch, agents, agents})
+      .contiguous();
 }
 
 torch::Tensor no_links(int64_t batch, int64_t agents, const torch::Device& device) {
-  return torch::eye(agents, torch::TensorOptions().device(device)).expand({batch, agents, agents}).contiguous();
+  return torch::eye(agents, torch::TensorOptions().device(device))
+      .expand({batch, agents, agents})
+      .contiguous();
 }
 
 }  // namespace mapsim::bench

@@ -10,7 +10,8 @@ namespace mapsim::bench {
 const std::vector<MethodInfo>& method_registry() {
   static const std::vector<MethodInfo> methods = {
       {"allnorm", "single agent on clean data (upper reference)", false, make_allnorm},
-      {"nocom", "single agent on degraded data, no communication (OccDeg, lower reference)", false, make_nocom},
+      {"nocom", "single agent on degraded data, no communication (OccDeg, lower reference)", false,
+       make_nocom},
       {"catall", "concatenates every agent's features (fully connected)", false, make_catall},
       {"auxattend", "attention over the others from their keys only, no query", false, make_auxattend, true},
       {"commnet", "mean of the others' features, two communication steps", false, make_commnet, true},
@@ -19,7 +20,8 @@ const std::vector<MethodInfo>& method_registry() {
       {"mvcnn", "element-wise max over every view (3D shapes only)", true, make_mvcnn},
       {"randcom", "own features with one random other agent's", false, make_randcom, true},
       {"who2com", "handshake, argmax of exactly one other agent", false, make_who2com, true},
-      {"when2com_no_hcom", "When2com with keys and queries from the own observation only", false, make_when2com_no_hcom},
+      {"when2com_no_hcom", "When2com with keys and queries from the own observation only", false,
+       make_when2com_no_hcom},
       {"when2com", "handshake, general attention, activated pruning", false, make_when2com, true},
   };
   return methods;

@@ -106,7 +106,8 @@ struct Evaluation {
 };
 
 Evaluation evaluate(Method& model, const DatasetIndex& index, const std::vector<size_t>& frames,
-                    const BenchConfig& c, const torch::Device& device, Selection selection, size_t samples = 0) {
+                    const BenchConfig& c, const torch::Device& device, Selection selection,
+                    size_t samples = 0) {
   torch::NoGradGuard no_grad;
   model.eval();
   Evaluation e(index.num_classes);
@@ -115,8 +116,7 @@ Evaluation evaluate(Method& model, const DatasetIndex& index, const std::vector<
                      LoadOptions{c.input_width, c.input_height, !model.clean_data()});
   size_t k = 0;
   while (std::optional<Batch> b = batches.next()) {
-    const MethodOutput out =
-        model.forward(b->images.to(device), {selection, eval_seed(c, k++)});
+    const MethodOutput out = model.forward(b->images.to(device), {selection, eval_seed(c, k++)});
     const torch::Tensor predicted = out.logits.argmax(2).cpu();  // (B, N, H, W) or (B, N)
     const int64_t batch = predicted.size(0), agents = predicted.size(1);
     for (int64_t i = 0; i < batch; ++i)
@@ -423,7 +423,8 @@ MethodResult train_method(const DatasetIndex& index, const std::string& name, co
   }
 
   load_checkpoint(best, name, config, *model, device, nullptr, nullptr);
-  const Evaluation e = evaluate(*model, index, test, c, device, model->inference_selection(), kSelectionSamples);
+  const Evaluation e =
+      evaluate(*model, index, test, c, device, model->inference_selection(), kSelectionSamples);
   write_selections(dir / "selections.json", index, name, e.samples);
   MethodResult r;
   r.method = name;
@@ -438,8 +439,7 @@ MethodResult train_method(const DatasetIndex& index, const std::string& name, co
   }
   r.accuracy = e.noisy.accuracy();
   r.accuracy_normal = e.normal.accuracy();
-  for (const auto& [kind, m] : e.by_degradation)
-    r.noisy_by_degradation[kind] = figure(m, index.task);
+  for (const auto& [kind, m] : e.by_degradation) r.noisy_by_degradation[kind] = figure(m, index.task);
   if (index.task == Task::kSegmentation)
     r.accuracy = r.accuracy_normal = std::nan("");
   else
@@ -493,8 +493,8 @@ std::vector<MethodResult> run_benchmark(const BenchOptions& o) {
     if (methods.empty()) throw_error("--methods: no method named");
   }
   const std::string header =
-      fmt::format("# mapsim bench --data {} --split {} --methods {} --preset {}{}{}\n", o.data.string(), o.split,
-                  o.methods, o.preset, o.config.empty() ? "" : " --config " + o.config.string(),
+      fmt::format("# mapsim bench --data {} --split {} --methods {} --preset {}{}{}\n", o.data.string(),
+                  o.split, o.methods, o.preset, o.config.empty() ? "" : " --config " + o.config.string(),
                   o.variant.empty() ? "" : " --variant " + o.variant);
   const std::string config_text = header + to_yaml(c);
   const fs::path config_path = o.out / "config.yaml";
@@ -507,11 +507,13 @@ std::vector<MethodResult> run_benchmark(const BenchOptions& o) {
     if (read_text(config_path) != config_text)
       throw_error("--resume: {} was written by another command or configuration", config_path.string());
   } else if (!fresh && fs::exists(config_path)) {
-    throw_error("--out: {} holds a run already (give --resume to continue it, or a new folder)", o.out.string());
-  } else if (!fresh && !o.force) {
-    throw_error("--out: {}: not empty and not a MAPSim run (no config.yaml); give a new or empty folder, or "
-                "--force to write the run beside what is there",
+    throw_error("--out: {} holds a run already (give --resume to continue it, or a new folder)",
                 o.out.string());
+  } else if (!fresh && !o.force) {
+    throw_error(
+        "--out: {}: not empty and not a MAPSim run (no config.yaml); give a new or empty folder, or "
+        "--force to write the run beside what is there",
+        o.out.string());
   } else if (!fresh) {
     std::vector<std::string> ours(std::begin(kResultFiles), std::end(kResultFiles));
     ours.push_back(kLogFile);

@@ -1,12 +1,12 @@
 #include "mapsim/generator/cases.hpp"
 
-#include "mapsim/common/error.hpp"
-#include "random.hpp"
-
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
 #include <algorithm>
+
+#include "mapsim/common/error.hpp"
+#include "random.hpp"
 
 namespace mapsim {
 
@@ -68,8 +68,8 @@ CommunicationPlan plan_partial(size_t agents, double fraction, std::mt19937_64& 
 // holds it.
 int srms_label(const CommunicationPlan& plan) { return plan.degraded[0] ? plan.link[0] - 1 : -1; }
 
-std::string when_to_communicate_line(size_t frame_index, const CommunicationPlan& plan, const std::vector<int>&,
-                                     const std::string& path) {
+std::string when_to_communicate_line(size_t frame_index, const CommunicationPlan& plan,
+                                     const std::vector<int>&, const std::string& path) {
   return fmt::format("{} {} {}", frame_index, srms_label(plan), path);
 }
 
@@ -78,15 +78,17 @@ nlohmann::json no_frame_label(const CommunicationPlan&) { return nullptr; }
 
 // MRMS / MRMPS: "(noise flags) (link targets) <path>". MRMS links to the holder of the clean copy;
 // MRMPS, which has none, links a degraded agent to its best geometric supporter.
-std::string mimo_line(const std::vector<bool>& degraded, const std::vector<int>& link, const std::string& path) {
+std::string mimo_line(const std::vector<bool>& degraded, const std::vector<int>& link,
+                      const std::string& path) {
   std::vector<int> flags(degraded.begin(), degraded.end());
   return fmt::format("({}) ({}) {}", fmt::join(flags, ", "), fmt::join(link, ", "), path);
 }
-std::string mimo_copy_line(size_t, const CommunicationPlan& plan, const std::vector<int>&, const std::string& path) {
+std::string mimo_copy_line(size_t, const CommunicationPlan& plan, const std::vector<int>&,
+                           const std::string& path) {
   return mimo_line(plan.degraded, plan.link, path);
 }
-std::string mimo_geometric_line(size_t, const CommunicationPlan& plan, const std::vector<int>& best_supporters,
-                                const std::string& path) {
+std::string mimo_geometric_line(size_t, const CommunicationPlan& plan,
+                                const std::vector<int>& best_supporters, const std::string& path) {
   std::vector<int> link = plan.link;
   for (size_t a = 0; a < link.size(); ++a)
     if (plan.degraded[a] && best_supporters[a] >= 0) link[a] = best_supporters[a];
@@ -95,7 +97,8 @@ std::string mimo_geometric_line(size_t, const CommunicationPlan& plan, const std
 
 // Yaw rates differ per drone so that the cameras sweep out of step ("async_rotate" in the reference).
 // SRMS's target sweeps too: a target fixed along the road made the normal holding its image the one
-// camera looking ahead, found from that image alone without any query (docs/results/notes/2026-12-18-resnet18-cpu-grids.md).
+// camera looking ahead, found from that image alone without any query
+// (docs/results/notes/2026-12-18-resnet18-cpu-grids.md).
 const std::vector<SwarmCase>& registry() {
   static const std::vector<SwarmCase> cases = {
       {"srms",

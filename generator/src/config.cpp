@@ -1,13 +1,13 @@
 #include "mapsim/generator/config.hpp"
 
-#include "mapsim/common/config.hpp"
-#include "mapsim/generator/cases.hpp"
-
 #include <fmt/ranges.h>
 
 #include <cmath>
 #include <functional>
 #include <map>
+
+#include "mapsim/common/config.hpp"
+#include "mapsim/generator/cases.hpp"
 
 namespace mapsim {
 
@@ -42,9 +42,10 @@ GenerateConfig cpu_preset() {
   GenerateConfig c;
   c.width = c.height = 128;
   c.capture_every = 60;
-  // shapes: every class, 10 models each (8 train, 2 test) at 64 x 64: a CPU benchmark trains on it in minutes.
-  // 2,000 train trials, so that the benchmark's 4,000 steps of 2 see most trials about 4 times: on 400,
-  // CatAll fits the training trials without generalising (docs/results/notes/2026-12-18-resnet18-cpu-grids.md).
+  // shapes: every class, 10 models each (8 train, 2 test) at 64 x 64: a CPU benchmark trains on it in
+  // minutes. 2,000 train trials, so that the benchmark's 4,000 steps of 2 see most trials about 4 times: on
+  // 400, CatAll fits the training trials without generalising
+  // (docs/results/notes/2026-12-18-resnet18-cpu-grids.md).
   c.shapes.models_per_class = 10;
   c.shapes.size = 64;
   c.shapes.train_trials = 2000;
@@ -67,7 +68,8 @@ std::vector<int> integers(ConfigMap& map, const std::string& key, std::vector<in
   map.get(key, values);
   std::vector<int> out;
   for (double v : values) {
-    if (v != std::floor(v) || v < 0 || v > 1e6) map.fail(key, fmt::format("{} is not a non-negative integer", v));
+    if (v != std::floor(v) || v < 0 || v > 1e6)
+      map.fail(key, fmt::format("{} is not a non-negative integer", v));
     out.push_back(static_cast<int>(v));
   }
   return out;
@@ -83,7 +85,8 @@ std::vector<std::string> preset_names() {
 
 GenerateConfig preset_config(const std::string& name) {
   const auto it = presets().find(name);
-  if (it == presets().end()) throw_error("--preset {}: unknown (known: {})", name, fmt::join(preset_names(), ", "));
+  if (it == presets().end())
+    throw_error("--preset {}: unknown (known: {})", name, fmt::join(preset_names(), ", "));
   return it->second();
 }
 
@@ -206,11 +209,12 @@ void resolve_config(GenerateConfig& c) {
     }
   }
   if (c.agents.size() != swarm.cameras.size())
-    throw_error("swarm.agents: case {} flies {} drones, the config lists {}", c.case_name, swarm.cameras.size(),
-                c.agents.size());
+    throw_error("swarm.agents: case {} flies {} drones, the config lists {}", c.case_name,
+                swarm.cameras.size(), c.agents.size());
   if (c.graph == "grid" && (c.grid_nx < 2 || c.grid_ny < 2))
     throw_error("world.grid: {} x {} intersections, need at least 2 x 2", c.grid_nx, c.grid_ny);
-  if (!(c.width >= 1 && c.height >= 1)) throw_error("camera: {} x {} pixels is not an image size", c.width, c.height);
+  if (!(c.width >= 1 && c.height >= 1))
+    throw_error("camera: {} x {} pixels is not an image size", c.width, c.height);
   if (!(c.step_hz > 0 && c.speed_mps > 0 && c.capture_every >= 1))
     throw_error("sim: step_hz {} and speed_mps {} must be positive, capture_every {} at least 1", c.step_hz,
                 c.speed_mps, c.capture_every);
@@ -219,30 +223,47 @@ void resolve_config(GenerateConfig& c) {
 nlohmann::json config_to_json(const GenerateConfig& c) {
   nlohmann::json agents = nlohmann::json::array();
   for (const auto& a : c.agents)
-    agents.push_back({{"offset_m", {a.along_m, a.across_m}}, {"yaw_deg", a.yaw_deg}, {"yaw_rate_dps", a.yaw_rate_dps}});
+    agents.push_back(
+        {{"offset_m", {a.along_m, a.across_m}}, {"yaw_deg", a.yaw_deg}, {"yaw_rate_dps", a.yaw_rate_dps}});
   nlohmann::json options = nlohmann::json::array();
   for (size_t i = 0; i < c.degradation.options.size(); ++i)
-    options.push_back({{"name", c.degradation.options[i].name}, {"severity", c.degradation.options[i].severity},
+    options.push_back({{"name", c.degradation.options[i].name},
+                       {"severity", c.degradation.options[i].severity},
                        {"weight", c.degradation.weights[i]}});
   return {
       {"seed", c.seed},
       {"case", c.case_name},
       {"world",
-       {{"graph", c.graph}, {"grid", {c.grid_nx, c.grid_ny, c.grid_spacing_m}}, {"scene", c.scene},
+       {{"graph", c.graph},
+        {"grid", {c.grid_nx, c.grid_ny, c.grid_spacing_m}},
+        {"scene", c.scene},
         {"city_detail", c.city_detail}}},
       {"edges", {{"split", c.edge_split}, {"indices", c.edge_indices}, {"max_count", c.max_edges}}},
       {"swarm",
-       {{"altitude_m", c.altitude_m}, {"speed_mps", c.speed_mps}, {"formation_spacing_m", c.formation_spacing_m},
+       {{"altitude_m", c.altitude_m},
+        {"speed_mps", c.speed_mps},
+        {"formation_spacing_m", c.formation_spacing_m},
         {"agents", agents}}},
-      {"camera", {{"pitch_deg", c.pitch_deg}, {"hfov_deg", c.hfov_deg}, {"width", c.width}, {"height", c.height}}},
-      {"sim", {{"step_hz", c.step_hz}, {"capture_every", c.capture_every}, {"max_frames_per_edge", c.max_frames_per_edge}}},
+      {"camera",
+       {{"pitch_deg", c.pitch_deg}, {"hfov_deg", c.hfov_deg}, {"width", c.width}, {"height", c.height}}},
+      {"sim",
+       {{"step_hz", c.step_hz},
+        {"capture_every", c.capture_every},
+        {"max_frames_per_edge", c.max_frames_per_edge}}},
       {"render", {{"supersampling", c.supersampling}, {"shadows", c.shadows}}},
       {"degradation", {{"fraction", c.degraded_fraction}, {"options", options}}},
       {"shapes",
-       {{"source", c.shapes.source}, {"classes", c.shapes.classes}, {"models_per_class", c.shapes.models_per_class},
-        {"test_fraction", c.shapes.test_fraction}, {"views", c.shapes.views}, {"elevation_deg", c.shapes.elevation_deg},
-        {"size", c.shapes.size}, {"hfov_deg", c.shapes.hfov_deg}, {"train_trials", c.shapes.train_trials},
-        {"val_trials", c.shapes.val_trials}, {"test_trials", c.shapes.test_trials}}},
+       {{"source", c.shapes.source},
+        {"classes", c.shapes.classes},
+        {"models_per_class", c.shapes.models_per_class},
+        {"test_fraction", c.shapes.test_fraction},
+        {"views", c.shapes.views},
+        {"elevation_deg", c.shapes.elevation_deg},
+        {"size", c.shapes.size},
+        {"hfov_deg", c.shapes.hfov_deg},
+        {"train_trials", c.shapes.train_trials},
+        {"val_trials", c.shapes.val_trials},
+        {"test_trials", c.shapes.test_trials}}},
   };
 }
 

@@ -3,17 +3,6 @@
 // unit needs no other unit's files and any shard or rank can write it (the renders are deterministic).
 #include "mapsim/generator/shapes.hpp"
 
-#include "mapsim/common/io.hpp"
-#include "mapsim/generator/degradation.hpp"
-#include "mapsim/renderer/render.hpp"
-#include "mapsim/scenes/cad_library.hpp"
-#include "mapsim/scenes/off_io.hpp"
-#include "layout.hpp"
-#include "output_folder.hpp"
-#include "progress.hpp"
-#include "random.hpp"
-#include "ranks.hpp"
-
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
@@ -27,6 +16,17 @@
 #include <numeric>
 #include <set>
 #include <tuple>
+
+#include "layout.hpp"
+#include "mapsim/common/io.hpp"
+#include "mapsim/generator/degradation.hpp"
+#include "mapsim/renderer/render.hpp"
+#include "mapsim/scenes/cad_library.hpp"
+#include "mapsim/scenes/off_io.hpp"
+#include "output_folder.hpp"
+#include "progress.hpp"
+#include "random.hpp"
+#include "ranks.hpp"
 
 namespace mapsim {
 
@@ -43,7 +43,9 @@ constexpr uint64_t kDrawStream = 0;
 uint64_t agent_stream(int agent) { return static_cast<uint64_t>(agent) + 1; }
 
 using Clock = std::chrono::steady_clock;
-double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+double seconds_since(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
 
 struct ShapeModel {
   std::string name;   // "<class>_<nnnn>" (the CAD library, as `mapsim shapes` names it) or the file's stem
@@ -81,16 +83,20 @@ std::vector<ShapeModel> cad_models(const GenerateConfig& c, const std::vector<in
   std::vector<ShapeModel> models;
   for (int id : classes)
     for (int i = 0; i < s.models_per_class; ++i)
-      models.push_back({fmt::format("{}_{:04d}", class_name(id), i + 1), id,
-                        i < s.models_per_class - n_test ? "train" : "test", {}, i});
+      models.push_back({fmt::format("{}_{:04d}", class_name(id), i + 1),
+                        id,
+                        i < s.models_per_class - n_test ? "train" : "test",
+                        {},
+                        i});
   return models;
 }
 
 std::vector<ShapeModel> folder_models(const ShapesConfig& s, const std::vector<int>& classes) {
   const fs::path root = s.source;
   if (!fs::is_directory(root))
-    throw_error("shapes.source: {}: not a folder (give cad, or a ModelNet40 folder <class>/<train|test>/<name>.off)",
-                s.source);
+    throw_error(
+        "shapes.source: {}: not a folder (give cad, or a ModelNet40 folder <class>/<train|test>/<name>.off)",
+        s.source);
   const std::set<int> wanted(classes.begin(), classes.end());
   std::set<int> found;
   std::vector<ShapeModel> models;
@@ -98,8 +104,10 @@ std::vector<ShapeModel> folder_models(const ShapesConfig& s, const std::vector<i
     const auto known = std::find(modelnet40_classes().begin(), modelnet40_classes().end(), entry.class_name);
     if (known == modelnet40_classes().end()) {
       if (!s.classes.empty()) continue;  // a folder of its own among the selected classes
-      throw_error("shapes.source: {}: class folder '{}' is not a ModelNet40 class (select classes with "
-                  "shapes.classes)", s.source, entry.class_name);
+      throw_error(
+          "shapes.source: {}: class folder '{}' is not a ModelNet40 class (select classes with "
+          "shapes.classes)",
+          s.source, entry.class_name);
     }
     const int id = static_cast<int>(known - modelnet40_classes().begin());
     if (!wanted.contains(id)) continue;
@@ -112,7 +120,8 @@ std::vector<ShapeModel> folder_models(const ShapesConfig& s, const std::vector<i
   if (models.empty()) throw_error("shapes.source: {}: no model of the selected classes", s.source);
   // Class by class, train before test: the order of the CAD library.
   std::sort(models.begin(), models.end(), [](const ShapeModel& a, const ShapeModel& b) {
-    return std::tuple(a.class_id, a.split == "test", a.name) < std::tuple(b.class_id, b.split == "test", b.name);
+    return std::tuple(a.class_id, a.split == "test", a.name) <
+           std::tuple(b.class_id, b.split == "test", b.name);
   });
   for (size_t i = 1; i < models.size(); ++i)
     if (models[i].class_id == models[i - 1].class_id && models[i].name == models[i - 1].name)
@@ -146,16 +155,17 @@ std::vector<size_t> draw_distinct(size_t n, size_t k, std::mt19937_64& rng) {
 struct TrialAgent {
   size_t model = 0;  // into the models
   int view = 0;
-  int group = 0;     // the triplet
+  int group = 0;  // the triplet
   bool degraded = false;
-  int link = 0;      // the first of its supporters (SPEC's single link): its own index when clean
+  int link = 0;                 // the first of its supporters (SPEC's single link): its own index when clean
   std::vector<int> supporters;  // a degraded view's: both clean views of its model in its triplet
 };
 
 // Three distinct classes, a model of each, three distinct views of each model, one of them degraded;
 // the nine views are dealt to the agents in a random order, so that an agent's index tells nothing of
 // its group.
-std::vector<TrialAgent> draw_trial(const std::vector<std::vector<size_t>>& pool, int views, std::mt19937_64& rng) {
+std::vector<TrialAgent> draw_trial(const std::vector<std::vector<size_t>>& pool, int views,
+                                   std::mt19937_64& rng) {
   std::vector<TrialAgent> members;
   for (size_t group_class : draw_distinct(pool.size(), kTriplets, rng)) {
     const std::vector<size_t>& candidates = pool[group_class];
@@ -163,8 +173,8 @@ std::vector<TrialAgent> draw_trial(const std::vector<std::vector<size_t>>& pool,
     const std::vector<size_t> chosen = draw_distinct(static_cast<size_t>(views), kViewsPerTriplet, rng);
     const size_t degraded = uniform_below(rng, kViewsPerTriplet);
     for (size_t j = 0; j < kViewsPerTriplet; ++j)
-      members.push_back({model, static_cast<int>(chosen[j]), static_cast<int>(members.size()) / kViewsPerTriplet,
-                         j == degraded, 0});
+      members.push_back({model, static_cast<int>(chosen[j]),
+                         static_cast<int>(members.size()) / kViewsPerTriplet, j == degraded, 0});
   }
   std::vector<TrialAgent> agents;
   for (size_t member : draw_distinct(kAgents, kAgents, rng)) agents.push_back(members[member]);
@@ -248,11 +258,13 @@ double write_model_unit(const Context& ctx, size_t model_id, size_t unit) {
   for (size_t v = 0; v < outputs.size(); ++v) {
     const RenderOutput& o = outputs[v];
     jobs.push_back({view_file(model, static_cast<int>(v), "rgb.png"), [&o] { return encode_png(o.rgb); }});
-    jobs.push_back({view_file(model, static_cast<int>(v), "depth.npy"), [&o] { return encode_npy(o.depth_planar); }});
+    jobs.push_back(
+        {view_file(model, static_cast<int>(v), "depth.npy"), [&o] { return encode_npy(o.depth_planar); }});
   }
   fs::create_directories((ctx.out / jobs.front().path).parent_path());
   ctx.arena->execute([&] {
-    tbb::parallel_for(size_t{0}, jobs.size(), [&](size_t i) { write_or_die_for_test(ctx.out / jobs[i].path, jobs[i].encode()); });
+    tbb::parallel_for(size_t{0}, jobs.size(),
+                      [&](size_t i) { write_or_die_for_test(ctx.out / jobs[i].path, jobs[i].encode()); });
   });
   write_record(ctx.out, unit, {{"model", model_id}});
   return render_s;
@@ -265,7 +277,8 @@ double write_trial_unit(const Context& ctx, const Trial& trial, size_t unit) {
   const std::vector<ShapeModel>& models = *ctx.models;
   const std::string split = kSplits[static_cast<size_t>(trial.split)];
   std::mt19937_64 rng = seeded_rng(mix_seed(c.seed, trial.index, kDrawStream));
-  const std::vector<TrialAgent> agents = draw_trial(ctx.pools[static_cast<size_t>(trial.split)], c.shapes.views, rng);
+  const std::vector<TrialAgent> agents =
+      draw_trial(ctx.pools[static_cast<size_t>(trial.split)], c.shapes.views, rng);
 
   double render_s = 0;
   nlohmann::json list = nlohmann::json::array();
@@ -291,13 +304,15 @@ double write_trial_unit(const Context& ctx, const Trial& trial, size_t unit) {
       const Scene scene = model_scene(model, c.seed);
       const auto renderer = make_renderer("embree", scene);
       const auto start = Clock::now();
-      const RenderOutput clean = renderer->render(ctx.rig[static_cast<size_t>(agent.view)], ctx.render_options);
+      const RenderOutput clean =
+          renderer->render(ctx.rig[static_cast<size_t>(agent.view)], ctx.render_options);
       render_s += seconds_since(start);
       const uint64_t seed = mix_seed(c.seed, trial.index, agent_stream(a));
       const DegradationSpec& spec = c.degradation.pick(seed);
       noise_rgb = fmt::format("trials/{}/{:06}/{}_degraded.png", split, trial.index, name);
       fs::create_directories((ctx.out / noise_rgb).parent_path());
-      write_or_die_for_test(ctx.out / noise_rgb, encode_png(degrade(clean.rgb, clean.depth_planar, spec, seed)));
+      write_or_die_for_test(ctx.out / noise_rgb,
+                            encode_png(degrade(clean.rgb, clean.depth_planar, spec, seed)));
       entry["degradation"] = {{"name", spec.name}, {"severity", spec.severity}};
     }
     entry["noise"] = {{"rgb", noise_rgb}};
@@ -307,16 +322,20 @@ double write_trial_unit(const Context& ctx, const Trial& trial, size_t unit) {
   return render_s;
 }
 
-nlohmann::json make_meta(const GenerateConfig& c, const std::vector<ShapeModel>& models, const Intrinsics& intrinsics,
-                         const std::vector<Pose>& rig, double distance, const std::array<int, 3>& trials) {
+nlohmann::json make_meta(const GenerateConfig& c, const std::vector<ShapeModel>& models,
+                         const Intrinsics& intrinsics, const std::vector<Pose>& rig, double distance,
+                         const std::array<int, 3>& trials) {
   const ShapesConfig& s = c.shapes;
   std::set<int> class_ids;
   nlohmann::json model_list = nlohmann::json::array();
   for (size_t id = 0; id < models.size(); ++id) {
     const ShapeModel& m = models[id];
     class_ids.insert(m.class_id);
-    nlohmann::json entry = {{"id", id}, {"name", m.name}, {"class", class_name(m.class_id)},
-                            {"class_id", m.class_id}, {"split", m.split}};
+    nlohmann::json entry = {{"id", id},
+                            {"name", m.name},
+                            {"class", class_name(m.class_id)},
+                            {"class_id", m.class_id},
+                            {"split", m.split}};
     if (m.file.empty()) {
       entry["cad_instance"] = m.instance;
     } else {
@@ -324,7 +343,8 @@ nlohmann::json make_meta(const GenerateConfig& c, const std::vector<ShapeModel>&
     }
     model_list.push_back(entry);
   }
-  nlohmann::json classes = nlohmann::json::array(), agents = nlohmann::json::array(), poses = nlohmann::json::array();
+  nlohmann::json classes = nlohmann::json::array(), agents = nlohmann::json::array(),
+                 poses = nlohmann::json::array();
   for (int id : class_ids) classes.push_back({{"id", id}, {"name", class_name(id)}});
   for (int a = 0; a < kAgents; ++a) agents.push_back({{"index", a}, {"name", fmt::format("agent{}", a + 1)}});
   for (const Pose& pose : rig) poses.push_back(rows(pose.matrix()));
@@ -353,8 +373,9 @@ nlohmann::json make_meta(const GenerateConfig& c, const std::vector<ShapeModel>&
         {"up", {0, 0, 1}},
         {"world_from_camera", poses}}},
       {"conventions",
-       {{"world", "model units, right-handed, z up; each model's bounding-box centre at the origin, its "
-                  "farthest vertex at distance 1"},
+       {{"world",
+         "model units, right-handed, z up; each model's bounding-box centre at the origin, its "
+         "farthest vertex at distance 1"},
         {"camera", "OpenCV: x right, y down, z forward; pixel centres at integer + 0.5"},
         {"pose", "world_from_camera, 4 x 4, rows"},
         {"depth", "planar (camera z), float32 model units, +inf where nothing is hit"}}},
@@ -388,8 +409,8 @@ std::vector<Pose> mvcnn_rig(int views, double elevation_deg, double distance) {
   std::vector<Pose> poses;
   for (int k = 0; k < views; ++k) {
     const double azimuth = 2 * std::numbers::pi * k / views;
-    const Vec3d eye = distance * Vec3d(std::cos(elevation) * std::cos(azimuth), std::cos(elevation) * std::sin(azimuth),
-                                       std::sin(elevation));
+    const Vec3d eye = distance * Vec3d(std::cos(elevation) * std::cos(azimuth),
+                                       std::cos(elevation) * std::sin(azimuth), std::sin(elevation));
     poses.push_back(look_at(eye, Vec3d::Zero(), Vec3d::UnitZ()));
   }
   return poses;
@@ -403,17 +424,21 @@ double rig_distance(double hfov_deg) {
 
 GenerateSummary generate_shapes_dataset(const GenerateConfig& config, const GenerateOptions& options) {
   const ShapesConfig& s = config.shapes;
-  if (s.views < kViewsPerTriplet) throw_error("shapes.views: {}, a triplet needs {} distinct views", s.views, kViewsPerTriplet);
+  if (s.views < kViewsPerTriplet)
+    throw_error("shapes.views: {}, a triplet needs {} distinct views", s.views, kViewsPerTriplet);
   const std::vector<int> classes = selected_classes(s);
-  const std::vector<ShapeModel> models = s.source == "cad" ? cad_models(config, classes) : folder_models(s, classes);
+  const std::vector<ShapeModel> models =
+      s.source == "cad" ? cad_models(config, classes) : folder_models(s, classes);
   const std::array<int, 3> trials = {s.train_trials, s.val_trials, s.test_trials};
   std::array<std::vector<std::vector<size_t>>, kSplits.size()> pools;
   for (size_t i = 0; i < kSplits.size(); ++i) {
     pools[i] = split_pool(models, kSplits[i]);
     if (trials[i] > 0 && pools[i].size() < kTriplets)
-      throw_error("shapes.{}_trials: {} trials, but the {} models cover {} class(es) and a trial needs {} (select more "
-                  "classes, or give every split models: shapes.models_per_class, shapes.test_fraction)",
-                  kSplits[i], trials[i], i == 2 ? "test" : "train", pools[i].size(), kTriplets);
+      throw_error(
+          "shapes.{}_trials: {} trials, but the {} models cover {} class(es) and a trial needs {} (select "
+          "more "
+          "classes, or give every split models: shapes.models_per_class, shapes.test_fraction)",
+          kSplits[i], trials[i], i == 2 ? "test" : "train", pools[i].size(), kTriplets);
   }
   Intrinsics intrinsics = Intrinsics::from_hfov(s.size, s.size, s.hfov_deg);
   intrinsics.validate();
@@ -422,12 +447,14 @@ GenerateSummary generate_shapes_dataset(const GenerateConfig& config, const Gene
 
   std::vector<Trial> trial_list;
   for (int split = 0; split < static_cast<int>(kSplits.size()); ++split)
-    for (int t = 0; t < trials[static_cast<size_t>(split)]; ++t) trial_list.push_back({trial_list.size(), split});
+    for (int t = 0; t < trials[static_cast<size_t>(split)]; ++t)
+      trial_list.push_back({trial_list.size(), split});
   const size_t units = models.size() + trial_list.size();
   const std::string meta_text = make_meta(config, models, intrinsics, rig, distance, trials).dump(2) + "\n";
 
   Ranks ranks;
-  if (options.shard && ranks.size() > 1) throw_error("--shard: not under mpirun, whose ranks already split the units");
+  if (options.shard && ranks.size() > 1)
+    throw_error("--shard: not under mpirun, whose ranks already split the units");
   const Shard shard = options.shard.value_or(Shard{ranks.rank(), ranks.size()});
   const bool resume = check_output(options.out, meta_text, options.force) == OutputState::kResume;
   // Every rank has checked the folder before any rank writes to it.

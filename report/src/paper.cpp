@@ -105,7 +105,8 @@ std::vector<const MethodFigures*> methods_in_paper_order(const BenchRun& run) {
 }
 
 std::string case_label(const std::string& case_name) {
-  if (case_name == "shapes") return "3D shapes";  // as the paper names the case, not an acronym like the others
+  if (case_name == "shapes")
+    return "3D shapes";  // as the paper names the case, not an acronym like the others
   std::string s = case_name;
   for (char& c : s) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
   return s;

@@ -84,8 +84,8 @@ std::string sweep_plot(const std::vector<BenchRun>& runs, const Sweep& sweep, st
     for (size_t i : sweep.runs) {
       const MethodFigures* w = runs[i].method("when2com");
       if (!w || std::isnan(w->*m.field)) continue;
-      series.points.push_back({static_cast<double>(setting_value(runs[i], sweep.setting)), 100 * (w->*m.field),
-                               "", error_of(*w, m.field)});
+      series.points.push_back({static_cast<double>(setting_value(runs[i], sweep.setting)),
+                               100 * (w->*m.field), "", error_of(*w, m.field)});
       ++points;
     }
     plot.add(std::move(series));
@@ -104,8 +104,7 @@ std::string selection_plot(const BenchRun& run, std::string& note) {
     if (!std::isnan(m->when2com_acc) || !std::isnan(m->grouping_acc))
       groups.push_back({row_name(*m), {100 * m->when2com_acc, 100 * m->grouping_acc}});
   if (groups.empty()) {
-    note =
-        fmt::format("{}: no method reports WhenToCom or grouping accuracy; no bar chart", run.label());
+    note = fmt::format("{}: no method reports WhenToCom or grouping accuracy; no bar chart", run.label());
     return "";
   }
   return bar_chart_svg(fmt::format("{}: WhenToCom and grouping accuracy", case_label(run.case_name)),

@@ -154,12 +154,12 @@ class Builder {
         int k = 0;
         for (const SelectionFrame& frame : s.frames) {
           if (frame.attention.empty()) continue;
-          const GraphFigure figure =
-              draw_graph_figure(frame, s.agents, run.dataset,
-                                fmt::format("{} {}, test frame {}", case_label(run.case_name),
-                                            row_name(*m), frame.frame));
+          const GraphFigure figure = draw_graph_figure(
+              frame, s.agents, run.dataset,
+              fmt::format("{} {}, test frame {}", case_label(run.case_name), row_name(*m), frame.frame));
           if (!figure.images_read && missing_image.empty()) missing_image = figure.missing;
-          add_figure(fmt::format("graphs/{}-{}-{}.png", run.case_name, file_part(method_key(*m)), ++k), figure.png,
+          add_figure(fmt::format("graphs/{}-{}-{}.png", run.case_name, file_part(method_key(*m)), ++k),
+                     figure.png,
                      fmt::format("{} {}, test frame {}{}", case_label(run.case_name), row_name(*m),
                                  frame.frame, figure.images_read ? "" : " (matrix only)"));
         }

@@ -226,13 +226,16 @@ MethodFigures mean_figures(std::vector<MethodFigures> per_seed) {
     for (const MethodFigures& s : per_seed) values.push_back(get(s));
     return mean_of(values);
   };
-  for (const auto& [key, field] : figure_fields()) m.*field = mean([f = field](const MethodFigures& s) { return s.*f; });
+  for (const auto& [key, field] : figure_fields())
+    m.*field = mean([f = field](const MethodFigures& s) { return s.*f; });
   const auto at = [](const std::vector<double>& v, size_t c) { return c < v.size() ? v[c] : kUnknown; };
-  for (std::vector<double> MethodFigures::*list : {&MethodFigures::class_iou_noisy, &MethodFigures::class_iou_normal}) {
+  for (std::vector<double> MethodFigures::*list :
+       {&MethodFigures::class_iou_noisy, &MethodFigures::class_iou_normal}) {
     size_t n = 0;
     for (const MethodFigures& s : per_seed) n = std::max(n, (s.*list).size());
     (m.*list).assign(n, kUnknown);
-    for (size_t c = 0; c < n; ++c) (m.*list)[c] = mean([&](const MethodFigures& s) { return at(s.*list, c); });
+    for (size_t c = 0; c < n; ++c)
+      (m.*list)[c] = mean([&](const MethodFigures& s) { return at(s.*list, c); });
   }
   for (const MethodFigures& s : per_seed)
     for (const auto& [kind, v] : s.noisy_by_degradation)

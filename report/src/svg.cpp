@@ -234,7 +234,8 @@ std::string SvgPlot::render() const {
         const double lo = to_pixel(y_.scale, yr, p.y - p.error, f.bottom, f.top),
                      hi = to_pixel(y_.scale, yr, p.y + p.error, f.bottom, f.top);
         marks += fmt::format(
-            "<path class=\"error-bar\" d=\"M{0:.1f},{1:.1f}V{2:.1f}M{3:.1f},{1:.1f}H{4:.1f}M{3:.1f},{2:.1f}H{4:.1f}\" "
+            "<path class=\"error-bar\" "
+            "d=\"M{0:.1f},{1:.1f}V{2:.1f}M{3:.1f},{1:.1f}H{4:.1f}M{3:.1f},{2:.1f}H{4:.1f}\" "
             "stroke=\"{5}\" fill=\"none\"/>\n",
             px, lo, hi, px - 4, px + 4, colour(i));
       }

@@ -49,7 +49,6 @@ bool reports_selection(const BenchRun& run) {
   });
 }
 
-
 std::string html_cell(const char* tag, const std::string& text) {
   return fmt::format("<{}>{}</{}>", tag, xml_escape(text), tag);
 }
@@ -94,7 +93,8 @@ std::string seed_cell(const MethodFigures& m, const Figure& figure, std::string 
 }
 
 std::string seed_cell(const MethodFigures& m, double MethodFigures::*field, std::string (*format)(double)) {
-  return seed_cell(m, [field](const MethodFigures& x) { return x.*field; }, format);
+  return seed_cell(
+      m, [field](const MethodFigures& x) { return x.*field; }, format);
 }
 
 std::string source(const BenchRun& run) {
@@ -184,8 +184,8 @@ Table srms_table(const BenchRun& run, const std::string& title) {
 Table class_iou_table(const BenchRun& run, const std::string& title) {
   Table t;
   t.title = title;
-  t.caption = "IoU % per class on the test split, noisy / normal agents (- where a class is absent); " +
-              source(run);
+  t.caption =
+      "IoU % per class on the test split, noisy / normal agents (- where a class is absent); " + source(run);
   size_t classes = run.classes.size();
   for (const MethodFigures& m : run.methods)
     classes = std::max({classes, m.class_iou_noisy.size(), m.class_iou_normal.size()});
@@ -198,8 +198,10 @@ Table class_iou_table(const BenchRun& run, const std::string& title) {
     std::vector<std::string>& row = t.rows.emplace_back(std::vector<std::string>{row_name(*m)});
     for (size_t c = 0; c < classes; ++c)
       row.push_back(pair_cell(
-          seed_cell(*m, [&](const MethodFigures& x) { return at(x.class_iou_noisy, c); }, percent_cell),
-          seed_cell(*m, [&](const MethodFigures& x) { return at(x.class_iou_normal, c); }, percent_cell)));
+          seed_cell(
+              *m, [&](const MethodFigures& x) { return at(x.class_iou_noisy, c); }, percent_cell),
+          seed_cell(
+              *m, [&](const MethodFigures& x) { return at(x.class_iou_normal, c); }, percent_cell)));
   }
   return t;
 }
@@ -210,9 +212,8 @@ Table degradation_table(const BenchRun& run, const std::string& title) {
     for (const auto& [kind, v] : m.noisy_by_degradation) kinds.insert(kind);
   Table t;
   t.title = title;
-  t.caption =
-      fmt::format("{} % of the degraded agents, by how their view was degraded, and of them all; {}",
-                  run.segmentation() ? "mIoU" : "Accuracy", source(run));
+  t.caption = fmt::format("{} % of the degraded agents, by how their view was degraded, and of them all; {}",
+                          run.segmentation() ? "mIoU" : "Accuracy", source(run));
   t.header = {"Model"};
   t.header.insert(t.header.end(), kinds.begin(), kinds.end());
   t.header.push_back("All degraded");
@@ -237,8 +238,8 @@ Table runs_table(const std::vector<BenchRun>& runs) {
   Table t;
   t.title = "Runs";
   t.caption = "The run folders given, as their results.json and config.yaml describe them (- = not recorded)";
-  t.header = {"#", "Run folder", "Case",    "Input", "Iterations", "Width", "Stride",
-              "Q", "K",          "Methods", "Seeds", "Dataset"};
+  t.header = {"#",      "Run folder", "Case", "Input",   "Iterations", "Width",
+              "Stride", "Q",          "K",    "Methods", "Seeds",      "Dataset"};
   for (size_t i = 0; i < runs.size(); ++i) {
     const BenchRun& r = runs[i];
     t.rows.push_back({std::to_string(i + 1), r.label(), case_label(r.case_name),
@@ -264,7 +265,8 @@ Table sweep_table(const std::vector<BenchRun>& runs, const Sweep& sweep) {
   size_t seeds = 1;
   for (size_t i : sweep.runs) seeds = std::max(seeds, runs[i].seed_runs.size());
   if (seeds > 1)
-    t.caption += fmt::format("; each point the mean ± sample standard deviation over its seeds (K = {})", seeds);
+    t.caption +=
+        fmt::format("; each point the mean ± sample standard deviation over its seeds (K = {})", seeds);
   t.header = {sweep.setting == SweptSetting::kQuerySize ? "Q" : "K", "Run folder"};
   if (segmentation)
     t.header.insert(t.header.end(), {"Noisy", "Normal", "Avg"});
@@ -278,8 +280,9 @@ Table sweep_table(const std::vector<BenchRun>& runs, const Sweep& sweep) {
     if (!m) m = &absent;
     std::vector<std::string> row = {std::to_string(setting_value(r, sweep.setting)), r.label()};
     const std::vector<double MethodFigures::*> figures =
-        segmentation ? std::vector{&MethodFigures::miou_noisy, &MethodFigures::miou_normal, &MethodFigures::miou_avg}
-                     : std::vector{&MethodFigures::accuracy, &MethodFigures::accuracy_normal};
+        segmentation
+            ? std::vector{&MethodFigures::miou_noisy, &MethodFigures::miou_normal, &MethodFigures::miou_avg}
+            : std::vector{&MethodFigures::accuracy, &MethodFigures::accuracy_normal};
     for (auto f : figures) row.push_back(seed_cell(*m, f, percent_cell));
     row.insert(row.end(), {seed_cell(*m, &MethodFigures::when2com_acc, percent_cell),
                            seed_cell(*m, &MethodFigures::grouping_acc, percent_cell),

@@ -18,17 +18,18 @@ using M = MethodFigures;
 // The last quarter of training moves a converged method's validation score by less than this (issue 22).
 constexpr double kConvergedRange = 0.01;
 
-const Relation kConverged{
-    "", "converged: every method's validation score moved < 1 point over the last quarter", {},
-    [](const CaseFigures& f) {
-      if (f.methods.empty()) return Verdict::kNotMeasured;
-      bool holds = true;
-      for (const auto& [name, m] : f.methods) {
-        if (std::isnan(m->val_last_quarter_range)) return Verdict::kNotMeasured;
-        holds = holds && m->val_last_quarter_range < kConvergedRange;
-      }
-      return holds ? Verdict::kHolds : Verdict::kFails;
-    }};
+const Relation kConverged{"",
+                          "converged: every method's validation score moved < 1 point over the last quarter",
+                          {},
+                          [](const CaseFigures& f) {
+                            if (f.methods.empty()) return Verdict::kNotMeasured;
+                            bool holds = true;
+                            for (const auto& [name, m] : f.methods) {
+                              if (std::isnan(m->val_last_quarter_range)) return Verdict::kNotMeasured;
+                              holds = holds && m->val_last_quarter_range < kConvergedRange;
+                            }
+                            return holds ? Verdict::kHolds : Verdict::kFails;
+                          }};
 
 // A run's methods by name: the paper rows, or the reference rows in place of the paper rows they have.
 std::map<std::string, const M*> rows_of(const BenchRun& run, bool reference) {
@@ -53,7 +54,8 @@ std::map<long long, const M*> sweep_rows(const std::vector<BenchRun>& runs, cons
                                    [&](const BenchRun& s) { return s.seed == *seed; });
       source = it == runs[i].seed_runs.end() ? nullptr : &*it;
     }
-    if (const M* w = source ? source->method("when2com") : nullptr) rows[setting_value(runs[i], sweep->setting)] = w;
+    if (const M* w = source ? source->method("when2com") : nullptr)
+      rows[setting_value(runs[i], sweep->setting)] = w;
   }
   return rows;
 }
@@ -68,16 +70,19 @@ const Sweep* sweep_of(const std::vector<Sweep>& sweeps, const std::string& case_
 void add_unconverged(const CaseFigures& f, const std::string& seed, std::vector<std::string>& failing) {
   for (const auto& [name, m] : f.methods)
     if (m->val_last_quarter_range >= kConvergedRange)
-      failing.push_back(fmt::format("{} (seed {}: {:.2f})", row_name(*m), seed, 100 * m->val_last_quarter_range));
+      failing.push_back(
+          fmt::format("{} (seed {}: {:.2f})", row_name(*m), seed, 100 * m->val_last_quarter_range));
 }
 
 CaseVerdicts evaluate_case(const std::vector<BenchRun>& runs, const BenchRun& run, bool reference,
                            const Sweep* query, const Sweep* key) {
   CaseVerdicts out{run.case_name, reference ? "reference" : "paper", run.seed_runs.size(), {}};
-  const CaseFigures means{rows_of(run, reference), sweep_rows(runs, query, nullptr), sweep_rows(runs, key, nullptr)};
+  const CaseFigures means{rows_of(run, reference), sweep_rows(runs, query, nullptr),
+                          sweep_rows(runs, key, nullptr)};
   std::vector<CaseFigures> seeds;
   for (const BenchRun& s : run.seed_runs)
-    seeds.push_back({rows_of(s, reference), sweep_rows(runs, query, &s.seed), sweep_rows(runs, key, &s.seed)});
+    seeds.push_back(
+        {rows_of(s, reference), sweep_rows(runs, query, &s.seed), sweep_rows(runs, key, &s.seed)});
   std::vector<const Relation*> relations;
   for (const Relation& r : paper_relations())
     if (r.case_name == run.case_name) relations.push_back(&r);
@@ -109,10 +114,15 @@ std::string quote_format(double M::*field, double value) {
 
 // "When2com noisy 56.52, TarMac noisy 51.09" from `run`'s rows (mean ± std where it has seeds).
 std::string quotes_cell(const Relation& r, const BenchRun& run) {
-  static const std::pair<double M::*, const char*> kLabels[] = {
-      {&M::miou_noisy, "noisy"},      {&M::miou_normal, "normal"},        {&M::miou_avg, "avg"},
-      {&M::links, "links"},           {&M::mbpf, "MBpf"},                 {&M::when2com_acc, "WhenToCom"},
-      {&M::grouping_acc, "grouping"}, {&M::grouping_chance, "chance"},    {&M::accuracy, "degraded"}};
+  static const std::pair<double M::*, const char*> kLabels[] = {{&M::miou_noisy, "noisy"},
+                                                                {&M::miou_normal, "normal"},
+                                                                {&M::miou_avg, "avg"},
+                                                                {&M::links, "links"},
+                                                                {&M::mbpf, "MBpf"},
+                                                                {&M::when2com_acc, "WhenToCom"},
+                                                                {&M::grouping_acc, "grouping"},
+                                                                {&M::grouping_chance, "chance"},
+                                                                {&M::accuracy, "degraded"}};
   std::vector<std::string> parts;
   for (const Quote& q : r.quotes) {
     const M* m = run.method(q.method);
@@ -144,7 +154,8 @@ std::vector<CaseVerdicts> evaluate_relations(const std::vector<BenchRun>& runs) 
   return out;
 }
 
-std::vector<Table> relation_tables(const std::vector<BenchRun>& runs, const std::vector<CaseVerdicts>& verdicts) {
+std::vector<Table> relation_tables(const std::vector<BenchRun>& runs,
+                                   const std::vector<CaseVerdicts>& verdicts) {
   std::vector<Table> tables;
   for (size_t i : primary_runs(runs)) {
     const BenchRun& run = runs[i];
@@ -156,22 +167,27 @@ std::vector<Table> relation_tables(const std::vector<BenchRun>& runs, const std:
     const CaseVerdicts* paper = find("paper");
     const CaseVerdicts* reference = find("reference");
     if (!paper) continue;
-    Table t{case_label(run.case_name) + ": the paper's relations",
-            fmt::format("Each relation evaluated on the paper variant's rows over {} seed(s): in the mean of the "
-                        "seeds, and in how many seeds it holds, of those that measure it{}; {}",
-                        paper->seeds, reference ? "; and with the reference code's rows in their place" : "",
-                        source(run)),
-            {"Relation", "The paper", "Ours (mean)", "Holds in the mean", "Holds in seeds"},
-            {}};
-    if (reference) t.header.insert(t.header.end(), {"Reference code: in the mean", "Reference code: in seeds"});
+    Table t{
+        case_label(run.case_name) + ": the paper's relations",
+        fmt::format("Each relation evaluated on the paper variant's rows over {} seed(s): in the mean of the "
+                    "seeds, and in how many seeds it holds, of those that measure it{}; {}",
+                    paper->seeds, reference ? "; and with the reference code's rows in their place" : "",
+                    source(run)),
+        {"Relation", "The paper", "Ours (mean)", "Holds in the mean", "Holds in seeds"},
+        {}};
+    if (reference)
+      t.header.insert(t.header.end(), {"Reference code: in the mean", "Reference code: in seeds"});
     const BenchRun paper_figures = paper_run(run.case_name);
     for (size_t k = 0; k < paper->relations.size(); ++k) {
       const RelationVerdict& v = paper->relations[k];
       std::string text = v.relation->text;
       if (!v.failing.empty()) text += fmt::format("; moved more: {}", fmt::join(v.failing, ", "));
-      std::vector<std::string> row = {text, v.relation->quotes.empty() ? "(figure)" : quotes_cell(*v.relation, paper_figures),
-                                      quotes_cell(*v.relation, run), verdict_cell(v.mean), seeds_cell(v)};
-      if (reference) row.insert(row.end(), {verdict_cell(reference->relations[k].mean), seeds_cell(reference->relations[k])});
+      std::vector<std::string> row = {
+          text, v.relation->quotes.empty() ? "(figure)" : quotes_cell(*v.relation, paper_figures),
+          quotes_cell(*v.relation, run), verdict_cell(v.mean), seeds_cell(v)};
+      if (reference)
+        row.insert(row.end(),
+                   {verdict_cell(reference->relations[k].mean), seeds_cell(reference->relations[k])});
       t.rows.push_back(std::move(row));
     }
     tables.push_back(std::move(t));
@@ -183,11 +199,12 @@ std::vector<std::string> relation_lines(const std::vector<CaseVerdicts>& verdict
   std::vector<std::string> lines;
   for (const CaseVerdicts& c : verdicts)
     for (const RelationVerdict& v : c.relations)
-      lines.push_back(fmt::format("{}{}: {}: holds in {}; in the mean: {}{}", case_label(c.case_name),
-                                  c.variant == "reference" ? " (reference code)" : "", v.relation->text,
-                                  v.measured == 0 ? "no seed (not measured)" : fmt::format("{} of {} seeds", v.holds, v.measured),
-                                  verdict_cell(v.mean),
-                                  v.failing.empty() ? "" : fmt::format("; moved more: {}", fmt::join(v.failing, ", "))));
+      lines.push_back(fmt::format(
+          "{}{}: {}: holds in {}; in the mean: {}{}", case_label(c.case_name),
+          c.variant == "reference" ? " (reference code)" : "", v.relation->text,
+          v.measured == 0 ? "no seed (not measured)" : fmt::format("{} of {} seeds", v.holds, v.measured),
+          verdict_cell(v.mean),
+          v.failing.empty() ? "" : fmt::format("; moved more: {}", fmt::join(v.failing, ", "))));
   return lines;
 }
 

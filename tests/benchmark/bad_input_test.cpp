@@ -1,12 +1,13 @@
 // mapsim bench's bad inputs (docs/reliability.md), one CTest case each: one line on stderr naming the
 // flag, file or key at fault, a non-zero exit, and nothing written (no file or folder appears or changes).
 // Bad checkpoints, found only once a method starts, are BenchCli cases in train_test.cpp.
+#include "bad_input.hpp"
+
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "bad_input.hpp"
 #include "bench_fixtures.hpp"
 #include "mapsim/common/io.hpp"
 #include "test_support.hpp"
@@ -22,8 +23,22 @@ using mapsim::test::write;
 std::vector<std::string> bench_args(const fs::path& dir, const std::string& methods = "nocom") {
   test::write_fixture(dir / "data", {.frames = 10});
   write(dir / "bench.yaml", "iterations: 2\neval_every: 2\n");
-  return {"bench", "--data", (dir / "data").string(), "--split", "mrms", "--methods", methods, "--preset", "smoke",
-          "--config", (dir / "bench.yaml").string(), "--out", (dir / "run").string(), "--threads", "1", "--quiet"};
+  return {"bench",
+          "--data",
+          (dir / "data").string(),
+          "--split",
+          "mrms",
+          "--methods",
+          methods,
+          "--preset",
+          "smoke",
+          "--config",
+          (dir / "bench.yaml").string(),
+          "--out",
+          (dir / "run").string(),
+          "--threads",
+          "1",
+          "--quiet"};
 }
 std::vector<std::string> with_config(const fs::path& dir, const std::string& text) {
   auto a = bench_args(dir);
@@ -41,7 +56,8 @@ std::vector<std::string> with_flag(const fs::path& dir, const std::string& flag,
 }
 // A dataset of `case_name` whose first frames.jsonl record (or, with `file` = "meta.json", its meta.json)
 // is changed by `edit`.
-std::vector<std::string> with_record(const fs::path& dir, const std::string& case_name, const std::string& file,
+std::vector<std::string> with_record(const fs::path& dir, const std::string& case_name,
+                                     const std::string& file,
                                      const std::function<void(nlohmann::json&)>& edit) {
   auto a = bench_args(dir);
   fs::remove_all(dir / "data");
@@ -57,7 +73,8 @@ std::vector<std::string> with_record(const fs::path& dir, const std::string& cas
   return a;
 }
 // A finished run of `methods` at dir/run, then `args` run against it.
-std::vector<std::string> after_a_run(const fs::path& dir, std::vector<std::string> args, const std::string& methods) {
+std::vector<std::string> after_a_run(const fs::path& dir, std::vector<std::string> args,
+                                     const std::string& methods) {
   auto first = bench_args(dir, methods);
   const mapsim::test::RunResult r = mapsim::test::run_mapsim(first);
   if (r.exit_code != 0) ADD_FAILURE() << "the first run failed: " << r.err;
@@ -66,15 +83,22 @@ std::vector<std::string> after_a_run(const fs::path& dir, std::vector<std::strin
 
 const BadInput kCases[] = {
     // Flags
-    {"BenchUnknownMethod", [](const fs::path& d) { return with_flag(d, "--methods", "nocom,when3com"); },
+    {"BenchUnknownMethod",
+     [](const fs::path& d) { return with_flag(d, "--methods", "nocom,when3com"); },
      {"--methods: unknown method 'when3com'"}},
     {"BenchNoMethod", [](const fs::path& d) { return with_flag(d, "--methods", ","); }, {"--methods"}},
-    {"BenchShapesMethodOnSegmentation", [](const fs::path& d) { return with_flag(d, "--methods", "mvcnn"); },
+    {"BenchShapesMethodOnSegmentation",
+     [](const fs::path& d) { return with_flag(d, "--methods", "mvcnn"); },
      {"--methods", "'mvcnn' is for the 3D-shape case only"}},
-    {"BenchSplitOfAnotherCase", [](const fs::path& d) { return with_flag(d, "--split", "srms"); },
+    {"BenchSplitOfAnotherCase",
+     [](const fs::path& d) { return with_flag(d, "--split", "srms"); },
      {"--split srms:", "'mrms'"}},
-    {"BenchUnknownPreset", [](const fs::path& d) { return with_flag(d, "--preset", "huge"); }, {"--preset", "huge"}},
-    {"BenchNegativeThreads", [](const fs::path& d) { return with_flag(d, "--threads", "-2"); }, {"--threads"}},
+    {"BenchUnknownPreset",
+     [](const fs::path& d) { return with_flag(d, "--preset", "huge"); },
+     {"--preset", "huge"}},
+    {"BenchNegativeThreads",
+     [](const fs::path& d) { return with_flag(d, "--threads", "-2"); },
+     {"--threads"}},
     {"BenchWithoutData",
      [](const fs::path& d) {
        auto a = bench_args(d);
@@ -83,26 +107,41 @@ const BadInput kCases[] = {
      },
      {"--data is required"}},
     // Config files
-    {"BenchConfigUnknownKey", [](const fs::path& d) { return with_config(d, "iteration: 5\n"); },
+    {"BenchConfigUnknownKey",
+     [](const fs::path& d) { return with_config(d, "iteration: 5\n"); },
      {"{dir}/bench.yaml", "iteration"}},
-    {"BenchConfigOutputStride12", [](const fs::path& d) { return with_config(d, "output_stride: 12\n"); },
+    {"BenchConfigOutputStride12",
+     [](const fs::path& d) { return with_config(d, "output_stride: 12\n"); },
      {"{dir}/bench.yaml", "output_stride", "8, 16, 32 (backbone resnet18)"}},
-    {"BenchConfigKeyQueryStride4", [](const fs::path& d) { return with_config(d, "key_query_stride: 4\n"); },
+    {"BenchConfigKeyQueryStride4",
+     [](const fs::path& d) { return with_config(d, "key_query_stride: 4\n"); },
      {"{dir}/bench.yaml", "key_query_stride", "0, 8, 16, 32 (backbone resnet18)"}},
-    {"BenchConfigUnknownBackbone", [](const fs::path& d) { return with_config(d, "backbone: vgg\n"); },
+    {"BenchConfigUnknownBackbone",
+     [](const fs::path& d) { return with_config(d, "backbone: vgg\n"); },
      {"{dir}/bench.yaml", "backbone", "'vgg'", "resnet18 or convnet"}},
-    {"BenchConfigShapesInputSizeTooSmall", [](const fs::path& d) { return with_config(d, "shapes_input_size: 8\n"); },
+    {"BenchConfigShapesInputSizeTooSmall",
+     [](const fs::path& d) { return with_config(d, "shapes_input_size: 8\n"); },
      {"{dir}/bench.yaml", "shapes_input_size"}},
-    {"BenchConfigZeroLearningRate", [](const fs::path& d) { return with_config(d, "learning_rate: 0\n"); },
+    {"BenchConfigZeroLearningRate",
+     [](const fs::path& d) { return with_config(d, "learning_rate: 0\n"); },
      {"{dir}/bench.yaml", "learning_rate"}},
-    {"BenchConfigSelfWarmupOne", [](const fs::path& d) { return with_config(d, "self_warmup: 1\n"); },
+    {"BenchConfigSelfWarmupOne",
+     [](const fs::path& d) { return with_config(d, "self_warmup: 1\n"); },
      {"{dir}/bench.yaml", "self_warmup"}},
     {"BenchConfigMissing",
-     [](const fs::path& d) { auto a = bench_args(d); fs::remove(d / "bench.yaml"); return a; },
+     [](const fs::path& d) {
+       auto a = bench_args(d);
+       fs::remove(d / "bench.yaml");
+       return a;
+     },
      {"{dir}/bench.yaml"}},
     // Datasets
     {"BenchDatasetMissing",
-     [](const fs::path& d) { auto a = bench_args(d); fs::remove_all(d / "data"); return a; },
+     [](const fs::path& d) {
+       auto a = bench_args(d);
+       fs::remove_all(d / "data");
+       return a;
+     },
      {"{dir}/data", "no such dataset folder"}},
     {"BenchDatasetWithoutMetaOrRoots",
      [](const fs::path& d) {
@@ -113,12 +152,17 @@ const BadInput kCases[] = {
      },
      {"{dir}/data", "neither meta.json nor"}},
     {"BenchCorruptMetaJson",
-     [](const fs::path& d) { auto a = bench_args(d); write(d / "data/meta.json", "{\"case\": "); return a; },
+     [](const fs::path& d) {
+       auto a = bench_args(d);
+       write(d / "data/meta.json", "{\"case\": ");
+       return a;
+     },
      {"{dir}/data/meta.json: not valid JSON"}},
     {"BenchCorruptFramesLine",
      [](const fs::path& d) {
        auto a = bench_args(d);
-       write(d / "data/frames.jsonl", read_text(d / "data/frames.jsonl") + "{\"index\": 10, \"agents\": 3}\n");
+       write(d / "data/frames.jsonl",
+             read_text(d / "data/frames.jsonl") + "{\"index\": 10, \"agents\": 3}\n");
        return a;
      },
      {"{dir}/data/frames.jsonl:11"}},
@@ -130,7 +174,9 @@ const BadInput kCases[] = {
      },
      {"{dir}/data/frames.jsonl:5", "agent3/000004.png", "does not exist"}},
     {"BenchFramesAgentsNotAList",
-     [](const fs::path& d) { return with_record(d, "mrms", "frames.jsonl", [](auto& j) { j["agents"] = 6; }); },
+     [](const fs::path& d) {
+       return with_record(d, "mrms", "frames.jsonl", [](auto& j) { j["agents"] = 6; });
+     },
      {"{dir}/data/frames.jsonl:1", "'agents' is not a list"}},
     {"BenchFramesDegradedNotABoolean",
      [](const fs::path& d) {
@@ -180,12 +226,18 @@ const BadInput kCases[] = {
      {"gt_when_to_communicate.txt:1", "label 2147483647 outside -1..3"}},
     {"BenchMetaClassIdHuge",
      [](const fs::path& d) {
-       return with_record(d, "mrms", "meta.json", [](auto& j) { j["classes"].push_back({{"id", 2147483647}}); });
+       return with_record(d, "mrms", "meta.json", [](auto& j) {
+         j["classes"].push_back({{"id", 2147483647}});
+       });
      },
      {"{dir}/data/meta.json: classes: id 2147483647 outside 0..65535"}},
     // Run folders and checkpoints
     {"BenchIntoAForeignFolder",
-     [](const fs::path& d) { auto a = bench_args(d); write(d / "run/thesis.tex", "precious"); return a; },
+     [](const fs::path& d) {
+       auto a = bench_args(d);
+       write(d / "run/thesis.tex", "precious");
+       return a;
+     },
      {"{dir}/run", "not a MAPSim run", "--force"}},
     {"BenchForceNeverOverwritesAFile",
      [](const fs::path& d) {
@@ -195,7 +247,8 @@ const BadInput kCases[] = {
        return a;
      },
      {"{dir}/run/results.md exists", "never over one"}},
-    {"BenchIntoAFinishedRun", [](const fs::path& d) { return after_a_run(d, bench_args(d), "nocom"); },
+    {"BenchIntoAFinishedRun",
+     [](const fs::path& d) { return after_a_run(d, bench_args(d), "nocom"); },
      {"{dir}/run holds a run already", "--resume"}},
     {"BenchResumeWithAnotherConfiguration",
      [](const fs::path& d) {

@@ -49,9 +49,10 @@ DatasetIndex index_of(const std::string& case_name) {
 
 TEST(BenchConfig, ShapesAndMrmsTrainWithTheirOwnSettingsAndTheOtherCasesWithTheGivenOnes) {
   mapsim::test::TempDir dir;
-  write_text_atomic(dir / "c.yaml",
-                    "input_width: 96\ninput_height: 48\nshapes_input_size: 40\niterations: 7\nshapes_iterations: 9\n"
-                    "mrms_iterations: 11\n");
+  write_text_atomic(
+      dir / "c.yaml",
+      "input_width: 96\ninput_height: 48\nshapes_input_size: 40\niterations: 7\nshapes_iterations: 9\n"
+      "mrms_iterations: 11\n");
   BenchConfig c = preset_config("paper");
   EXPECT_EQ(for_case(c, index_of("shapes")).input_width, 224);
   EXPECT_EQ(for_case(c, index_of("mrmps")).input_width, 512);

@@ -1,4 +1,6 @@
 // Reading datasets (native and AirSim-MAP roots), loading batches, the training plan, bad inputs.
+#include "mapsim/benchmark/dataset.hpp"
+
 #include <gtest/gtest.h>
 #include <torch/torch.h>
 
@@ -7,7 +9,6 @@
 #include <numeric>
 
 #include "bench_fixtures.hpp"
-#include "mapsim/benchmark/dataset.hpp"
 #include "mapsim/benchmark/loader.hpp"
 #include "mapsim/common/error.hpp"
 #include "mapsim/common/io.hpp"
@@ -16,8 +17,8 @@
 namespace mapsim::bench {
 namespace {
 
-using mapsim::test::TempDir;
 using mapsim::test::error_of;
+using mapsim::test::TempDir;
 
 TEST(Dataset, NativeIndexHoldsSplitsAgentsAndLinks) {
   TempDir dir;
@@ -71,7 +72,8 @@ TEST(Dataset, AirSimRootsAloneGiveTheSameLabels) {
 TEST(Dataset, MissingFileIsNamed) {
   TempDir dir;
   test::write_fixture(dir.path());
-  const fs::path gone = dir / "airsim-mrms-noise-data/scene/async_rotate_fog_000_clear/0_0__100_0/agent3/000004.png";
+  const fs::path gone =
+      dir / "airsim-mrms-noise-data/scene/async_rotate_fog_000_clear/0_0__100_0/agent3/000004.png";
   fs::remove(gone);
   const std::string message = error_of([&] { read_dataset(dir.path()); });
   EXPECT_NE(message.find("frames.jsonl:5"), std::string::npos) << message;

@@ -41,8 +41,9 @@ TEST_P(EveryMethod, OutputShapesMatchBatchAgentsAndClasses) {
     const std::shared_ptr<Method> m = info.make(o);
     for (Selection s : {Selection::kSoft, m->inference_selection()}) {
       const MethodOutput out = m->forward(x, {s, 7});
-      const std::vector<int64_t> expected = task == Task::kSegmentation ? std::vector<int64_t>{b, n, 11, 32, 64}
-                                                                         : std::vector<int64_t>{b, n, 40};
+      const std::vector<int64_t> expected = task == Task::kSegmentation
+                                                ? std::vector<int64_t>{b, n, 11, 32, 64}
+                                                : std::vector<int64_t>{b, n, 40};
       EXPECT_EQ(out.logits.sizes(), expected) << info.name;
       EXPECT_EQ(out.kept.sizes(), (std::vector<int64_t>{b, n, n})) << info.name;
       if (out.attention.defined()) {
@@ -123,7 +124,8 @@ TEST_P(When2comSelection, WithoutSelfCandidateTheOthersShareTheRow) {
     EXPECT_LT(without.diagonal(0, 1, 2).max().item<double>(), 1e-6) << name;
     EXPECT_GT(with_self.diagonal(0, 1, 2).min().item<double>(), 1e-6) << name;
     const torch::Tensor renormalised = with_self / (1 - with_self.diagonal(0, 1, 2)).unsqueeze(2);
-    EXPECT_TRUE(torch::allclose(without.masked_select(others), renormalised.masked_select(others), 1e-4, 1e-6))
+    EXPECT_TRUE(
+        torch::allclose(without.masked_select(others), renormalised.masked_select(others), 1e-4, 1e-6))
         << name;
   }
 }
@@ -225,7 +227,8 @@ TEST(Variants, ReferenceRandComMayDrawTheAgentItself) {
     const std::shared_ptr<Method> m = make_method("randcom", tiny_variant(5, v));
     torch::NoGradGuard no_grad;
     for (uint64_t seed = 0; seed < 20; ++seed)
-      count += m->forward(images(2, 5), {Selection::kSoft, seed}).kept.diagonal(0, 1, 2).sum().item<int64_t>();
+      count +=
+          m->forward(images(2, 5), {Selection::kSoft, seed}).kept.diagonal(0, 1, 2).sum().item<int64_t>();
     return count;
   };
   EXPECT_EQ(self_draws(Variant::kPaper), 0);
@@ -257,8 +260,9 @@ TEST(MethodRegistry, UnknownNameListsTheKnownOnes) {
 TEST(MethodRegistry, HoldsTheTwelveMethods) {
   std::vector<std::string> names;
   for (const MethodInfo& m : method_registry()) names.push_back(m.name);
-  EXPECT_EQ(names, (std::vector<std::string>{"allnorm", "nocom", "catall", "auxattend", "commnet", "vain", "tarmac", "mvcnn",
-                                             "randcom", "who2com", "when2com_no_hcom", "when2com"}));
+  EXPECT_EQ(names,
+            (std::vector<std::string>{"allnorm", "nocom", "catall", "auxattend", "commnet", "vain", "tarmac",
+                                      "mvcnn", "randcom", "who2com", "when2com_no_hcom", "when2com"}));
 }
 
 }  // namespace

@@ -1,10 +1,10 @@
 // Metrics on hand-made confusion and selection matrices, and the bandwidth formula on hand-computed cases.
+#include "mapsim/benchmark/metrics.hpp"
+
 #include <gtest/gtest.h>
 #include <torch/torch.h>
 
 #include <cmath>
-
-#include "mapsim/benchmark/metrics.hpp"
 
 namespace mapsim::bench {
 namespace {
@@ -36,7 +36,8 @@ TEST(ConfusionMatrix, PerfectPredictionGivesOne) {
 
 TEST(ConfusionMatrix, TensorsCountLikePairs) {
   ConfusionMatrix a(3), b(3);
-  const torch::Tensor truth = torch::tensor({{0, 1}, {2, 2}}, torch::kInt64), predicted = torch::tensor({{0, 2}, {2, 1}}, torch::kInt64);
+  const torch::Tensor truth = torch::tensor({{0, 1}, {2, 2}}, torch::kInt64),
+                      predicted = torch::tensor({{0, 2}, {2, 1}}, torch::kInt64);
   a.add(truth, predicted);
   b.add(0, 0);
   b.add(1, 2);
@@ -92,9 +93,9 @@ TEST(SelectionStats, WhenToComAndGroupingOnAHandMadeMatrix) {
   const torch::Tensor kept = m * (m > 0.25f);
   SelectionStats s;
   s.add(m, kept, c.degraded, c.supporters, c.scored);
-  EXPECT_DOUBLE_EQ(s.when2com_acc(), 3.0 / 4.0);   // rows 0, 1, 3 right; row 2 talks without need
-  EXPECT_DOUBLE_EQ(s.grouping_acc(), 1.0 / 2.0);   // of the degraded that talk (0, 3), row 0 picks right
-  EXPECT_DOUBLE_EQ(s.grouping_chance(), 1.0 / 3.0);  // one supporter among 3 others, for both
+  EXPECT_DOUBLE_EQ(s.when2com_acc(), 3.0 / 4.0);       // rows 0, 1, 3 right; row 2 talks without need
+  EXPECT_DOUBLE_EQ(s.grouping_acc(), 1.0 / 2.0);       // of the degraded that talk (0, 3), row 0 picks right
+  EXPECT_DOUBLE_EQ(s.grouping_chance(), 1.0 / 3.0);    // one supporter among 3 others, for both
   EXPECT_DOUBLE_EQ(s.links(), (1 + 0 + 1 + 1) / 4.0);  // off-diagonal entries above 0.25
   // Half the L1 distance of each pair of rows: (01) 0.8, (02) 0.5, (03) 0.7, (12) 0.9, (13) 0.8, (23) 0.5.
   EXPECT_NEAR(s.row_spread(), 4.2 / 6, 1e-6);
@@ -126,7 +127,10 @@ TEST(SelectionStats, EqualRowsHaveNoSpreadWhateverTheyWeight) {
 TEST(SelectionStats, OnlyScoredAgentsCount) {
   SelectionCase c;
   c.scored = {true, false, false, false};
-  const torch::Tensor m = torch::tensor({{{0.1f, 0.1f, 0.7f, 0.1f}, {1.0f, 0.0f, 0.0f, 0.0f}, {1.0f, 0.0f, 0.0f, 0.0f}, {1.0f, 0.0f, 0.0f, 0.0f}}});
+  const torch::Tensor m = torch::tensor({{{0.1f, 0.1f, 0.7f, 0.1f},
+                                          {1.0f, 0.0f, 0.0f, 0.0f},
+                                          {1.0f, 0.0f, 0.0f, 0.0f},
+                                          {1.0f, 0.0f, 0.0f, 0.0f}}});
   SelectionStats s;
   s.add(m, m, c.degraded, c.supporters, c.scored);
   EXPECT_DOUBLE_EQ(s.when2com_acc(), 1.0);

@@ -66,13 +66,14 @@ TEST_P(OutputStride, EveryMethodRunsOnTheGrid) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Strides, OutputStride,
-                         ::testing::Values(TrunkCase{Backbone::kResNet18, 8}, TrunkCase{Backbone::kResNet18, 16},
-                                           TrunkCase{Backbone::kResNet18, 32}, TrunkCase{Backbone::kConvNet, 4},
-                                           TrunkCase{Backbone::kConvNet, 16}, TrunkCase{Backbone::kConvNet, 32}),
-                         [](const auto& info) {
-                           return std::string(backbone_name(info.param.backbone)) + std::to_string(info.param.stride);
-                         });
+INSTANTIATE_TEST_SUITE_P(
+    Strides, OutputStride,
+    ::testing::Values(TrunkCase{Backbone::kResNet18, 8}, TrunkCase{Backbone::kResNet18, 16},
+                      TrunkCase{Backbone::kResNet18, 32}, TrunkCase{Backbone::kConvNet, 4},
+                      TrunkCase{Backbone::kConvNet, 16}, TrunkCase{Backbone::kConvNet, 32}),
+    [](const auto& info) {
+      return std::string(backbone_name(info.param.backbone)) + std::to_string(info.param.stride);
+    });
 
 // The cpu preset's ConvNet: five layers of 256 w channels (the first of half that), the first log2(s)
 // of them strided, so at 64 x 64 and stride 4 a 32-channel 16 x 16 map.
@@ -89,7 +90,8 @@ TEST(ConvNet, FiveLayersTheFirstOnesStrided) {
 }
 
 TEST(Backbone, NamesRoundTripAndAnUnknownOneIsRefused) {
-  for (Backbone b : {Backbone::kResNet18, Backbone::kConvNet}) EXPECT_EQ(backbone_from_name(backbone_name(b)), b);
+  for (Backbone b : {Backbone::kResNet18, Backbone::kConvNet})
+    EXPECT_EQ(backbone_from_name(backbone_name(b)), b);
   EXPECT_THROW(backbone_from_name("vgg"), Error);
 }
 
@@ -151,7 +153,7 @@ TEST(Classifier, ASharedOffsetSwitchesNoHiddenUnitOffForTheWholeBatch) {
   Classifier head(16, 40, 0.125);
   head->train();
   const torch::Tensor features = 50.0 + 0.1 * torch::randn({18, 16, 2, 2});  // (M, C, h, w)
-  const torch::Tensor on = (head->hidden(features) > 0).sum(0);              // (256 w,) inputs a unit is on for
+  const torch::Tensor on = (head->hidden(features) > 0).sum(0);  // (256 w,) inputs a unit is on for
   ASSERT_EQ(on.size(0), scaled(256, 0.125));
   for (int64_t unit = 0; unit < on.size(0); ++unit) {
     EXPECT_GT(on[unit].item<int64_t>(), 0) << "hidden unit " << unit << " is off for every input";

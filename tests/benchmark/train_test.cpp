@@ -51,7 +51,8 @@ TEST(Training, RecordsEveryValidationAndTheLastQuartersRange) {
   test::write_fixture(dir / "data");
   BenchConfig c = tiny_config();
   c.eval_every = 5;
-  const MethodResult r = train_method(read_dataset(dir / "data"), "nocom", c, dir / "run", {.quiet = true, .log = {}});
+  const MethodResult r =
+      train_method(read_dataset(dir / "data"), "nocom", c, dir / "run", {.quiet = true, .log = {}});
   ASSERT_EQ(r.val_scores.size(), 6u);
   for (size_t k = 0; k < 6; ++k) EXPECT_EQ(r.val_scores[k].first, static_cast<int64_t>(5 * (k + 1)));
   // From step 22.5 of 30 on: the validations of steps 25 and 30.
@@ -60,7 +61,8 @@ TEST(Training, RecordsEveryValidationAndTheLastQuartersRange) {
   EXPECT_EQ(written["val_scores"].size(), 6u);
   c.eval_every = 10;  // steps 10, 20, 30: one in the last quarter, no range
   EXPECT_TRUE(std::isnan(
-      train_method(read_dataset(dir / "data"), "nocom", c, dir / "run10", {.quiet = true, .log = {}}).val_last_quarter_range));
+      train_method(read_dataset(dir / "data"), "nocom", c, dir / "run10", {.quiet = true, .log = {}})
+          .val_last_quarter_range));
 }
 
 TEST(Training, NoisyFigureIsSplitByDegradationKind) {
@@ -263,7 +265,8 @@ TEST(BenchCommand, PrintMethodsGivesWhatAllRunsOnTheCase) {
       mapsim::test::run_mapsim({"bench", "--split", "mrms", "--print-methods", "--variant", "reference"});
   ASSERT_EQ(reference.exit_code, 0) << reference.err;
   EXPECT_EQ(reference.out, "auxattend\ncommnet\nrandcom\nwho2com\nwhen2com\n");
-  const auto config = mapsim::test::run_mapsim({"bench", "--preset", "cpu", "--print-config", "--variant", "reference"});
+  const auto config =
+      mapsim::test::run_mapsim({"bench", "--preset", "cpu", "--print-config", "--variant", "reference"});
   ASSERT_EQ(config.exit_code, 0) << config.err;
   EXPECT_NE(config.out.find("variant: reference\n"), std::string::npos) << config.out;
   const auto bad = mapsim::test::run_mapsim({"bench", "--split", "mrm", "--print-methods"});

@@ -1,5 +1,7 @@
 // The 3D-shape case: the MVCNN rig, 9-agent trials of 3 triplets with one degraded view each, the
 // ModelNet folder source, and the guarantees of `mapsim generate` (threads, shards, resume).
+#include "mapsim/generator/shapes.hpp"
+
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -12,7 +14,6 @@
 #include "mapsim/generator/config.hpp"
 #include "mapsim/generator/dataset.hpp"
 #include "mapsim/generator/inspect.hpp"
-#include "mapsim/generator/shapes.hpp"
 #include "mapsim/renderer/camera.hpp"
 #include "mapsim/scenes/cad_library.hpp"
 
@@ -104,7 +105,8 @@ TEST_F(ShapesDataset, MetaDescribesTheRigTheAgentsAndTheModels) {
 TEST_F(ShapesDataset, EveryModelHasItsTwelveViewsInRgbAndDepth) {
   for (const auto& model : meta_["models"])
     for (int v = 0; v < 12; ++v) {
-      const fs::path folder = root() / "views" / model["class"].get<std::string>() / model["name"].get<std::string>();
+      const fs::path folder =
+          root() / "views" / model["class"].get<std::string>() / model["name"].get<std::string>();
       const Image<Rgb8> rgb = read_png_rgb(folder / fmt::format("{:02}_rgb.png", v));
       EXPECT_EQ(rgb.width(), 64);
       EXPECT_EQ(read_npy_f32(folder / fmt::format("{:02}_depth.npy", v)).width(), 64);
@@ -113,10 +115,12 @@ TEST_F(ShapesDataset, EveryModelHasItsTwelveViewsInRgbAndDepth) {
 
 TEST_F(ShapesDataset, ModelIsCentredAndShadedInItsViews) {
   const auto& model = meta_["models"][0];
-  const fs::path folder = root() / "views" / model["class"].get<std::string>() / model["name"].get<std::string>();
+  const fs::path folder =
+      root() / "views" / model["class"].get<std::string>() / model["name"].get<std::string>();
   const Image<float> depth = read_npy_f32(folder / "00_depth.npy");
   // The unit sphere spans 90% of the width: the corners are always background.
-  for (const auto& [x, y] : {std::pair{0, 0}, {63, 0}, {0, 63}, {63, 63}}) EXPECT_FALSE(std::isfinite(depth(x, y)));
+  for (const auto& [x, y] : {std::pair{0, 0}, {63, 0}, {0, 63}, {63, 63}})
+    EXPECT_FALSE(std::isfinite(depth(x, y)));
   const Image<Rgb8> rgb = read_png_rgb(folder / "00_rgb.png");
   std::set<int> greys;
   size_t hits = 0;
@@ -242,7 +246,8 @@ TEST(ShapesDeterminism, TwoShardsTogetherWriteTheSameDatasetAsOneRun) {
 TEST(ShapesResume, KilledRunCompletesIdentically) {
   TempDir dir;
   generate_ci(dir / "whole");
-  std::vector<std::string> command = {MAPSIM_BINARY, "generate", "--quiet", "--out", (dir / "killed").string()};
+  std::vector<std::string> command = {MAPSIM_BINARY, "generate", "--quiet", "--out",
+                                      (dir / "killed").string()};
   command.insert(command.end(), kShapesCi.begin(), kShapesCi.end());
   // Killed in the first model's files, then (a fresh count of writes, the 18 models' 25 each redone
   // first) inside the trials.
@@ -277,7 +282,8 @@ TEST(ShapesSource, ModelNetFolderOfTheCadLibraryGivesTheSameViewsAndTrials) {
 
 TEST(ShapesConfig, ExampleConfigWritesItsSmallDataset) {
   TempDir dir;
-  test::generate(dir / "example", {"--config", (test::source_dir() / "generator/examples/shapes.yaml").string()});
+  test::generate(dir / "example",
+                 {"--config", (test::source_dir() / "generator/examples/shapes.yaml").string()});
   const nlohmann::json meta = test::read_json(dir / "example" / "meta.json");
   EXPECT_EQ(meta["classes"].size(), 4u);
   EXPECT_EQ(meta["image_size"]["width"], 48);
@@ -287,8 +293,8 @@ TEST(ShapesConfig, ExampleConfigWritesItsSmallDataset) {
 TEST(ShapesConfig, UnknownClassAndTooFewClassesForATrialNameTheirKey) {
   TempDir dir;
   std::ofstream(dir / "unknown.yaml") << "shapes:\n  classes: [chair, spaceship]\n";
-  std::vector<std::string> args = {"generate", "--quiet", "--out", (dir / "out").string(),
-                                   "--config", (dir / "unknown.yaml").string()};
+  std::vector<std::string> args = {
+      "generate", "--quiet", "--out", (dir / "out").string(), "--config", (dir / "unknown.yaml").string()};
   args.insert(args.end(), kShapesCi.begin(), kShapesCi.end());
   auto result = test::run_mapsim(args);
   EXPECT_EQ(result.exit_code, 1);

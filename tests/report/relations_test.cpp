@@ -1,11 +1,12 @@
 // The paper's relations, computed: per seed and on the means, not measured where a method or figure is
 // missing, per variant, and the convergence line; printed and written by the report.
+#include "mapsim/report/relations.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
 
 #include "mapsim/common/io.hpp"
-#include "mapsim/report/relations.hpp"
 #include "mapsim/report/report.hpp"
 #include "mapsim/report/run.hpp"
 #include "report_fixtures.hpp"
@@ -56,7 +57,8 @@ TEST(ReportRelations, ARelationWhoseMethodsAreMissingIsNotMeasured) {
   test::TempDir dir;
   const auto verdicts = verdicts_of({mrms_run(dir, "a", 1337, json::object())});
   // The fixture has no CommNet and no RandCom.
-  const RelationVerdict& v = find(verdicts, "paper", "CatAll, CommNet and RandCom below OccDeg on noisy frames");
+  const RelationVerdict& v =
+      find(verdicts, "paper", "CatAll, CommNet and RandCom below OccDeg on noisy frames");
   EXPECT_EQ(v.mean, Verdict::kNotMeasured);
   EXPECT_EQ(v.measured, 0);
   EXPECT_EQ(find(verdicts, "paper", "When2com uses fewer than 1 link per agent").mean, Verdict::kHolds);
@@ -65,8 +67,8 @@ TEST(ReportRelations, ARelationWhoseMethodsAreMissingIsNotMeasured) {
 TEST(ReportRelations, VerdictsCountTheSeedsAndTheMean) {
   test::TempDir dir;
   // AllNorm's noisy mIoU is 57.85: 56.52 is within 5 points, 50.00 is not, their mean 53.26 is.
-  const auto verdicts = verdicts_of(
-      {mrms_run(dir, "s1337", 1337, {{"miou_noisy", 0.5652}}), mrms_run(dir, "s1", 1, {{"miou_noisy", 0.50}})});
+  const auto verdicts = verdicts_of({mrms_run(dir, "s1337", 1337, {{"miou_noisy", 0.5652}}),
+                                     mrms_run(dir, "s1", 1, {{"miou_noisy", 0.50}})});
   const RelationVerdict& v = find(verdicts, "paper", "When2com within 5 points of AllNorm on noisy frames");
   EXPECT_EQ(v.holds, 1);
   EXPECT_EQ(v.measured, 2);
@@ -81,13 +83,15 @@ TEST(ReportRelations, ReferenceRowsReplaceThePaperRowsInTheirOwnVerdict) {
   EXPECT_EQ(find(verdicts, "paper", text).mean, Verdict::kHolds);
   EXPECT_EQ(find(verdicts, "reference", text).mean, Verdict::kFails);
   // The reference rows stand in only for their own methods: AllNorm is still the paper's.
-  EXPECT_EQ(find(verdicts, "reference", "When2com within 5 points of AllNorm on noisy frames").mean, Verdict::kHolds);
+  EXPECT_EQ(find(verdicts, "reference", "When2com within 5 points of AllNorm on noisy frames").mean,
+            Verdict::kHolds);
 }
 
 TEST(ReportRelations, ConvergenceNamesTheMethodsThatMovedAndIsNotMeasuredWithoutTheFigure) {
   test::TempDir dir;
   json results = fixtures::mrms_results();
-  for (auto& [name, m] : results["methods"].items()) m["val_last_quarter_range"] = name == "when2com" ? 0.02 : 0.004;
+  for (auto& [name, m] : results["methods"].items())
+    m["val_last_quarter_range"] = name == "when2com" ? 0.02 : 0.004;
   fixtures::write_run(dir / "runs/a", results, fixtures::config_yaml(8, 32));
   const std::string text = "converged: every method's validation score moved < 1 point over the last quarter";
   const std::vector<CaseVerdicts> verdicts = verdicts_of({dir / "runs/a"});
@@ -137,9 +141,10 @@ TEST(ReportRelations, TheReportPrintsAndWritesEveryVerdict) {
       "MRMS: When2com within 5 points of AllNorm on noisy frames: holds in 1 of 1 seeds; in the mean: yes";
   EXPECT_NE(std::find(summary.relations.begin(), summary.relations.end(), line), summary.relations.end());
   const std::string tables = read_text(dir / "out/tables.md");
-  EXPECT_NE(tables.find("| When2com within 5 points of AllNorm on noisy frames | When2com noisy 56.52, AllNorm "
-                        "noisy 57.85 | When2com noisy 56.52, AllNorm noisy 57.85 | yes | 1 of 1 |"),
-            std::string::npos)
+  EXPECT_NE(
+      tables.find("| When2com within 5 points of AllNorm on noisy frames | When2com noisy 56.52, AllNorm "
+                  "noisy 57.85 | When2com noisy 56.52, AllNorm noisy 57.85 | yes | 1 of 1 |"),
+      std::string::npos)
       << tables;
   EXPECT_NE(read_text(dir / "out/index.html").find("MRMS: the paper&#39;s relations"), std::string::npos);
   const json relations = json::parse(read_text(dir / "out/report.json"))["relations"];

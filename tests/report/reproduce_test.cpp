@@ -40,8 +40,9 @@ int shell(const std::string& command) {
 std::string reproduce(const fs::path& dir, const std::string& out, const std::string& flags) {
   const std::string script = (test::source_dir() / "scripts/reproduce.sh").string();
   const std::string log = (dir / (out + ".log")).string();
-  const std::string command = "'" + script + "' --preset smoke --threads 1 " + flags + " --mapsim '" MAPSIM_BINARY
-                              "' --out '" + (dir / out).string() + "' > '" + log + "' 2>&1";
+  const std::string command = "'" + script + "' --preset smoke --threads 1 " + flags +
+                              " --mapsim '" MAPSIM_BINARY "' --out '" + (dir / out).string() + "' > '" + log +
+                              "' 2>&1";
   return shell(command) == 0 ? std::string() : read_text(log);  // the log where it failed
 }
 
@@ -69,11 +70,13 @@ TEST(Reproduce, TwoSharesGiveTheFiguresOfOneRun) {
   const std::string tables = read_text(dir / "whole/report/tables.md");
   // The report makes one table of each case's runs: one run per case in its list, then the sweep points.
   for (const char* c : {"srms", "mrms", "mrmps"})
-    EXPECT_NE(tables.find((dir / "whole/runs").string() + "/{" + c + "-allnorm-s1337, " + c + "-nocom-s1337, "),
-              std::string::npos)
+    EXPECT_NE(
+        tables.find((dir / "whole/runs").string() + "/{" + c + "-allnorm-s1337, " + c + "-nocom-s1337, "),
+        std::string::npos)
         << c;
-  EXPECT_NE(tables.find("| 8 | " + (dir / "whole/runs").string() + "/{shapes-allnorm-s1337, shapes-nocom-s1337, "),
-            std::string::npos)
+  EXPECT_NE(
+      tables.find("| 8 | " + (dir / "whole/runs").string() + "/{shapes-allnorm-s1337, shapes-nocom-s1337, "),
+      std::string::npos)
       << tables;
   EXPECT_NE(tables.find("| 14 | "), std::string::npos);
   EXPECT_EQ(tables.find("| 15 | "), std::string::npos);
@@ -107,7 +110,8 @@ TEST(Reproduce, EverySeedAndVariantGetsItsOwnRun) {
     EXPECT_NE(read_text(dir / "cut.log").find("no reference-variant runs"), std::string::npos);
   }
   std::set<std::string> made;
-  for (const auto& run : fs::directory_iterator(dir / "cut/runs")) made.insert(run.path().filename().string());
+  for (const auto& run : fs::directory_iterator(dir / "cut/runs"))
+    made.insert(run.path().filename().string());
   EXPECT_EQ(made, expected);
   EXPECT_EQ(read_text(dir / "cut/configs/mrms-when2com-s1.yaml"), "seed: 1\n");
   if (expected.count("mrms-when2com-ref-s1")) {

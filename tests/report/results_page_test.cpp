@@ -14,8 +14,8 @@ namespace {
 namespace fs = std::filesystem;
 
 int results_page(const fs::path& report, const fs::path& page) {
-  const std::string command = (test::source_dir() / "scripts/results_page.sh").string() + " " + report.string() +
-                              " " + page.string() + " 2>/dev/null";
+  const std::string command = (test::source_dir() / "scripts/results_page.sh").string() + " " +
+                              report.string() + " " + page.string() + " 2>/dev/null";
   const int status = std::system(command.c_str());
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
@@ -24,7 +24,8 @@ TEST(ResultsPage, ReplacesTheBlockBetweenTheMarkersWithTheTablesBelowTheirTitle)
   test::TempDir dir;
   fs::create_directories(dir / "report");
   write_text_atomic(dir / "report/tables.md", "# MAPSim report: tables\n\n### MRMS\n\n| a | b |\n");
-  write_text_atomic(dir / "page.md", "reading\n<!-- tables: begin -->\nold figures\n<!-- tables: end -->\ngoals\n");
+  write_text_atomic(dir / "page.md",
+                    "reading\n<!-- tables: begin -->\nold figures\n<!-- tables: end -->\ngoals\n");
   ASSERT_EQ(results_page(dir / "report", dir / "page.md"), 0);
   EXPECT_EQ(read_text(dir / "page.md"),
             "reading\n<!-- tables: begin -->\n\n### MRMS\n\n| a | b |\n<!-- tables: end -->\ngoals\n");

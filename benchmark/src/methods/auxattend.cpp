@@ -17,7 +17,8 @@ class AuxAttend : public Method {
  protected:
   Fusion fuse(const torch::Tensor&, const torch::Tensor& f, const ForwardOptions&) override {
     const int64_t b = f.size(0), n = f.size(1);
-    const torch::Tensor score = key_(f.mean({3, 4})).view({b, 1, n}).expand({b, n, n});  // (B, N, N): column j = key of j
+    const torch::Tensor score =
+        key_(f.mean({3, 4})).view({b, 1, n}).expand({b, n, n});  // (B, N, N): column j = key of j
     const torch::Tensor attention = torch::softmax(score.masked_fill(self_mask(n, f.device()), -1e9), 2);
     // Every agent sends to every other: no selection, so no WhenToCom or grouping figure.
     return {torch::cat({weighted_sum(attention, f), f}, 2), {}, all_others(b, n, f.device())};
@@ -31,10 +32,10 @@ class AuxAttend : public Method {
 
 std::shared_ptr<Method> make_auxattend(const NetworkOptions& options) {
   if (options.variant == Variant::kReference)
-    return std::make_shared<When2com>(options, HandshakeVariant{.exclude_self = true,
-                                                                .local_only = false,
-                                                                .query = false,
-                                                                .inference = Selection::kSoft});
+    return std::make_shared<When2com>(
+        options,
+        HandshakeVariant{
+            .exclude_self = true, .local_only = false, .query = false, .inference = Selection::kSoft});
   return std::make_shared<AuxAttend>(options);
 }
 

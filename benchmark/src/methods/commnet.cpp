@@ -13,8 +13,10 @@ class CommNet : public Method {
     if (o.variant != Variant::kPaper) return;
     const int64_t c = feature_channels();
     for (int k = 0; k < steps_; ++k) {
-      self_.push_back(register_module("self" + std::to_string(k), torch::nn::Conv2d(torch::nn::Conv2dOptions(c, c, 1))));
-      comm_.push_back(register_module("comm" + std::to_string(k), torch::nn::Conv2d(torch::nn::Conv2dOptions(c, c, 1))));
+      self_.push_back(
+          register_module("self" + std::to_string(k), torch::nn::Conv2d(torch::nn::Conv2dOptions(c, c, 1))));
+      comm_.push_back(
+          register_module("comm" + std::to_string(k), torch::nn::Conv2d(torch::nn::Conv2dOptions(c, c, 1))));
     }
   }
   MessageCost message_cost() const override { return {.rounds = steps_}; }
@@ -41,6 +43,8 @@ class CommNet : public Method {
 
 }  // namespace
 
-std::shared_ptr<Method> make_commnet(const NetworkOptions& options) { return std::make_shared<CommNet>(options); }
+std::shared_ptr<Method> make_commnet(const NetworkOptions& options) {
+  return std::make_shared<CommNet>(options);
+}
 
 }  // namespace mapsim::bench

@@ -17,7 +17,8 @@ class RandCom : public Method {
     // Seeded per call, so a resumed run and an evaluation repeat the same draws.
     torch::Generator generator = at::detail::createCPUGenerator(options.seed);
     const int64_t lowest = options_.variant == Variant::kPaper ? 1 : 0;
-    const torch::Tensor offset = torch::randint(lowest, n, {b, n}, generator, torch::kInt64);  // (B, N) in lowest..N-1
+    const torch::Tensor offset =
+        torch::randint(lowest, n, {b, n}, generator, torch::kInt64);  // (B, N) in lowest..N-1
     const torch::Tensor other = ((torch::arange(n, torch::kInt64).view({1, n}) + offset) % n).to(f.device());
     const torch::Tensor kept = torch::one_hot(other, n).to(f.dtype());  // (B, N, N)
     return {torch::cat({f, weighted_sum(kept, f)}, 2), {}, kept};
@@ -26,6 +27,8 @@ class RandCom : public Method {
 
 }  // namespace
 
-std::shared_ptr<Method> make_randcom(const NetworkOptions& options) { return std::make_shared<RandCom>(options); }
+std::shared_ptr<Method> make_randcom(const NetworkOptions& options) {
+  return std::make_shared<RandCom>(options);
+}
 
 }  // namespace mapsim::bench

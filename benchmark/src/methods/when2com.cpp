@@ -26,12 +26,13 @@ constexpr double kReferenceDelta = 0.2, kReferenceSelfBias = 0.001;
 When2com::When2com(const NetworkOptions& o, HandshakeVariant variant)
     : Method(o, reads_own(o, variant) ? 2 : 1),
       variant_(variant),
-      key_query_(register_module("key_query", KeyQuery(o.backbone, o.width, o.key_query_stride, o.input_height,
-                                                       o.input_width, o.query_size, o.key_size))),
-      match_(register_module("match", torch::nn::Linear(torch::nn::LinearOptions(
-                                                            variant.local_only ? o.key_size : o.query_size,
-                                                            variant.local_only ? o.agents : o.key_size)
-                                                            .bias(variant.local_only || reference(o))))) {}
+      key_query_(
+          register_module("key_query", KeyQuery(o.backbone, o.width, o.key_query_stride, o.input_height,
+                                                o.input_width, o.query_size, o.key_size))),
+      match_(register_module(
+          "match", torch::nn::Linear(torch::nn::LinearOptions(variant.local_only ? o.key_size : o.query_size,
+                                                              variant.local_only ? o.agents : o.key_size)
+                                         .bias(variant.local_only || reference(o))))) {}
 
 MessageCost When2com::message_cost() const {
   // Without the handshake nothing is exchanged before linking; without a query only the scores return.
@@ -48,14 +49,16 @@ torch::Tensor When2com::kept_of(const torch::Tensor& attention, Selection select
     case Selection::kSoft:
       return attention;
     case Selection::kActivated: {
-      const double delta =
-          options_.delta > 0 ? options_.delta : reference(options_) ? kReferenceDelta : 1.0 / static_cast<double>(n);
+      const double delta = options_.delta > 0    ? options_.delta
+                           : reference(options_) ? kReferenceDelta
+                                                 : 1.0 / static_cast<double>(n);
       const torch::Tensor m =
           reference(options_) ? attention + kReferenceSelfBias * self_mask(n, attention.device()) : attention;
       return m * (m > delta);
     }
     case Selection::kArgmax: {
-      const torch::Tensor best_other = attention.masked_fill(self_mask(n, attention.device()), -1).argmax(2);  // (B, N)
+      const torch::Tensor best_other =
+          attention.masked_fill(self_mask(n, attention.device()), -1).argmax(2);  // (B, N)
       return torch::one_hot(best_other, n).to(attention.dtype());
     }
   }
@@ -63,11 +66,13 @@ torch::Tensor When2com::kept_of(const torch::Tensor& attention, Selection select
   return {};
 }
 
-Method::Fusion When2com::fuse(const torch::Tensor& images, const torch::Tensor& f, const ForwardOptions& options) {
+Method::Fusion When2com::fuse(const torch::Tensor& images, const torch::Tensor& f,
+                              const ForwardOptions& options) {
   const int64_t b = f.size(0), n = f.size(1);
   auto [query, key] = key_query_(images.flatten(0, 1));  // (B N, Q), (B N, K)
-  query = variant_.query ? query.view({b, n, -1}) : torch::ones({b, n, options_.query_size}, f.options());  // (B, N, Q)
-  key = key.view({b, n, -1});                                                                              // (B, N, K)
+  query = variant_.query ? query.view({b, n, -1})
+                         : torch::ones({b, n, options_.query_size}, f.options());  // (B, N, Q)
+  key = key.view({b, n, -1});                                                      // (B, N, K)
   torch::Tensor scores;  // (B, N, N): row i = requester i, column j = supporter j
   if (variant_.local_only) {
     scores = match_(key);
@@ -77,7 +82,7 @@ Method::Fusion When2com::fuse(const torch::Tensor& images, const torch::Tensor& 
   }
   if (variant_.exclude_self || !options.self_candidate)
     scores = scores.masked_fill(self_mask(n, f.device()), -1e9);
-  const torch::Tensor attention = torch::softmax(scores, 2);  // (B, N, N), rows sum to 1
+  const torch::Tensor attention = torch::softmax(scores, 2);         // (B, N, N), rows sum to 1
   const torch::Tensor kept = kept_of(attention, options.selection);  // (B, N, N)
   const torch::Tensor fused = weighted_sum(kept, f);                 // (B, N, C, h, w)
   return {reads_own(options_, variant_) ? torch::cat({f, fused}, 2) : fused, attention, kept};

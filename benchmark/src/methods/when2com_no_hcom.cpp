@@ -9,7 +9,8 @@ namespace mapsim::bench {
 std::shared_ptr<Method> make_when2com_no_hcom(const NetworkOptions& options) {
   NetworkOptions paper = options;
   paper.variant = Variant::kPaper;
-  return std::make_shared<When2com>(paper, HandshakeVariant{.exclude_self = false, .local_only = true, .inference = Selection::kActivated});
+  return std::make_shared<When2com>(
+      paper, HandshakeVariant{.exclude_self = false, .local_only = true, .inference = Selection::kActivated});
 }
 
 }  // namespace mapsim::bench

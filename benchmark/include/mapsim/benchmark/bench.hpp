@@ -20,15 +20,16 @@ struct BenchConfig {
   // steps (a third of a 128 x 128 segmentation step's time at the cpu preset) allow.
   int shapes_input_size = 64;
   int64_t shapes_iterations = 1000;
-  std::string backbone = "resnet18";        // the trunk: resnet18 (the paper's) or convnet (docs/benchmark.md)
-  double width = 0.25;                      // channel multiplier (1 = the paper's ResNet18)
-  int output_stride = 32;                   // encoder output stride: resnet18 32 (the paper's), 16 or 8 (dilated); convnet 4 to 32
-  int key_query_stride = 0;                 // When2com's key/query trunk's, as output_stride, or 0 = output_stride
-  int batch = 2;                            // frames per step, each with all N agents
-  int64_t iterations = 1000;                // training steps per method
-  int64_t mrms_iterations = 0;              // MRMS's instead, where its match needs more; 0 = iterations
-  double learning_rate = 1e-3;              // Adam
-  std::string lr_schedule = "constant";     // constant, or cosine: from learning_rate down to 0 at the last step
+  std::string backbone = "resnet18";  // the trunk: resnet18 (the paper's) or convnet (docs/benchmark.md)
+  double width = 0.25;                // channel multiplier (1 = the paper's ResNet18)
+  int output_stride =
+      32;  // encoder output stride: resnet18 32 (the paper's), 16 or 8 (dilated); convnet 4 to 32
+  int key_query_stride = 0;     // When2com's key/query trunk's, as output_stride, or 0 = output_stride
+  int batch = 2;                // frames per step, each with all N agents
+  int64_t iterations = 1000;    // training steps per method
+  int64_t mrms_iterations = 0;  // MRMS's instead, where its match needs more; 0 = iterations
+  double learning_rate = 1e-3;  // Adam
+  std::string lr_schedule = "constant";  // constant, or cosine: from learning_rate down to 0 at the last step
   uint64_t seed = 1337;
   int64_t eval_every = 250;        // steps between validations (best checkpoint by validation score)
   int64_t checkpoint_every = 100;  // steps between resumable checkpoints
@@ -37,7 +38,7 @@ struct BenchConfig {
   int eval_batch = 4;
   int64_t query_size = 32, key_size = 1024;  // When2com's Q and K
   int64_t srms_query_size = 8;               // Q in SRMS (the paper's)
-  double delta = 0;                          // activation threshold; 0 = the variant's (1/N paper, 0.2 reference)
+  double delta = 0;  // activation threshold; 0 = the variant's (1/N paper, 0.2 reference)
   // Fraction of the training steps in which an agent is not a candidate of its own softmax row, so the
   // match between agents forms before the self entry (When2com's "when") can take every row.
   double self_warmup = 0;
@@ -73,27 +74,27 @@ std::string to_yaml(const BenchConfig& config);
 // One method's test-split figures; nan where a figure does not apply.
 struct MethodResult {
   std::string method;
-  double miou_noisy = 0, miou_normal = 0, miou_avg = 0;    // segmentation, 0..1
-  std::vector<double> class_iou_noisy, class_iou_normal;   // segmentation: IoU per class id, nan if absent
-  double accuracy = 0, accuracy_normal = 0;                 // shapes: degraded and normal agents, 0..1
+  double miou_noisy = 0, miou_normal = 0, miou_avg = 0;   // segmentation, 0..1
+  std::vector<double> class_iou_noisy, class_iou_normal;  // segmentation: IoU per class id, nan if absent
+  double accuracy = 0, accuracy_normal = 0;               // shapes: degraded and normal agents, 0..1
   // The noisy figure (mIoU, or accuracy for shapes) over the degraded agents of each degradation kind.
   std::map<std::string, double> noisy_by_degradation;
-  double links = 0, mbpf = 0;                               // per agent per frame
-  double when2com_acc = 0, grouping_acc = 0;                // 0..1
-  double grouping_chance = 0;                               // SelectionStats::grouping_chance, 0..1
-  double row_spread = 0;                                    // SelectionStats::row_spread, 0..1
-  std::vector<std::pair<int64_t, double>> val_scores;       // (step, validation score) at every evaluation
+  double links = 0, mbpf = 0;                          // per agent per frame
+  double when2com_acc = 0, grouping_acc = 0;           // 0..1
+  double grouping_chance = 0;                          // SelectionStats::grouping_chance, 0..1
+  double row_spread = 0;                               // SelectionStats::row_spread, 0..1
+  std::vector<std::pair<int64_t, double>> val_scores;  // (step, validation score) at every evaluation
   // max - min of the validation scores from the last quarter of the steps on: under 0.01 is "converged".
   double val_last_quarter_range = 0;
-  double first_loss = 0, last_loss = 0;                     // mean training loss of the first and last tenth of steps
+  double first_loss = 0, last_loss = 0;  // mean training loss of the first and last tenth of steps
   double train_images_per_s = 0, train_seconds = 0;
   int64_t best_step = 0;
 };
 
 struct TrainControl {
-  bool resume = false;  // continue from the method folder's checkpoint
-  bool quiet = false;   // no progress bar
-  fs::path log;         // appended to when set
+  bool resume = false;                // continue from the method folder's checkpoint
+  bool quiet = false;                 // no progress bar
+  fs::path log;                       // appended to when set
   const StopRequest* stop = nullptr;  // checked after every step: save, then throw Interrupted
 };
 
@@ -104,22 +105,23 @@ MethodResult train_method(const DatasetIndex& index, const std::string& method, 
 
 struct BenchOptions {
   fs::path data;
-  std::string split;           // the dataset's case: srms | mrms | mrmps | shapes
-  std::string methods = "all"; // all, or names separated by commas
+  std::string split;            // the dataset's case: srms | mrms | mrmps | shapes
+  std::string methods = "all";  // all, or names separated by commas
   std::string preset = "smoke";
-  fs::path config;             // optional YAML overriding the preset
-  std::string variant;         // paper | reference over the config's; empty: the config's
+  fs::path config;      // optional YAML overriding the preset
+  std::string variant;  // paper | reference over the config's; empty: the config's
   fs::path out;
-  int threads = 0;             // intra-op threads (0 = the cores)
+  int threads = 0;  // intra-op threads (0 = the cores)
   bool resume = false;
-  bool force = false;          // write into a non-empty folder that is not a run, beside its files
+  bool force = false;  // write into a non-empty folder that is not a run, beside its files
   bool quiet = false;
 };
 
 std::vector<MethodResult> run_benchmark(const BenchOptions& options);
 
 // The files write_results puts in a run folder, beside config.yaml, log.txt and one folder per method.
-inline constexpr const char *kResultsJson = "results.json", *kResultsCsv = "results.csv", *kResultsMd = "results.md";
+inline constexpr const char *kResultsJson = "results.json", *kResultsCsv = "results.csv",
+                            *kResultsMd = "results.md";
 inline constexpr const char* kResultFiles[] = {kResultsJson, kResultsCsv, kResultsMd};
 
 // results.json, results.csv and results.md in `dir` (laid out like the paper's tables).

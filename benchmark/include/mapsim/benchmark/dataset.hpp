@@ -24,7 +24,7 @@ struct AgentFiles {
   // Every agent holding a view it needs (frames.jsonl's `supporters`: both clean mates of a degraded
   // 3D-shape view), else {link} where link is another agent; empty when it needs none.
   std::vector<int> supporters;
-  int class_id = -1;                 // shapes: the class of the model it sees
+  int class_id = -1;  // shapes: the class of the model it sees
 };
 
 struct FrameFiles {

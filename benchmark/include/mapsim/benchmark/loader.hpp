@@ -17,9 +17,9 @@
 namespace mapsim::bench {
 
 struct Batch {
-  torch::Tensor images;    // (B, N, 3, H, W) float32, BGR, (value - mean) / 255 (SPEC section 7)
-  torch::Tensor labels;    // segmentation (B, N, H, W) int64 class ids; shapes (B, N) int64
-  torch::Tensor degraded;  // (B, N) bool: the agent's own view is degraded
+  torch::Tensor images;      // (B, N, 3, H, W) float32, BGR, (value - mean) / 255 (SPEC section 7)
+  torch::Tensor labels;      // segmentation (B, N, H, W) int64 class ids; shapes (B, N) int64
+  torch::Tensor degraded;    // (B, N) bool: the agent's own view is degraded
   torch::Tensor supporters;  // (B, N, N) bool: [b][i][j] = agent j holds a view agent i needs
   std::vector<size_t> frames;
 };
@@ -33,15 +33,16 @@ Batch load_batch(const DatasetIndex& index, const std::vector<size_t>& frames, c
 
 // The frames of each training step: epoch e visits `frames` in a permutation seeded by (seed, e); the
 // plan depends on nothing else, so a resumed run sees the same batches from its step on.
-std::vector<std::vector<size_t>> training_plan(const std::vector<size_t>& frames, int batch, int64_t first_step,
-                                               int64_t steps, uint64_t seed);
+std::vector<std::vector<size_t>> training_plan(const std::vector<size_t>& frames, int batch,
+                                               int64_t first_step, int64_t steps, uint64_t seed);
 // Consecutive batches covering `frames` once (the last may be short).
 std::vector<std::vector<size_t>> evaluation_plan(const std::vector<size_t>& frames, int batch);
 
 // Loads `plan`'s batches in order on its own thread, at most `depth` ahead of the consumer.
 class Prefetcher {
  public:
-  Prefetcher(const DatasetIndex& index, std::vector<std::vector<size_t>> plan, LoadOptions options, size_t depth = 3);
+  Prefetcher(const DatasetIndex& index, std::vector<std::vector<size_t>> plan, LoadOptions options,
+             size_t depth = 3);
   ~Prefetcher();
   Prefetcher(const Prefetcher&) = delete;
   Prefetcher& operator=(const Prefetcher&) = delete;

@@ -36,20 +36,21 @@ struct NetworkOptions {
   int64_t output_stride = 32;                   // the encoder's: ResNet18 32 (itself), 16 or 8 (dilated)
   int64_t key_query_stride = 32;                // When2com's key/query trunk's, as output_stride
   int64_t query_size = 32, key_size = 1024;     // When2com's Q and K
-  double delta = 0;                             // activation threshold; 0: the variant's (1/N paper, 0.2 reference)
+  double delta = 0;  // activation threshold; 0: the variant's (1/N paper, 0.2 reference)
   Variant variant = Variant::kPaper;
 };
 
 struct ForwardOptions {
   Selection selection = Selection::kSoft;
-  uint64_t seed = 0;  // draws of the random methods (RandCom), so a resumed run repeats them
+  uint64_t seed = 0;           // draws of the random methods (RandCom), so a resumed run repeats them
   bool self_candidate = true;  // false: each agent is masked out of its own row of M (self_warmup)
 };
 
 struct MethodOutput {
   torch::Tensor logits;     // segmentation (B, N, classes, H, W); shapes (B, N, classes)
   torch::Tensor attention;  // (B, N, N) the learned matching matrix M, rows sum to 1; undefined where none
-  torch::Tensor kept;       // (B, N, N) weight of agent j's features in agent i's fusion; off-diagonal nonzeros are links
+  torch::Tensor
+      kept;  // (B, N, N) weight of agent j's features in agent i's fusion; off-diagonal nonzeros are links
 };
 
 // What one link and one handshake cost, for the MB-per-frame figure (docs/benchmark.md).
@@ -91,10 +92,12 @@ class Method : public torch::nn::Module {
 };
 
 // Helpers for fusions.
-torch::Tensor weighted_sum(const torch::Tensor& weights, const torch::Tensor& f);  // (B, N, N) x (B, N, C, h, w)
-torch::Tensor self_mask(int64_t agents, const torch::Device& device);              // (N, N) bool, true on the diagonal
-torch::Tensor all_others(int64_t batch, int64_t agents, const torch::Device& device);  // (B, N, N) ones off the diagonal
-torch::Tensor no_links(int64_t batch, int64_t agents, const torch::Device& device);    // (B, N, N) identity
+torch::Tensor weighted_sum(const torch::Tensor& weights,
+                           const torch::Tensor& f);                    // (B, N, N) x (B, N, C, h, w)
+torch::Tensor self_mask(int64_t agents, const torch::Device& device);  // (N, N) bool, true on the diagonal
+torch::Tensor all_others(int64_t batch, int64_t agents,
+                         const torch::Device& device);  // (B, N, N) ones off the diagonal
+torch::Tensor no_links(int64_t batch, int64_t agents, const torch::Device& device);  // (B, N, N) identity
 
 struct MethodInfo {
   std::string name;

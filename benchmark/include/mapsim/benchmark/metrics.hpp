@@ -22,7 +22,9 @@ class ConfusionMatrix {
   int classes() const { return classes_; }
   double accuracy() const;  // trace / total; nan when empty
   int64_t total() const;
-  int64_t at(int truth, int predicted) const { return counts_[static_cast<size_t>(truth * classes_ + predicted)]; }
+  int64_t at(int truth, int predicted) const {
+    return counts_[static_cast<size_t>(truth * classes_ + predicted)];
+  }
 
  private:
   int classes_;

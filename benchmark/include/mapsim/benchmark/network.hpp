@@ -133,8 +133,8 @@ TORCH_MODULE(Classifier);
 // flattens 1 x 1, one descriptor with no layout to match.
 class KeyQueryImpl : public torch::nn::Module {
  public:
-  KeyQueryImpl(Backbone backbone, double width, int64_t output_stride, int64_t input_height, int64_t input_width,
-               int64_t query_size, int64_t key_size);
+  KeyQueryImpl(Backbone backbone, double width, int64_t output_stride, int64_t input_height,
+               int64_t input_width, int64_t query_size, int64_t key_size);
   // (M, 3, H, W) -> query (M, Q), key (M, K)
   std::pair<torch::Tensor, torch::Tensor> forward(const torch::Tensor& x);
 

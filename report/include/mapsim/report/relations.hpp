@@ -1,7 +1,8 @@
 #pragma once
 // The paper's relations between methods (the "relation in the paper" rows of
-// docs/results/notes/2026-12-18-resnet18-cpu-grids.md and the targets of issue 22), kept as data beside the paper's numbers (paper.cpp), and their verdicts on a
-// set of runs: in each seed, and on the means over the seeds.
+// docs/results/notes/2026-12-18-resnet18-cpu-grids.md and the targets of issue 22), kept as data beside the
+// paper's numbers (paper.cpp), and their verdicts on a set of runs: in each seed, and on the means over the
+// seeds.
 #include <map>
 #include <string>
 #include <vector>
@@ -57,7 +58,8 @@ std::vector<CaseVerdicts> evaluate_relations(const std::vector<BenchRun>& runs);
 
 // One table per case: relation, the paper's figures, ours (the means), its verdicts, and the reference
 // code's beside them where evaluated.
-std::vector<Table> relation_tables(const std::vector<BenchRun>& runs, const std::vector<CaseVerdicts>& verdicts);
+std::vector<Table> relation_tables(const std::vector<BenchRun>& runs,
+                                   const std::vector<CaseVerdicts>& verdicts);
 
 // One line per relation and variant, for stdout: "MRMS: TEXT: holds in k of K seeds; in the mean: yes".
 std::vector<std::string> relation_lines(const std::vector<CaseVerdicts>& verdicts);

@@ -16,7 +16,7 @@ struct ReportOptions {
 
 struct ReportSummary {
   fs::path out;
-  std::vector<std::string> files;  // relative to out, report.json last
+  std::vector<std::string> files;      // relative to out, report.json last
   std::vector<std::string> notes;      // what could not be drawn, and why
   std::vector<std::string> relations;  // each of the paper's relations with its verdicts (relation_lines)
 };

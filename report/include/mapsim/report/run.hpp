@@ -16,7 +16,7 @@ namespace fs = std::filesystem;
 inline constexpr double kUnknown = std::numeric_limits<double>::quiet_NaN();
 
 struct MethodFigures {
-  std::string name;              // the benchmark's method name (when2com, nocom, ...)
+  std::string name;               // the benchmark's method name (when2com, nocom, ...)
   std::string variant = "paper";  // paper | reference: the paper's formulas or the released code's behaviour
   double miou_noisy = kUnknown, miou_normal = kUnknown, miou_avg = kUnknown;  // segmentation, 0..1
   double accuracy = kUnknown, accuracy_normal = kUnknown;                     // 3D shapes, 0..1
@@ -24,7 +24,7 @@ struct MethodFigures {
   double link_fraction = kUnknown;  // links / (N - 1), where given instead of N (the paper's shapes table)
   double mbpf = kUnknown;           // MB (2^20 bytes) per agent per frame
   double when2com_acc = kUnknown, grouping_acc = kUnknown;  // 0..1
-  double row_spread = kUnknown;  // how much M depends on the requester, 0..1 (docs/benchmark.md)
+  double row_spread = kUnknown;              // how much M depends on the requester, 0..1 (docs/benchmark.md)
   double grouping_chance = kUnknown;         // the grouping accuracy of a random pick, 0..1
   double val_last_quarter_range = kUnknown;  // max - min validation score over training's last quarter, 0..1
   double train_images_per_s = kUnknown, train_seconds = kUnknown;
@@ -79,7 +79,7 @@ struct BenchRun {
   // what decides whether two runs differ only in one setting.
   // Neither `seed` nor `variant` is in it: runs that differ only in those are one table.
   std::map<std::string, std::string> settings;
-  std::string seed;             // config.yaml's seed, as written; "" when unknown
+  std::string seed;               // config.yaml's seed, as written; "" when unknown
   std::string variant = "paper";  // results.json's variant (absent: paper); its methods carry it too
   // After average_seeds: the runs averaged into this one, one per seed, in the order given (one entry,
   // a copy of this run, for a single seed).

@@ -1,8 +1,8 @@
 #pragma once
 // A small SVG plot writer: axes with ticks and labels (linear, log10 or log2), scatter and line series
-// with labelled points and error bars, horizontal reference lines, grouped bar charts, and a legend. No plotting
-// library; the output is plain SVG 1.1 that browsers show as an <img>. Each point is one
-// <circle class="point">, each bar one <rect class="bar">.
+// with labelled points and error bars, horizontal reference lines, grouped bar charts, and a legend. No
+// plotting library; the output is plain SVG 1.1 that browsers show as an <img>. Each point is one <circle
+// class="point">, each bar one <rect class="bar">.
 #include <string>
 #include <vector>
 
