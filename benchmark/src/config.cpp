@@ -17,8 +17,11 @@ BenchConfig for_case(const BenchConfig& config, const DatasetIndex& index) {
   if (index.task == Task::kClassification) {
     c.input_width = c.input_height = c.shapes_input_size;
     c.iterations = c.shapes_iterations;
+    if (c.shapes_output_stride > 0) c.output_stride = c.shapes_output_stride;
   } else if (index.case_name == "mrms" && c.mrms_iterations > 0) {
     c.iterations = c.mrms_iterations;
+  } else if (index.case_name == "srms") {
+    c.self_warmup = c.srms_self_warmup;
   }
   return c;
 }
@@ -51,7 +54,8 @@ BenchConfig preset_config(const std::string& name) {
     c.checkpoint_every = 250;
     c.val_frames = 0;  // the whole validation split chooses the best checkpoint
     c.key_size = 256;
-    c.self_warmup = 0.5;  // else the self entry takes SRMS's rows before any match forms (docs/benchmark.md)
+    c.self_warmup = c.srms_self_warmup =
+        0.5;                     // else the self entry takes SRMS's rows first (docs/benchmark.md)
   } else if (name == "paper") {  // SPEC section 9
     c.input_width = c.input_height = 512;
     c.shapes_input_size = 224;  // the paper dataset's own
@@ -88,6 +92,8 @@ void apply_config_file(BenchConfig& c, const fs::path& path) {
   };
   m.get("output_stride", c.output_stride, 4, 32);
   check_stride("output_stride", c.output_stride, false);
+  m.get("shapes_output_stride", c.shapes_output_stride, 0, 32);
+  check_stride("shapes_output_stride", c.shapes_output_stride, true);
   m.get("key_query_stride", c.key_query_stride, 0, 32);
   check_stride("key_query_stride", c.key_query_stride, true);
   m.get("batch", c.batch, 1, 1024);
@@ -109,6 +115,8 @@ void apply_config_file(BenchConfig& c, const fs::path& path) {
   m.get("srms_query_size", c.srms_query_size, int64_t{1}, int64_t{65536});
   m.get("delta", c.delta, 0.0, 1.0);
   m.get("self_warmup", c.self_warmup, 0.0, 0.99);
+  m.get("srms_self_warmup", c.srms_self_warmup, 0.0, 0.99);
+  m.get("own_dropout", c.own_dropout, 0.0, 0.99);
   m.get("variant", c.variant);
   if (c.variant != "paper" && c.variant != "reference")
     throw_error("{}: variant: '{}' is not paper or reference", path.string(), c.variant);
@@ -144,6 +152,7 @@ std::string to_yaml(const BenchConfig& c) {
   out << YAML::Key << "backbone" << YAML::Value << c.backbone;
   out << YAML::Key << "width" << YAML::Value << c.width;
   out << YAML::Key << "output_stride" << YAML::Value << c.output_stride;
+  out << YAML::Key << "shapes_output_stride" << YAML::Value << c.shapes_output_stride;
   out << YAML::Key << "key_query_stride" << YAML::Value << c.key_query_stride;
   out << YAML::Key << "batch" << YAML::Value << c.batch;
   out << YAML::Key << "iterations" << YAML::Value << c.iterations;
@@ -162,6 +171,8 @@ std::string to_yaml(const BenchConfig& c) {
   out << YAML::Key << "srms_query_size" << YAML::Value << c.srms_query_size;
   out << YAML::Key << "delta" << YAML::Value << c.delta;
   out << YAML::Key << "self_warmup" << YAML::Value << c.self_warmup;
+  out << YAML::Key << "srms_self_warmup" << YAML::Value << c.srms_self_warmup;
+  out << YAML::Key << "own_dropout" << YAML::Value << c.own_dropout;
   out << YAML::Key << "variant" << YAML::Value << c.variant;
   out << YAML::EndMap;
   return std::string(out.c_str()) + "\n";

@@ -44,6 +44,14 @@ MethodOutput Method::forward(const torch::Tensor& images, const ForwardOptions& 
   return out;
 }
 
+torch::Tensor own_features(const torch::Tensor& f, const ForwardOptions& options) {
+  if (options.own_dropout <= 0) return f;
+  // A stream apart from RandCom's draws, which use the same seed.
+  torch::Generator generator = at::detail::createCPUGenerator(options.seed ^ 0x9e3779b97f4a7c15ULL);
+  const torch::Tensor keep = torch::rand({f.size(0), f.size(1), 1, 1, 1}, generator) >= options.own_dropout;
+  return f * keep.to(f.device(), f.scalar_type());  // (B, N, C, h, w)
+}
+
 torch::Tensor weighted_sum(const torch::Tensor& weights, const torch::Tensor& f) {
   return torch::einsum("bij,bjchw->bichw", {weights, f});  // (B, N, C, h, w)
 }

@@ -369,7 +369,8 @@ MethodResult train_method(const DatasetIndex& index, const std::string& name, co
     while (std::optional<Batch> b = batches.next()) {
       const auto start = Clock::now();
       const MethodOutput out = model->forward(
-          b->images.to(device), {Selection::kSoft, step_seed(c, s.step), self_candidate_at(c, s.step)});
+          b->images.to(device),
+          {Selection::kSoft, step_seed(c, s.step), self_candidate_at(c, s.step), c.own_dropout});
       const torch::Tensor loss = loss_of(out, b->labels.to(device), agents);
       optimizer.zero_grad();
       loss.backward();

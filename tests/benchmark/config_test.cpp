@@ -52,7 +52,7 @@ TEST(BenchConfig, ShapesAndMrmsTrainWithTheirOwnSettingsAndTheOtherCasesWithTheG
   write_text_atomic(
       dir / "c.yaml",
       "input_width: 96\ninput_height: 48\nshapes_input_size: 40\niterations: 7\nshapes_iterations: 9\n"
-      "mrms_iterations: 11\n");
+      "mrms_iterations: 11\nshapes_output_stride: 16\n");
   BenchConfig c = preset_config("paper");
   EXPECT_EQ(for_case(c, index_of("shapes")).input_width, 224);
   EXPECT_EQ(for_case(c, index_of("mrmps")).input_width, 512);
@@ -63,11 +63,16 @@ TEST(BenchConfig, ShapesAndMrmsTrainWithTheirOwnSettingsAndTheOtherCasesWithTheG
     EXPECT_EQ(segmentation.input_width, 96) << name;
     EXPECT_EQ(segmentation.input_height, 48) << name;
     EXPECT_EQ(segmentation.iterations, std::string(name) == "mrms" ? 11 : 7) << name;
+    EXPECT_EQ(segmentation.output_stride, 32) << name;
   }
   const BenchConfig shapes = for_case(c, index_of("shapes"));
   EXPECT_EQ(shapes.input_width, 40);
   EXPECT_EQ(shapes.input_height, 40);
   EXPECT_EQ(shapes.iterations, 9);
+  EXPECT_EQ(shapes.output_stride, 16);
+  // 0 leaves the 3D-shape case at the other cases' stride.
+  c.shapes_output_stride = 0;
+  EXPECT_EQ(for_case(c, index_of("shapes")).output_stride, 32);
   // 0 leaves MRMS at the other cases' count, as the smoke and paper presets do.
   c.mrms_iterations = 0;
   EXPECT_EQ(for_case(c, index_of("mrms")).iterations, 7);
@@ -96,8 +101,15 @@ TEST(BenchConfig, SelfWarmupMasksTheFirstStepsOfItsCase) {
   c.shapes_iterations = 40;
   EXPECT_FALSE(self_candidate_at(for_case(c, index_of("shapes")), 19));
   EXPECT_TRUE(self_candidate_at(for_case(c, index_of("shapes")), 20));
+  // SRMS has its own.
+  c.srms_self_warmup = 0;
+  EXPECT_TRUE(self_candidate_at(for_case(c, index_of("srms")), 0));
+  EXPECT_FALSE(self_candidate_at(for_case(c, index_of("mrms")), 0));
   c.self_warmup = 0;
+  c.srms_self_warmup = 0.5;
   EXPECT_TRUE(self_candidate_at(c, 0));
+  EXPECT_FALSE(self_candidate_at(for_case(c, index_of("srms")), 4));
+  EXPECT_TRUE(self_candidate_at(for_case(c, index_of("srms")), 5));
 }
 
 TEST(BenchConfig, UnknownPresetNamesTheFlag) { EXPECT_THROW(preset_config("fast"), Error); }

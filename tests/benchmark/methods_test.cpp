@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 #include <torch/torch.h>
 
+#include <set>
+
 #include "mapsim/benchmark/method.hpp"
 #include "mapsim/common/error.hpp"
 
@@ -54,6 +56,44 @@ TEST_P(EveryMethod, OutputShapesMatchBatchAgentsAndClasses) {
     if (!info.shapes_only) {
       const MethodOutput out = info.make(tiny(n, Task::kClassification))->forward(x, {});
       EXPECT_EQ(out.logits.sizes(), (std::vector<int64_t>{b, n, 40})) << info.name;
+    }
+  }
+}
+
+// Own-feature dropout zeroes whole agents at about its rate, the same ones for the same seed.
+TEST(OwnDropout, ZeroesWholeAgentsAtItsRateAndRepeatsForASeed) {
+  const torch::Tensor f = torch::ones({64, 6, 2, 3, 3});  // (B, N, C, h, w)
+  EXPECT_TRUE(torch::equal(own_features(f, {Selection::kSoft, 5}), f));
+  const torch::Tensor dropped = own_features(f, {Selection::kSoft, 5, true, 0.5});
+  const torch::Tensor per_agent = dropped.sum({2, 3, 4});  // (B, N): 18 where kept, 0 where dropped
+  EXPECT_TRUE(torch::logical_or(per_agent == 0, per_agent == 18).all().item<bool>());
+  const double zeroed = (per_agent == 0).to(torch::kDouble).mean().item<double>();
+  EXPECT_NEAR(zeroed, 0.5, 0.1);  // 384 draws: 4 standard deviations
+  EXPECT_TRUE(torch::equal(own_features(f, {Selection::kSoft, 5, true, 0.5}), dropped));
+  EXPECT_FALSE(torch::equal(own_features(f, {Selection::kSoft, 6, true, 0.5}), dropped));
+}
+
+// Every method whose decoder reads the agent's own features beside a fused map drops them (its output
+// changes when all are zeroed); the ones that read no such copy are unchanged.
+TEST(OwnDropout, ReachesEveryDecoderThatReadsOwnFeaturesBesideAFusedMap) {
+  const int64_t n = 5;
+  const torch::Tensor x = images(2, n);
+  const auto logits = [&](const MethodInfo& info, Variant v, double own_dropout) {
+    NetworkOptions o = tiny(n, info.shapes_only ? Task::kClassification : Task::kSegmentation);
+    o.variant = v;
+    torch::manual_seed(13);
+    const std::shared_ptr<Method> m = info.make(o);
+    m->eval();
+    torch::NoGradGuard no_grad;
+    return m->forward(x, {Selection::kSoft, 7, true, own_dropout}).logits;
+  };
+  const std::set<std::string> no_copy = {"nocom", "allnorm", "mvcnn"};
+  for (const MethodInfo& info : method_registry()) {
+    for (Variant v : {Variant::kPaper, Variant::kReference}) {
+      const bool reads_copy =
+          !no_copy.count(info.name) && !(info.name == "when2com" && v == Variant::kReference);
+      EXPECT_EQ(!torch::equal(logits(info, v, 1.0), logits(info, v, 0)), reads_copy)
+          << info.name << " " << variant_name(v);
     }
   }
 }

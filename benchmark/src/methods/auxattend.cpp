@@ -15,13 +15,15 @@ class AuxAttend : public Method {
       : Method(o, 2), key_(register_module("key", torch::nn::Linear(feature_channels(), 1))) {}
 
  protected:
-  Fusion fuse(const torch::Tensor&, const torch::Tensor& f, const ForwardOptions&) override {
+  Fusion fuse(const torch::Tensor&, const torch::Tensor& f, const ForwardOptions& options) override {
     const int64_t b = f.size(0), n = f.size(1);
     const torch::Tensor score =
         key_(f.mean({3, 4})).view({b, 1, n}).expand({b, n, n});  // (B, N, N): column j = key of j
     const torch::Tensor attention = torch::softmax(score.masked_fill(self_mask(n, f.device()), -1e9), 2);
     // Every agent sends to every other: no selection, so no WhenToCom or grouping figure.
-    return {torch::cat({weighted_sum(attention, f), f}, 2), {}, all_others(b, n, f.device())};
+    return {torch::cat({weighted_sum(attention, f), own_features(f, options)}, 2),
+            {},
+            all_others(b, n, f.device())};
   }
 
  private:

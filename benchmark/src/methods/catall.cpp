@@ -11,16 +11,19 @@ class CatAll : public Method {
   explicit CatAll(const NetworkOptions& o) : Method(o, o.agents) {}
 
  protected:
-  Fusion fuse(const torch::Tensor&, const torch::Tensor& f, const ForwardOptions&) override {
+  Fusion fuse(const torch::Tensor&, const torch::Tensor& f, const ForwardOptions& options) override {
     const int64_t n = f.size(1);
-    std::vector<torch::Tensor> stacked{f};
-    for (int64_t shift = 1; shift < n; ++shift) stacked.push_back(f.roll(-shift, 1));  // slot i holds agent (i + shift) % N
+    std::vector<torch::Tensor> stacked{own_features(f, options)};
+    for (int64_t shift = 1; shift < n; ++shift)
+      stacked.push_back(f.roll(-shift, 1));  // slot i holds agent (i + shift) % N
     return {torch::cat(stacked, 2), {}, all_others(f.size(0), n, f.device())};  // (B, N, N C, h, w)
   }
 };
 
 }  // namespace
 
-std::shared_ptr<Method> make_catall(const NetworkOptions& options) { return std::make_shared<CatAll>(options); }
+std::shared_ptr<Method> make_catall(const NetworkOptions& options) {
+  return std::make_shared<CatAll>(options);
+}
 
 }  // namespace mapsim::bench

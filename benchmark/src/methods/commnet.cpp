@@ -22,7 +22,7 @@ class CommNet : public Method {
   MessageCost message_cost() const override { return {.rounds = steps_}; }
 
  protected:
-  Fusion fuse(const torch::Tensor&, const torch::Tensor& f, const ForwardOptions&) override {
+  Fusion fuse(const torch::Tensor&, const torch::Tensor& f, const ForwardOptions& options) override {
     const int64_t b = f.size(0), n = f.size(1);
     const torch::Tensor mean_others = all_others(b, n, f.device()) / static_cast<double>(n - 1);  // (B, N, N)
     torch::Tensor h = f;
@@ -33,7 +33,7 @@ class CommNet : public Method {
                                       comm_[static_cast<size_t>(k)](c.flatten(0, 1)))
                               .view(f.sizes());
     }
-    return {torch::cat({f, h}, 2), {}, all_others(b, n, f.device())};
+    return {torch::cat({own_features(f, options), h}, 2), {}, all_others(b, n, f.device())};
   }
 
  private:

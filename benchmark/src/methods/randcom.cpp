@@ -21,7 +21,7 @@ class RandCom : public Method {
         torch::randint(lowest, n, {b, n}, generator, torch::kInt64);  // (B, N) in lowest..N-1
     const torch::Tensor other = ((torch::arange(n, torch::kInt64).view({1, n}) + offset) % n).to(f.device());
     const torch::Tensor kept = torch::one_hot(other, n).to(f.dtype());  // (B, N, N)
-    return {torch::cat({f, weighted_sum(kept, f)}, 2), {}, kept};
+    return {torch::cat({own_features(f, options), weighted_sum(kept, f)}, 2), {}, kept};
   }
 };
 

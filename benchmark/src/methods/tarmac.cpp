@@ -19,14 +19,16 @@ class TarMac : public Method {
   MessageCost message_cost() const override { return {.rounds = 1, .floats_per_link = kSignatureSize}; }
 
  protected:
-  Fusion fuse(const torch::Tensor&, const torch::Tensor& f, const ForwardOptions&) override {
+  Fusion fuse(const torch::Tensor&, const torch::Tensor& f, const ForwardOptions& options) override {
     const int64_t b = f.size(0), n = f.size(1);
     const torch::Tensor pooled = f.mean({3, 4});  // (B, N, C)
     const torch::Tensor scores = torch::bmm(query_(pooled), signature_(pooled).transpose(1, 2)) /
                                  std::sqrt(static_cast<double>(kSignatureSize));  // (B, N, N)
     const torch::Tensor attention = torch::softmax(scores.masked_fill(self_mask(n, f.device()), -1e9), 2);
     // Every agent sends to every other: no selection, so no WhenToCom or grouping figure.
-    return {torch::cat({f, weighted_sum(attention, f)}, 2), {}, all_others(b, n, f.device())};
+    return {torch::cat({own_features(f, options), weighted_sum(attention, f)}, 2),
+            {},
+            all_others(b, n, f.device())};
   }
 
  private:
@@ -35,6 +37,8 @@ class TarMac : public Method {
 
 }  // namespace
 
-std::shared_ptr<Method> make_tarmac(const NetworkOptions& options) { return std::make_shared<TarMac>(options); }
+std::shared_ptr<Method> make_tarmac(const NetworkOptions& options) {
+  return std::make_shared<TarMac>(options);
+}
 
 }  // namespace mapsim::bench

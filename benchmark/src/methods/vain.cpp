@@ -11,17 +11,21 @@ constexpr int64_t kAttentionSize = 32;
 class Vain : public Method {
  public:
   explicit Vain(const NetworkOptions& o)
-      : Method(o, 2), embed_(register_module("embed", torch::nn::Linear(feature_channels(), kAttentionSize))) {}
+      : Method(o, 2),
+        embed_(register_module("embed", torch::nn::Linear(feature_channels(), kAttentionSize))) {}
   MessageCost message_cost() const override { return {.rounds = 1, .floats_per_link = kAttentionSize}; }
 
  protected:
-  Fusion fuse(const torch::Tensor&, const torch::Tensor& f, const ForwardOptions&) override {
+  Fusion fuse(const torch::Tensor&, const torch::Tensor& f, const ForwardOptions& options) override {
     const int64_t b = f.size(0), n = f.size(1);
-    const torch::Tensor a = embed_(f.mean({3, 4}));                                 // (B, N, A)
+    const torch::Tensor a = embed_(f.mean({3, 4}));                                   // (B, N, A)
     const torch::Tensor distance2 = (a.unsqueeze(2) - a.unsqueeze(1)).pow(2).sum(3);  // (B, N, N)
-    const torch::Tensor attention = torch::softmax((-distance2).masked_fill(self_mask(n, f.device()), -1e9), 2);
+    const torch::Tensor attention =
+        torch::softmax((-distance2).masked_fill(self_mask(n, f.device()), -1e9), 2);
     // Every agent sends to every other: no selection, so no WhenToCom or grouping figure.
-    return {torch::cat({f, weighted_sum(attention, f)}, 2), {}, all_others(b, n, f.device())};
+    return {torch::cat({own_features(f, options), weighted_sum(attention, f)}, 2),
+            {},
+            all_others(b, n, f.device())};
   }
 
  private:

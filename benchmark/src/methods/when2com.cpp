@@ -85,7 +85,8 @@ Method::Fusion When2com::fuse(const torch::Tensor& images, const torch::Tensor& 
   const torch::Tensor attention = torch::softmax(scores, 2);         // (B, N, N), rows sum to 1
   const torch::Tensor kept = kept_of(attention, options.selection);  // (B, N, N)
   const torch::Tensor fused = weighted_sum(kept, f);                 // (B, N, C, h, w)
-  return {reads_own(options_, variant_) ? torch::cat({f, fused}, 2) : fused, attention, kept};
+  return {reads_own(options_, variant_) ? torch::cat({own_features(f, options), fused}, 2) : fused, attention,
+          kept};
 }
 
 std::shared_ptr<Method> make_when2com(const NetworkOptions& options) {

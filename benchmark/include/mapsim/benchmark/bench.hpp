@@ -20,6 +20,9 @@ struct BenchConfig {
   // steps (a third of a 128 x 128 segmentation step's time at the cpu preset) allow.
   int shapes_input_size = 64;
   int64_t shapes_iterations = 1000;
+  // Its encoder's output stride instead, where a whole object needs a coarser grid than a street; 0 =
+  // output_stride.
+  int shapes_output_stride = 0;
   std::string backbone = "resnet18";  // the trunk: resnet18 (the paper's) or convnet (docs/benchmark.md)
   double width = 0.25;                // channel multiplier (1 = the paper's ResNet18)
   int output_stride =
@@ -42,13 +45,19 @@ struct BenchConfig {
   // Fraction of the training steps in which an agent is not a candidate of its own softmax row, so the
   // match between agents forms before the self entry (When2com's "when") can take every row.
   double self_warmup = 0;
+  double srms_self_warmup = 0;  // SRMS's instead: its one scored agent's row took itself without it
+  // Probability, per agent and training step, that the decoder's copy of the agent's own features beside
+  // a fused map is zeroed, so that the decoder must read the fused map and the attention gets gradient
+  // (docs/results/notes/2026-12-18-own-dropout.md); 0 = the paper's. Validation and test read both.
+  double own_dropout = 0;
   // paper: the paper's formulas; reference: the authors' released code's where it differs, for the
   // methods it has (docs/benchmark.md, "Variants").
   std::string variant = "paper";
 };
 
-// The settings a case trains with: for the 3D-shape case, input_width = input_height = shapes_input_size
-// and iterations = shapes_iterations; for MRMS, iterations = mrms_iterations unless 0; the others as given.
+// The settings a case trains with: for the 3D-shape case, input_width = input_height = shapes_input_size,
+// iterations = shapes_iterations and output_stride = shapes_output_stride unless 0; for MRMS,
+// iterations = mrms_iterations unless 0; for SRMS, self_warmup = srms_self_warmup; the others as given.
 BenchConfig for_case(const BenchConfig& config, const DatasetIndex& index);
 
 // Whether training step `step` (counted from 0) lets each agent be a candidate of its own row of M:

@@ -44,6 +44,7 @@ struct ForwardOptions {
   Selection selection = Selection::kSoft;
   uint64_t seed = 0;           // draws of the random methods (RandCom), so a resumed run repeats them
   bool self_candidate = true;  // false: each agent is masked out of its own row of M (self_warmup)
+  double own_dropout = 0;      // probability that an agent's own features beside the fused map are zeroed
 };
 
 struct MethodOutput {
@@ -92,6 +93,9 @@ class Method : public torch::nn::Module {
 };
 
 // Helpers for fusions.
+// The agents' own features `f` (B, N, C, h, w) as a decoder reads them beside a fused map: in training,
+// each agent's are zeroed with probability options.own_dropout, drawn from options.seed.
+torch::Tensor own_features(const torch::Tensor& f, const ForwardOptions& options);
 torch::Tensor weighted_sum(const torch::Tensor& weights,
                            const torch::Tensor& f);                    // (B, N, N) x (B, N, C, h, w)
 torch::Tensor self_mask(int64_t agents, const torch::Device& device);  // (N, N) bool, true on the diagonal
