@@ -47,16 +47,20 @@ BenchConfig preset_config(const std::string& name) {
     c.output_stride = 4;      // a 16 x 16 feature grid, the paper's at 512 x 512
     c.key_query_stride = 16;  // 4 x 4 before the key/query convs, one descriptor (1 x 1) after them
     c.batch = 2;
-    c.iterations = c.shapes_iterations = 3000;
+    c.iterations = 3000;
     c.learning_rate = 1e-3;
     c.lr_schedule = "cosine";  // the last quarter's validation scores settle (the convergence check)
     c.eval_every = 250;
     c.checkpoint_every = 250;
     c.val_frames = 0;  // the whole validation split chooses the best checkpoint
     c.key_size = 256;
-    c.self_warmup = c.srms_self_warmup =
-        0.5;                     // else the self entry takes SRMS's rows first (docs/benchmark.md)
-  } else if (name == "paper") {  // SPEC section 9
+    // Measured on the grid's data (docs/results/notes/2026-12-18-own-dropout.md): without the own-feature
+    // dropout no handshake matches; with it MRMS matches best with no warm-up and SRMS only with one.
+    c.own_dropout = 0.5;
+    c.srms_self_warmup = 0.5;
+    c.shapes_output_stride = 16;  // a 4 x 4 grid: at 16 x 16 the degraded views lost their object
+    c.shapes_iterations = 6000;   // steps at that stride cost a third of a segmentation step
+  } else if (name == "paper") {   // SPEC section 9
     c.input_width = c.input_height = 512;
     c.shapes_input_size = 224;  // the paper dataset's own
     c.width = 1.0;
