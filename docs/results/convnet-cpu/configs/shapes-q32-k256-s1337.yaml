@@ -1,4 +1,4 @@
 seed: 1337
 query_size: 32
 key_size: 256
-shapes_iterations: 1500
+shapes_iterations: 3000

@@ -1,4 +1,4 @@
 seed: 1337
 query_size: 8
 key_size: 16
-shapes_iterations: 1500
+shapes_iterations: 3000

@@ -1,14 +1,15 @@
-# mapsim bench --data /work/G1/data/mrms --split mrms --methods when2com --preset cpu --config /work/G1/configs/mrms-when2com-ref-s1337.yaml
+# mapsim bench --data /work/G2/data/mrms --split mrms --methods when2com --preset cpu --config /work/G2/configs/mrms-when2com-ref-s1337.yaml
 input_width: 64
 input_height: 64
 shapes_input_size: 64
 backbone: convnet
 width: 0.125
 output_stride: 4
+shapes_output_stride: 16
 key_query_stride: 16
 batch: 2
 iterations: 3000
-shapes_iterations: 3000
+shapes_iterations: 6000
 mrms_iterations: 0
 learning_rate: 0.001
 lr_schedule: cosine
@@ -22,5 +23,7 @@ query_size: 32
 key_size: 256
 srms_query_size: 8
 delta: 0
-self_warmup: 0.5
+self_warmup: 0
+srms_self_warmup: 0.5
+own_dropout: 0.5
 variant: reference
