@@ -78,12 +78,16 @@ BenchConfig preset_config(const std::string& name) {
 
 void apply_config_file(BenchConfig& c, const fs::path& path) {
   ConfigMap m = ConfigMap::load_file(path);
+  // A key whose value is one of two names.
+  const auto get_either = [&](const char* key, std::string& value, const char* a, const char* b) {
+    m.get(key, value);
+    if (value != a && value != b)
+      throw_error("{}: {}: '{}' is not {} or {}", path.string(), key, value, a, b);
+  };
   m.get("input_width", c.input_width, 32, 4096);
   m.get("input_height", c.input_height, 32, 4096);
   m.get("shapes_input_size", c.shapes_input_size, 32, 4096);
-  m.get("backbone", c.backbone);
-  if (c.backbone != "resnet18" && c.backbone != "convnet")
-    throw_error("{}: backbone: '{}' is not resnet18 or convnet", path.string(), c.backbone);
+  get_either("backbone", c.backbone, "resnet18", "convnet");
   m.get("width", c.width, 0.01, 4.0);
   // ResNet18 dilates its last two stages at most; the ConvNet strides as many of its layers as asked.
   const std::vector<int> strides =
@@ -105,9 +109,7 @@ void apply_config_file(BenchConfig& c, const fs::path& path) {
   m.get("shapes_iterations", c.shapes_iterations, int64_t{1}, int64_t{100000000});
   m.get("mrms_iterations", c.mrms_iterations, int64_t{0}, int64_t{100000000});
   m.get("learning_rate", c.learning_rate, 1e-9, 1.0);
-  m.get("lr_schedule", c.lr_schedule);
-  if (c.lr_schedule != "constant" && c.lr_schedule != "cosine")
-    throw_error("{}: lr_schedule: '{}' is not constant or cosine", path.string(), c.lr_schedule);
+  get_either("lr_schedule", c.lr_schedule, "constant", "cosine");
   m.get("seed", c.seed);
   m.get("eval_every", c.eval_every, int64_t{1}, int64_t{100000000});
   m.get("checkpoint_every", c.checkpoint_every, int64_t{1}, int64_t{100000000});
@@ -121,9 +123,7 @@ void apply_config_file(BenchConfig& c, const fs::path& path) {
   m.get("self_warmup", c.self_warmup, 0.0, 0.99);
   m.get("srms_self_warmup", c.srms_self_warmup, 0.0, 0.99);
   m.get("own_dropout", c.own_dropout, 0.0, 0.99);
-  m.get("variant", c.variant);
-  if (c.variant != "paper" && c.variant != "reference")
-    throw_error("{}: variant: '{}' is not paper or reference", path.string(), c.variant);
+  get_either("variant", c.variant, "paper", "reference");
   m.finish();
 }
 
