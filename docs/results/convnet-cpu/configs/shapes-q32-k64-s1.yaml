@@ -1,0 +1,4 @@
+seed: 1
+query_size: 32
+key_size: 64
+shapes_iterations: 3000
