@@ -48,8 +48,8 @@ void run(benchmark::State& state, const char* name, bool shading) {
   for (auto _ : state) benchmark::DoNotOptimize(embree().render(camera, options));
   const double rays = double(kSize) * kSize;
   state.counters["Mrays/s"] = benchmark::Counter(rays * 1e-6, benchmark::Counter::kIsIterationInvariantRate);
-  state.counters["Mrays/s/thread"] =
-      benchmark::Counter(rays * 1e-6 / double(options.threads), benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["Mrays/s/thread"] = benchmark::Counter(rays * 1e-6 / double(options.threads),
+                                                        benchmark::Counter::kIsIterationInvariantRate);
   state.counters["frames/s"] = benchmark::Counter(1.0, benchmark::Counter::kIsIterationInvariantRate);
   state.counters["triangles"] = double(city().triangle_count());
   state.SetLabel(name);
@@ -89,8 +89,8 @@ int main(int argc, char** argv) {
     const double cast = seconds(std::string("BM_PrimaryCast/") + threads + "/");
     const double full = seconds(std::string("BM_FullRender/") + threads + "/");
     if (cast > 0 && full > 0)
-      std::printf("threads %s: full render %.2f ms / primary cast %.2f ms = %.2f x\n", threads, 1e3 * full, 1e3 * cast,
-                  full / cast);
+      std::printf("threads %s: full render %.2f ms / primary cast %.2f ms = %.2f x\n", threads, 1e3 * full,
+                  1e3 * cast, full / cast);
   }
   benchmark::Shutdown();
 }

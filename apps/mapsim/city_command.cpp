@@ -15,7 +15,7 @@ namespace mapsim::cli {
 namespace {
 
 struct CityFlags {
-  std::string graph;        // empty: the reference graph
+  std::string graph;         // empty: the reference graph
   std::vector<double> grid;  // nx, ny, spacing
   uint64_t seed = CityOptions{}.seed;
   std::string out;
@@ -23,7 +23,8 @@ struct CityFlags {
 };
 
 void run_city(const CityFlags& f) {
-  check_can_create_dir(std::filesystem::path(f.out).parent_path().empty() ? "." : std::filesystem::path(f.out).parent_path());
+  check_can_create_dir(
+      std::filesystem::path(f.out).parent_path().empty() ? "." : std::filesystem::path(f.out).parent_path());
   if (!f.graph.empty() && !f.grid.empty()) throw_error("--graph and --grid: give one of them");
   RoadGraph graph;
   if (!f.grid.empty()) {
@@ -43,10 +44,12 @@ void run_city(const CityFlags& f) {
   if (f.stats) {
     rusage usage{};
     getrusage(RUSAGE_SELF, &usage);
-    std::printf("city: %zu edges, %zu objects (%zu buildings, %zu vehicles, %zu people, %zu trees, %zu poles)\n",
-                graph.edges.size(), stats.objects, stats.buildings, stats.vehicles, stats.people, stats.trees, stats.poles);
-    std::printf("city: %zu triangles, built in %.3f s, written in %.3f s, peak memory %.1f MiB\n", scene.triangle_count(),
-                build_s, total_s - build_s, usage.ru_maxrss / 1024.0);
+    std::printf(
+        "city: %zu edges, %zu objects (%zu buildings, %zu vehicles, %zu people, %zu trees, %zu poles)\n",
+        graph.edges.size(), stats.objects, stats.buildings, stats.vehicles, stats.people, stats.trees,
+        stats.poles);
+    std::printf("city: %zu triangles, built in %.3f s, written in %.3f s, peak memory %.1f MiB\n",
+                scene.triangle_count(), build_s, total_s - build_s, usage.ru_maxrss / 1024.0);
   }
   std::printf("wrote %s\n", f.out.c_str());
 }
@@ -55,11 +58,13 @@ void run_city(const CityFlags& f) {
 
 void add_city_command(CLI::App& app) {
   auto flags = std::make_shared<CityFlags>();
-  CLI::App* cmd = app.add_subcommand("city", "Build the procedural city around a road graph and write it as a labelled mesh");
+  CLI::App* cmd = app.add_subcommand(
+      "city", "Build the procedural city around a road graph and write it as a labelled mesh");
   cmd->add_option("--graph", flags->graph, "Road graph JSON (default: the reference AirSim-MAP graph)");
   cmd->add_option("--grid", flags->grid, "Use a grid graph instead: NX,NY,SPACING_M")->delimiter(',');
   cmd->add_option("--seed", flags->seed, "Seed; the same seed gives the same city")->capture_default_str();
-  cmd->add_option("--out", flags->out, "Output mesh: .glb (glTF, +y up, textured) or .obj (z up)")->required();
+  cmd->add_option("--out", flags->out, "Output mesh: .glb (glTF, +y up, textured) or .obj (z up)")
+      ->required();
   cmd->add_flag("--stats", flags->stats, "Print object and triangle counts, seconds and peak memory");
   cmd->callback([flags] { run_city(*flags); });
 }

@@ -18,12 +18,14 @@ struct CompareFlags {
 
 void add_compare_command(CLI::App& app) {
   auto flags = std::make_shared<CompareFlags>();
-  CLI::App* cmd = app.add_subcommand("compare", "Compare two render folders against tolerances (exit 2 beyond them)");
+  CLI::App* cmd =
+      app.add_subcommand("compare", "Compare two render folders against tolerances (exit 2 beyond them)");
   cmd->add_option("DIR_A", flags->a, "First render folder")->required();
   cmd->add_option("DIR_B", flags->b, "Second render folder")->required();
   auto& tol = flags->tolerances;
   cmd->add_option("--min-psnr", tol.min_psnr_db, "Minimum RGB PSNR in dB")->capture_default_str();
-  cmd->add_option("--min-label-agreement", tol.min_label_agreement, "Minimum fraction of pixels with the same class")
+  cmd->add_option("--min-label-agreement", tol.min_label_agreement,
+                  "Minimum fraction of pixels with the same class")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 1.0));
   cmd->add_option("--max-depth-error", tol.max_depth_error_m,

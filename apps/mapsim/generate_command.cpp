@@ -1,4 +1,6 @@
 // mapsim generate: the swarm flights rendered into a dataset (SPEC sections 8 and 12).
+#include <fmt/ranges.h>
+
 #include <algorithm>
 #include <cstdio>
 #include <memory>
@@ -7,8 +9,6 @@
 #include "mapsim/common/error.hpp"
 #include "mapsim/generator/cases.hpp"
 #include "mapsim/generator/dataset.hpp"
-
-#include <fmt/ranges.h>
 
 namespace mapsim::cli {
 
@@ -45,8 +45,9 @@ void run_generate(const GenerateFlags& f) {
     std::printf("end to end:  %.2f agent-frames/s, every modality written (%zu agent-frames, %d rank(s))\n",
                 s.end_to_end_fps, s.agent_frames, s.ranks);
   }
-  std::printf("%zu frames: %zu rendered now, %zu already there; %s %s\n", s.units, s.units_rendered, s.units_skipped,
-              options.out.c_str(), s.complete ? "complete" : "incomplete (other shards still to run)");
+  std::printf("%zu frames: %zu rendered now, %zu already there; %s %s\n", s.units, s.units_rendered,
+              s.units_skipped, options.out.c_str(),
+              s.complete ? "complete" : "incomplete (other shards still to run)");
 }
 
 }  // namespace
@@ -54,18 +55,26 @@ void run_generate(const GenerateFlags& f) {
 void add_generate_command(CLI::App& app) {
   auto flags = std::make_shared<GenerateFlags>();
   CLI::App* cmd = app.add_subcommand(
-      "generate", "Fly the swarm along the road graph and write a dataset (native files + AirSim-MAP root); "
-                  "resumes a killed run; under mpirun the ranks split the frames");
-  cmd->add_option("--config", flags->config, "YAML config (docs/dataset-format.md); its keys override the preset");
+      "generate",
+      "Fly the swarm along the road graph and write a dataset (native files + AirSim-MAP root); "
+      "resumes a killed run; under mpirun the ranks split the frames");
+  cmd->add_option("--config", flags->config,
+                  "YAML config (docs/dataset-format.md); its keys override the preset");
   cmd->add_option("--preset", flags->preset, "ci, cpu or paper (default paper)");
-  cmd->add_option("--case", flags->case_name, "srms, mrms or mrmps (the swarm and its camera names), or shapes (CAD models, 9-agent trials)");
-  cmd->add_option("--out", flags->options.out, "Dataset folder: new, empty, or this config's dataset to resume")->required();
-  cmd->add_option("--threads", flags->options.threads, "Threads per process (0 = the cores, shared by the ranks of a node)")
+  cmd->add_option(
+      "--case", flags->case_name,
+      "srms, mrms or mrmps (the swarm and its camera names), or shapes (CAD models, 9-agent trials)");
+  cmd->add_option("--out", flags->options.out,
+                  "Dataset folder: new, empty, or this config's dataset to resume")
+      ->required();
+  cmd->add_option("--threads", flags->options.threads,
+                  "Threads per process (0 = the cores, shared by the ranks of a node)")
       ->capture_default_str()
       ->check(CLI::Range(0, 1024));
   cmd->add_flag("--force", flags->options.force,
                 "Write into a non-empty folder that is not a MAPSim dataset (its files are left alone)");
-  cmd->add_option("--shard", flags->shard, "I/K: generate only frames with index % K == I (without MPI, e.g. Slurm arrays)");
+  cmd->add_option("--shard", flags->shard,
+                  "I/K: generate only frames with index % K == I (without MPI, e.g. Slurm arrays)");
   cmd->add_option("--seed", flags->seed, "Seed of the procedural city (default: the config's)");
   cmd->add_flag("--quiet", flags->options.quiet, "No progress output");
   cmd->add_flag("--stats", flags->stats, "Print render-only and end-to-end agent-frames/s");

@@ -18,7 +18,8 @@ struct PreviewFlags {
 
 void add_preview_command(CLI::App& app) {
   auto flags = std::make_shared<PreviewFlags>();
-  CLI::App* cmd = app.add_subcommand("preview", "Write a contact sheet of one frame: per agent RGB, depth, labels");
+  CLI::App* cmd =
+      app.add_subcommand("preview", "Write a contact sheet of one frame: per agent RGB, depth, labels");
   cmd->add_option("DATASET", flags->dataset, "Dataset folder written by mapsim generate")->required();
   cmd->add_option("--frame", flags->frame, "Frame: 0-based line of frames.jsonl")->required();
   cmd->add_option("--out", flags->out, "Output PNG")->required();

@@ -44,7 +44,8 @@ void run_render(const RenderFlags& f) {
   // Check everything the user gave before the (possibly long) scene build, and write nothing on error.
   Camera camera;
   if (f.K.empty()) {
-    if (!(f.fov_deg > 0 && f.fov_deg < 180)) throw_error("--fov {}: the horizontal field of view must be in (0, 180) degrees", f.fov_deg);
+    if (!(f.fov_deg > 0 && f.fov_deg < 180))
+      throw_error("--fov {}: the horizontal field of view must be in (0, 180) degrees", f.fov_deg);
     camera.intrinsics = Intrinsics::from_hfov(f.width, f.height, f.fov_deg);
   } else {
     if (f.K.size() != 4) throw_error("--K: expected fx,fy,cx,cy, got {} value(s)", f.K.size());
@@ -52,7 +53,8 @@ void run_render(const RenderFlags& f) {
     K << f.K[0], 0, f.K[2], 0, f.K[1], f.K[3], 0, 0, 1;
     camera.intrinsics = Intrinsics::from_K(f.width, f.height, K);
   }
-  camera.world_from_camera = look_at(to_vec3(f.eye, "--eye"), to_vec3(f.look_at, "--look-at"), to_vec3(f.up, "--up"));
+  camera.world_from_camera =
+      look_at(to_vec3(f.eye, "--eye"), to_vec3(f.look_at, "--look-at"), to_vec3(f.up, "--up"));
   check_can_create_dir(f.out);
 
   const auto t0 = std::chrono::steady_clock::now();
@@ -73,9 +75,11 @@ void run_render(const RenderFlags& f) {
 
   if (f.stats) {
     const double pixels = double(f.width) * f.height;
-    std::printf("scene: %zu triangles, %zu objects, loaded in %.3f s\n", scene.triangle_count(), scene.meshes.size(), load_s);
+    std::printf("scene: %zu triangles, %zu objects, loaded in %.3f s\n", scene.triangle_count(),
+                scene.meshes.size(), load_s);
     std::printf("backend %s: built in %.3f s, rendered %dx%d (supersampling %d) in %.4f s = %.2f Mpixel/s\n",
-                f.backend.c_str(), build_s, f.width, f.height, f.supersampling, render_s, pixels / render_s * 1e-6);
+                f.backend.c_str(), build_s, f.width, f.height, f.supersampling, render_s,
+                pixels / render_s * 1e-6);
   }
   std::printf("wrote %s\n", f.out.c_str());
 }
@@ -84,19 +88,33 @@ void run_render(const RenderFlags& f) {
 
 void add_render_command(CLI::App& app) {
   auto flags = std::make_shared<RenderFlags>();
-  CLI::App* cmd = app.add_subcommand("render", "Render RGB, depth, labels and instances of one pinhole camera");
-  cmd->add_option("--scene", flags->scene, "Scene file (.yaml) or any mesh assimp reads; default: the built-in grid city");
-  cmd->add_option("--backend", flags->backend, "embree (ray caster) or osmesa (rasterized reference)")->capture_default_str();
-  cmd->add_option("--width", flags->width, "Image width in pixels")->capture_default_str()->check(CLI::Range(1, 16384));
-  cmd->add_option("--height", flags->height, "Image height in pixels")->capture_default_str()->check(CLI::Range(1, 16384));
+  CLI::App* cmd =
+      app.add_subcommand("render", "Render RGB, depth, labels and instances of one pinhole camera");
+  cmd->add_option("--scene", flags->scene,
+                  "Scene file (.yaml) or any mesh assimp reads; default: the built-in grid city");
+  cmd->add_option("--backend", flags->backend, "embree (ray caster) or osmesa (rasterized reference)")
+      ->capture_default_str();
+  cmd->add_option("--width", flags->width, "Image width in pixels")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 16384));
+  cmd->add_option("--height", flags->height, "Image height in pixels")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 16384));
   cmd->add_option("--fov", flags->fov_deg, "Horizontal field of view in degrees")->capture_default_str();
-  cmd->add_option("--K", flags->K, "Explicit intrinsics fx,fy,cx,cy in pixels (instead of --fov)")->delimiter(',');
+  cmd->add_option("--K", flags->K, "Explicit intrinsics fx,fy,cx,cy in pixels (instead of --fov)")
+      ->delimiter(',');
   cmd->add_option("--eye", flags->eye, "Camera centre X,Y,Z (world, metres)")->delimiter(',')->required();
-  cmd->add_option("--look-at", flags->look_at, "Point the camera looks at, X,Y,Z")->delimiter(',')->required();
+  cmd->add_option("--look-at", flags->look_at, "Point the camera looks at, X,Y,Z")
+      ->delimiter(',')
+      ->required();
   cmd->add_option("--up", flags->up, "Up direction X,Y,Z (default +z)")->delimiter(',');
   cmd->add_option("--out", flags->out, "Output folder")->required();
-  cmd->add_option("--threads", flags->threads, "Worker threads (0 = all cores)")->capture_default_str()->check(CLI::Range(0, 1024));
-  cmd->add_option("--supersampling", flags->supersampling, "N: N x N RGB samples per pixel")->capture_default_str()->check(CLI::Range(1, 8));
+  cmd->add_option("--threads", flags->threads, "Worker threads (0 = all cores)")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 1024));
+  cmd->add_option("--supersampling", flags->supersampling, "N: N x N RGB samples per pixel")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 8));
   cmd->add_flag("--no-shadows", flags->no_shadows, "Turn off sun shadows");
   cmd->add_flag("--normals", flags->normals, "Also write normals.npy (world frame, H x W x 3 float32)");
   cmd->add_flag("--stats", flags->stats, "Print scene size and timings");

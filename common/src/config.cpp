@@ -7,21 +7,52 @@
 
 namespace mapsim {
 
-template <> const char* ConfigMap::type_name<bool>() { return "true or false"; }
-template <> const char* ConfigMap::type_name<int>() { return "an integer"; }
-template <> const char* ConfigMap::type_name<int64_t>() { return "an integer"; }
-template <> const char* ConfigMap::type_name<uint64_t>() { return "a non-negative integer"; }
-template <> const char* ConfigMap::type_name<double>() { return "a number"; }
-template <> const char* ConfigMap::type_name<float>() { return "a number"; }
-template <> const char* ConfigMap::type_name<std::string>() { return "a string"; }
-template <> const char* ConfigMap::type_name<std::array<double, 3>>() { return "a list of 3 numbers"; }
-template <> const char* ConfigMap::type_name<std::vector<double>>() { return "a list of numbers"; }
-template <> const char* ConfigMap::type_name<std::vector<std::string>>() { return "a list of strings"; }
+template <>
+const char* ConfigMap::type_name<bool>() {
+  return "true or false";
+}
+template <>
+const char* ConfigMap::type_name<int>() {
+  return "an integer";
+}
+template <>
+const char* ConfigMap::type_name<int64_t>() {
+  return "an integer";
+}
+template <>
+const char* ConfigMap::type_name<uint64_t>() {
+  return "a non-negative integer";
+}
+template <>
+const char* ConfigMap::type_name<double>() {
+  return "a number";
+}
+template <>
+const char* ConfigMap::type_name<float>() {
+  return "a number";
+}
+template <>
+const char* ConfigMap::type_name<std::string>() {
+  return "a string";
+}
+template <>
+const char* ConfigMap::type_name<std::array<double, 3>>() {
+  return "a list of 3 numbers";
+}
+template <>
+const char* ConfigMap::type_name<std::vector<double>>() {
+  return "a list of numbers";
+}
+template <>
+const char* ConfigMap::type_name<std::vector<std::string>>() {
+  return "a list of strings";
+}
 
 ConfigMap::ConfigMap(const YAML::Node& node, std::string file, std::string key_path)
     : node_(node), file_(std::move(file)), key_path_(std::move(key_path)) {
   if (!node_.IsNull() && !node_.IsMap())
-    throw_error("{}: expected a mapping of keys to values", key_path_.empty() ? file_ : file_ + ": " + key_path_);
+    throw_error("{}: expected a mapping of keys to values",
+                key_path_.empty() ? file_ : file_ + ": " + key_path_);
 }
 
 ConfigMap ConfigMap::load_file(const std::filesystem::path& path) {
@@ -64,7 +95,8 @@ std::vector<ConfigMap> ConfigMap::list_of_maps(const std::string& key) {
   if (!node) return out;
   if (!node->IsSequence()) fail(key, "expected a list");
   const std::string path = key_path_.empty() ? key : key_path_ + "." + key;
-  for (size_t i = 0; i < node->size(); ++i) out.emplace_back((*node)[i], file_, fmt::format("{}[{}]", path, i));
+  for (size_t i = 0; i < node->size(); ++i)
+    out.emplace_back((*node)[i], file_, fmt::format("{}[{}]", path, i));
   return out;
 }
 

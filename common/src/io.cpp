@@ -5,13 +5,12 @@
 #include <sys/statfs.h>
 #include <sys/statvfs.h>
 #include <unistd.h>
+#include <zlib.h>
 
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
-#include <zlib.h>
-
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <sstream>
@@ -32,8 +31,8 @@ cv::Mat read_png(const fs::path& path, int expected_type, const char* what) {
   cv::Mat mat = cv::imread(path.string(), cv::IMREAD_UNCHANGED);
   if (mat.empty()) throw_error("{}: not a readable PNG image", path.string());
   if (mat.type() != expected_type)
-    throw_error("{}: expected a {} PNG, found {} channel(s) of depth {}", path.string(), what,
-                mat.channels(), mat.depth() == CV_16U ? 16 : 8);
+    throw_error("{}: expected a {} PNG, found {} channel(s) of depth {}", path.string(), what, mat.channels(),
+                mat.depth() == CV_16U ? 16 : 8);
   return mat;
 }
 
@@ -156,7 +155,8 @@ std::vector<uint8_t> encode_png(const uint8_t* pixels, int width, int height, Pn
   }
   uLongf compressed_size = compressBound(static_cast<uLong>(filtered.size()));
   std::vector<uint8_t> compressed(compressed_size);
-  if (compress2(compressed.data(), &compressed_size, filtered.data(), static_cast<uLong>(filtered.size()), 1) != Z_OK)
+  if (compress2(compressed.data(), &compressed_size, filtered.data(), static_cast<uLong>(filtered.size()),
+                1) != Z_OK)
     throw_error("could not compress a {}x{} PNG", width, height);
 
   std::vector<uint8_t> png = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
@@ -178,7 +178,8 @@ std::vector<uint8_t> encode_png(const Image<uint8_t>& image) {
   return encode_png(image.data(), image.width(), image.height(), PngFormat::kGrey8);
 }
 std::vector<uint8_t> encode_png(const Image<uint16_t>& image) {
-  return encode_png(reinterpret_cast<const uint8_t*>(image.data()), image.width(), image.height(), PngFormat::kGrey16);
+  return encode_png(reinterpret_cast<const uint8_t*>(image.data()), image.width(), image.height(),
+                    PngFormat::kGrey16);
 }
 
 Image<Rgb8> read_png_rgb(const fs::path& path) {
@@ -186,7 +187,9 @@ Image<Rgb8> read_png_rgb(const fs::path& path) {
   cv::cvtColor(read_png(path, CV_8UC3, "8-bit RGB"), rgb, cv::COLOR_BGR2RGB);
   return to_image<Rgb8>(rgb);
 }
-Image<uint8_t> read_png_u8(const fs::path& path) { return to_image<uint8_t>(read_png(path, CV_8UC1, "8-bit grey")); }
+Image<uint8_t> read_png_u8(const fs::path& path) {
+  return to_image<uint8_t>(read_png(path, CV_8UC1, "8-bit grey"));
+}
 Image<uint16_t> read_png_u16(const fs::path& path) {
   return to_image<uint16_t>(read_png(path, CV_16UC1, "16-bit grey"));
 }
@@ -199,8 +202,7 @@ std::vector<uint8_t> encode_npy(const float* data, std::span<const size_t> shape
     count *= extent;
   }
   if (shape.size() > 1) shape_text.resize(shape_text.size() - 2);
-  std::string header =
-      fmt::format("{{'descr': '<f4', 'fortran_order': False, 'shape': ({}), }}", shape_text);
+  std::string header = fmt::format("{{'descr': '<f4', 'fortran_order': False, 'shape': ({}), }}", shape_text);
   // Magic (6) + version (2) + header length (2) + header, padded with spaces to a multiple of 64.
   const size_t unpadded = 10 + header.size() + 1;
   header.append((64 - unpadded % 64) % 64, ' ');
@@ -221,8 +223,11 @@ std::vector<uint8_t> encode_npy(const Image<float>& image) {
 
 Image<float> read_npy_f32(const fs::path& path) {
   const auto bytes = read_file(path);
-  const auto fail = [&](const char* why) -> Image<float> { throw_error("{}: not a float32 .npy image: {}", path.string(), why); };
-  if (bytes.size() < 10 || bytes[0] != 0x93 || std::memcmp(&bytes[1], "NUMPY", 5) != 0) return fail("bad magic");
+  const auto fail = [&](const char* why) -> Image<float> {
+    throw_error("{}: not a float32 .npy image: {}", path.string(), why);
+  };
+  if (bytes.size() < 10 || bytes[0] != 0x93 || std::memcmp(&bytes[1], "NUMPY", 5) != 0)
+    return fail("bad magic");
   if (bytes[6] != 1) return fail("only format version 1.0 is read");
   const size_t header_len = bytes[8] | (static_cast<size_t>(bytes[9]) << 8);
   if (10 + header_len > bytes.size()) return fail("truncated header");

@@ -1,9 +1,9 @@
 #include "mapsim/generator/airsim_images.hpp"
 
-#include "mapsim/common/io.hpp"
-
 #include <cstring>
 #include <opencv2/imgcodecs.hpp>
+
+#include "mapsim/common/io.hpp"
 
 namespace mapsim {
 
@@ -12,7 +12,8 @@ constexpr int kMatChannelOfByte[4] = {2, 1, 0, 3};
 
 std::vector<uint8_t> encode_depth_rgba_png(const Image<float>& depth) {
   // The float's bytes in memory order (little-endian host: x86-64, aarch64) are R, G, B, A.
-  return encode_png(reinterpret_cast<const uint8_t*>(depth.data()), depth.width(), depth.height(), PngFormat::kRgba8);
+  return encode_png(reinterpret_cast<const uint8_t*>(depth.data()), depth.width(), depth.height(),
+                    PngFormat::kRgba8);
 }
 
 Image<float> read_depth_rgba_png(const std::filesystem::path& path) {
@@ -32,7 +33,8 @@ Image<float> read_depth_rgba_png(const std::filesystem::path& path) {
 
 std::vector<uint8_t> encode_label_rgb_png(const Image<uint8_t>& labels) {
   Image<Rgb8> rgb(labels.width(), labels.height());
-  for (size_t i = 0; i < labels.size(); ++i) rgb.data()[i] = {labels.data()[i], labels.data()[i], labels.data()[i]};
+  for (size_t i = 0; i < labels.size(); ++i)
+    rgb.data()[i] = {labels.data()[i], labels.data()[i], labels.data()[i]};
   return encode_png(rgb);
 }
 

@@ -1,8 +1,8 @@
 #include "mapsim/generator/flight.hpp"
 
-#include "mapsim/common/error.hpp"
-
 #include <cmath>
+
+#include "mapsim/common/error.hpp"
 
 namespace mapsim {
 

@@ -1,3 +1,13 @@
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include <charconv>
+#include <chrono>
+#include <cmath>
+#include <functional>
+#include <set>
+
+#include "layout.hpp"
 #include "mapsim/common/io.hpp"
 #include "mapsim/common/labels.hpp"
 #include "mapsim/generator/airsim_images.hpp"
@@ -9,27 +19,19 @@
 #include "mapsim/renderer/render.hpp"
 #include "mapsim/scenes/city.hpp"
 #include "mapsim/scenes/scene_file.hpp"
-#include "layout.hpp"
 #include "output_folder.hpp"
 #include "progress.hpp"
 #include "random.hpp"
 #include "ranks.hpp"
-
-#include <tbb/parallel_for.h>
-#include <tbb/task_arena.h>
-
-#include <charconv>
-#include <chrono>
-#include <cmath>
-#include <functional>
-#include <set>
 
 namespace mapsim {
 
 namespace {
 
 using Clock = std::chrono::steady_clock;
-double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+double seconds_since(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
 
 struct Unit {
   size_t edge = 0;  // into the selected edges
@@ -53,11 +55,13 @@ std::vector<RoadEdge> select_edges(const RoadGraph& graph, const GenerateConfig&
   std::vector<RoadEdge> edges;
   for (const RoadEdge& e : candidates)
     if (c.edge_split == "all" || e.split == c.edge_split) edges.push_back(e);
-  if (c.max_edges > 0 && edges.size() > static_cast<size_t>(c.max_edges)) edges.resize(static_cast<size_t>(c.max_edges));
+  if (c.max_edges > 0 && edges.size() > static_cast<size_t>(c.max_edges))
+    edges.resize(static_cast<size_t>(c.max_edges));
   if (edges.empty()) throw_error("edges: no edge of the graph is selected (split {})", c.edge_split);
   std::set<std::string> folders;
   for (const RoadEdge& e : edges)
-    if (!folders.insert(e.folder).second) throw_error("edges: two selected edges share the folder name {}", e.folder);
+    if (!folders.insert(e.folder).second)
+      throw_error("edges: two selected edges share the folder name {}", e.folder);
   return edges;
 }
 
@@ -79,11 +83,17 @@ nlohmann::json make_meta(const GenerateConfig& c, const SwarmCase& swarm, const 
     const Rgb8& colour = kClassPalette[static_cast<size_t>(id)];
     classes.push_back({{"id", id}, {"name", kClassNames[static_cast<size_t>(id)]}, {"color", colour}});
   }
-  for (size_t a = 0; a < swarm.cameras.size(); ++a) agents.push_back({{"index", a}, {"name", swarm.cameras[a]}});
+  for (size_t a = 0; a < swarm.cameras.size(); ++a)
+    agents.push_back({{"index", a}, {"name", swarm.cameras[a]}});
   for (const RoadEdge& e : edges)
-    edge_list.push_back({{"index", e.index}, {"folder", e.folder}, {"split", e.split}, {"region", region_name(e.region)},
-                         {"from", {e.from.x(), e.from.y()}}, {"to", {e.to.x(), e.to.y()}},
-                         {"length_m", e.length_m}, {"frames", frames_on_edge(e, c)}});
+    edge_list.push_back({{"index", e.index},
+                         {"folder", e.folder},
+                         {"split", e.split},
+                         {"region", region_name(e.region)},
+                         {"from", {e.from.x(), e.from.y()}},
+                         {"to", {e.to.x(), e.to.y()}},
+                         {"length_m", e.length_m},
+                         {"frames", frames_on_edge(e, c)}});
   return {
       {"format", kDatasetFormat},
       {"version", MAPSIM_VERSION},
@@ -98,13 +108,15 @@ nlohmann::json make_meta(const GenerateConfig& c, const SwarmCase& swarm, const 
         {"camera", "OpenCV: x right, y down, z forward; pixel centres at integer + 0.5"},
         {"pose", "world_from_camera, 4 x 4, rows"},
         {"depth", "planar (camera z), float32 metres, +inf where nothing is hit"},
-        {"airsim_pose", "timestamp (ns of simulated time since the edge's start), x, y, z, qx, qy, qz, qw of "
-                        "world_from_camera in these world and camera frames"}}},
+        {"airsim_pose",
+         "timestamp (ns of simulated time since the edge's start), x, y, z, qx, qy, qz, qw of "
+         "world_from_camera in these world and camera frames"}}},
       {"seed", c.seed},
       {"config", config_to_json(c)},
       {"edges", edge_list},
       {"frames", units},
-      {"airsim_roots", {layout.airsim_root(DatasetLayout::Root::kClean), layout.airsim_root(DatasetLayout::Root::kNoise)}},
+      {"airsim_roots",
+       {layout.airsim_root(DatasetLayout::Root::kClean), layout.airsim_root(DatasetLayout::Root::kNoise)}},
   };
 }
 
@@ -114,7 +126,8 @@ std::string pose_text(const CapturedFrame& capture, const Pose& world_from_camer
   if (q.w() < 0) q.coeffs() = -q.coeffs();  // one of the two equal quaternions, always the same
   const Vec3d t = world_from_camera.translation();
   const auto timestamp_ns = static_cast<int64_t>(std::llround(capture.time_s * 1e9));
-  return fmt::format("{}\n{}\n{}\n{}\n{}\n{}\n{}\n{}\n", timestamp_ns, t.x(), t.y(), t.z(), q.x(), q.y(), q.z(), q.w());
+  return fmt::format("{}\n{}\n{}\n{}\n{}\n{}\n{}\n{}\n", timestamp_ns, t.x(), t.y(), t.z(), q.x(), q.y(),
+                     q.z(), q.w());
 }
 
 struct UnitContext {
@@ -193,27 +206,26 @@ double write_unit(const UnitContext& ctx, const RoadEdge& edge, const CapturedFr
     };
     const Pose& world_from_camera = capture.world_from_camera[a];
     const size_t held = static_cast<size_t>(plan.holds[a]);
-    nlohmann::json agent = {
-        {"index", a},
-        {"name", swarm.cameras[a]},
-        {"rgb", airsim(a, "scene", "png", Root::kClean)},
-        {"depth", native("depth.npy")},
-        {"labels", native("labels.png")},
-        {"instances", native("instances.png")},
-        {"segmentation", airsim(a, "segmentation_decoded", "png", Root::kClean)},
-        {"depth_encoded", airsim(a, "depth_encoded", "png", Root::kClean)},
-        {"pose", airsim(a, "pose", "txt", Root::kClean)},
-        {"noise",
-         {{"rgb", airsim(a, "scene", "png", Root::kNoise)},
-          {"segmentation", airsim(a, "segmentation_decoded", "png", Root::kNoise)},
-          {"depth_encoded", airsim(a, "depth_encoded", "png", Root::kNoise)},
-          {"pose", airsim(a, "pose", "txt", Root::kNoise)}}},
-        {"world_from_camera", rows(world_from_camera.matrix())},
-        {"world_from_body", rows(capture.world_from_body[a].matrix())},
-        {"degraded", static_cast<bool>(plan.degraded[a])},
-        {"link", plan.link[a]},
-        {"holds", held},
-        {"best_supporter", best[a]}};
+    nlohmann::json agent = {{"index", a},
+                            {"name", swarm.cameras[a]},
+                            {"rgb", airsim(a, "scene", "png", Root::kClean)},
+                            {"depth", native("depth.npy")},
+                            {"labels", native("labels.png")},
+                            {"instances", native("instances.png")},
+                            {"segmentation", airsim(a, "segmentation_decoded", "png", Root::kClean)},
+                            {"depth_encoded", airsim(a, "depth_encoded", "png", Root::kClean)},
+                            {"pose", airsim(a, "pose", "txt", Root::kClean)},
+                            {"noise",
+                             {{"rgb", airsim(a, "scene", "png", Root::kNoise)},
+                              {"segmentation", airsim(a, "segmentation_decoded", "png", Root::kNoise)},
+                              {"depth_encoded", airsim(a, "depth_encoded", "png", Root::kNoise)},
+                              {"pose", airsim(a, "pose", "txt", Root::kNoise)}}},
+                            {"world_from_camera", rows(world_from_camera.matrix())},
+                            {"world_from_body", rows(capture.world_from_body[a].matrix())},
+                            {"degraded", static_cast<bool>(plan.degraded[a])},
+                            {"link", plan.link[a]},
+                            {"holds", held},
+                            {"best_supporter", best[a]}};
     if (plan.degraded[a]) {
       agent["degradation"] = {{"name", specs[a]->name}, {"severity", specs[a]->severity}};
       agent["rgb_degraded"] = native("rgb_degraded.png");
@@ -222,10 +234,13 @@ double write_unit(const UnitContext& ctx, const RoadEdge& edge, const CapturedFr
     }
     agents.push_back(agent);
     jobs.push_back({holders("scene", "png", true), [&o] { return encode_png(o.rgb); }});
-    jobs.push_back({holders("segmentation_decoded", "png", false), [&o] { return encode_label_rgb_png(o.labels); }});
-    jobs.push_back({holders("depth_encoded", "png", false), [&o] { return encode_depth_rgba_png(o.depth_planar); }});
-    jobs.push_back({holders("pose", "txt", false),
-                    [&capture, world_from_camera] { return bytes_of(pose_text(capture, world_from_camera)); }});
+    jobs.push_back(
+        {holders("segmentation_decoded", "png", false), [&o] { return encode_label_rgb_png(o.labels); }});
+    jobs.push_back(
+        {holders("depth_encoded", "png", false), [&o] { return encode_depth_rgba_png(o.depth_planar); }});
+    jobs.push_back({holders("pose", "txt", false), [&capture, world_from_camera] {
+                      return bytes_of(pose_text(capture, world_from_camera));
+                    }});
     jobs.push_back({{native("depth.npy")}, [&o] { return encode_npy(o.depth_planar); }});
     jobs.push_back({{native("labels.png")}, [&o] { return encode_png(o.labels); }});
     jobs.push_back({{native("instances.png")}, [&o] { return encode_png(o.instances); }});
@@ -267,7 +282,8 @@ double write_unit(const UnitContext& ctx, const RoadEdge& edge, const CapturedFr
 }
 
 // frames.jsonl and the label file, in unit order; frames.jsonl last, as it marks the dataset complete.
-void assemble_dataset(const fs::path& out, const DatasetLayout& layout, const SwarmCase& swarm, size_t units) {
+void assemble_dataset(const fs::path& out, const DatasetLayout& layout, const SwarmCase& swarm,
+                      size_t units) {
   std::string frames, labels, noise_labels;
   for (size_t u = 0; u < units; ++u) {
     const fs::path path = out / DatasetLayout::unit_record(u);
@@ -308,17 +324,20 @@ GenerateSummary generate_dataset(GenerateConfig config, const GenerateOptions& o
   const SwarmCase& swarm = swarm_case(config.case_name);
   Intrinsics intrinsics = Intrinsics::from_hfov(config.width, config.height, config.hfov_deg);
   intrinsics.validate();
-  if (!config.scene.empty() && !fs::exists(config.scene)) throw_error("world.scene: {}: no such file", config.scene);
+  if (!config.scene.empty() && !fs::exists(config.scene))
+    throw_error("world.scene: {}: no such file", config.scene);
   const RoadGraph graph = load_graph(config);
   const std::vector<RoadEdge> edges = select_edges(graph, config);
   std::vector<Unit> units;
   for (size_t e = 0; e < edges.size(); ++e)
     for (int f = 0; f < frames_on_edge(edges[e], config); ++f) units.push_back({e, f});
   const DatasetLayout layout{config.case_name};
-  const std::string meta_text = make_meta(config, swarm, intrinsics, edges, units.size(), layout).dump(2) + "\n";
+  const std::string meta_text =
+      make_meta(config, swarm, intrinsics, edges, units.size(), layout).dump(2) + "\n";
 
   Ranks ranks;
-  if (options.shard && ranks.size() > 1) throw_error("--shard: not under mpirun, whose ranks already split the frames");
+  if (options.shard && ranks.size() > 1)
+    throw_error("--shard: not under mpirun, whose ranks already split the frames");
   const Shard shard = options.shard.value_or(Shard{ranks.rank(), ranks.size()});
   const bool resume = check_output(options.out, meta_text, options.force) == OutputState::kResume;
   // Every rank has checked the folder before any rank writes to it.
@@ -342,9 +361,12 @@ GenerateSummary generate_dataset(GenerateConfig config, const GenerateOptions& o
   ctx.render_options.shadows = config.shadows;
 
   std::vector<size_t> mine;
-  for (size_t u = static_cast<size_t>(shard.index); u < units.size(); u += static_cast<size_t>(shard.count)) mine.push_back(u);
-  const std::string label = shard.count > 1 ? fmt::format("generate {}/{}", shard.index, shard.count) : "generate";
-  Progress progress(mine.size(), swarm.cameras.size(), options.quiet || (ranks.mpi() && ranks.rank() != 0), label);
+  for (size_t u = static_cast<size_t>(shard.index); u < units.size(); u += static_cast<size_t>(shard.count))
+    mine.push_back(u);
+  const std::string label =
+      shard.count > 1 ? fmt::format("generate {}/{}", shard.index, shard.count) : "generate";
+  Progress progress(mine.size(), swarm.cameras.size(), options.quiet || (ranks.mpi() && ranks.rank() != 0),
+                    label);
   size_t rendered = 0, skipped = 0;
   double render_s = 0;
   const auto loop_start = Clock::now();

@@ -1,17 +1,17 @@
 #include "mapsim/generator/inspect.hpp"
 
-#include "mapsim/common/io.hpp"
-
 #include <fmt/format.h>
-#include <nlohmann/json.hpp>
 #include <tbb/parallel_for.h>
 
 #include <cmath>
 #include <limits>
 #include <mutex>
+#include <nlohmann/json.hpp>
 #include <opencv2/imgproc.hpp>
 #include <set>
 #include <sstream>
+
+#include "mapsim/common/io.hpp"
 
 namespace mapsim {
 
@@ -20,7 +20,8 @@ namespace {
 std::vector<nlohmann::json> read_frames(const fs::path& dataset) {
   const fs::path path = dataset / "frames.jsonl";
   if (!fs::exists(path))
-    throw_error("{}: no frames.jsonl (not a MAPSim dataset, or its generation has not finished)", dataset.string());
+    throw_error("{}: no frames.jsonl (not a MAPSim dataset, or its generation has not finished)",
+                dataset.string());
   std::vector<nlohmann::json> frames;
   std::istringstream lines(read_text(path));
   std::string line;
@@ -42,7 +43,8 @@ Image<Rgb8> colorize_depth(const Image<float>& depth) {
   for (int y = 0; y < depth.height(); ++y)
     for (int x = 0; x < depth.width(); ++x) {
       const float d = depth(x, y);
-      if (std::isfinite(d) && d > 0) grey.at<uint8_t>(y, x) = cv::saturate_cast<uint8_t>(255.0 * (1.0 / d - 1.0 / far) / span);
+      if (std::isfinite(d) && d > 0)
+        grey.at<uint8_t>(y, x) = cv::saturate_cast<uint8_t>(255.0 * (1.0 / d - 1.0 / far) / span);
     }
   cv::Mat bgr, rgb;
   cv::applyColorMap(grey, bgr, cv::COLORMAP_TURBO);
@@ -72,7 +74,8 @@ void write_preview(const fs::path& dataset, size_t frame, const fs::path& out_pn
   std::vector<std::vector<Image<Rgb8>>> rows;
   for (const auto& agent : agents) {
     std::vector<Image<Rgb8>> row = {read_png_rgb(dataset / agent["rgb"].get<std::string>())};
-    if (agent.contains("noise")) row.push_back(read_png_rgb(dataset / agent["noise"]["rgb"].get<std::string>()));
+    if (agent.contains("noise"))
+      row.push_back(read_png_rgb(dataset / agent["noise"]["rgb"].get<std::string>()));
     row.push_back(colorize_depth(read_npy_f32(dataset / agent["depth"].get<std::string>())));
     // The shapes case has no label images: its labels are a class per agent.
     if (agent.contains("labels"))
@@ -83,7 +86,8 @@ void write_preview(const fs::path& dataset, size_t frame, const fs::path& out_pn
   const int columns = static_cast<int>(rows.front().size());
   Image<Rgb8> sheet(columns * w, h * static_cast<int>(rows.size()));
   for (size_t r = 0; r < rows.size(); ++r)
-    for (int c = 0; c < columns; ++c) paste(sheet, rows[r][static_cast<size_t>(c)], c * w, static_cast<int>(r) * h);
+    for (int c = 0; c < columns; ++c)
+      paste(sheet, rows[r][static_cast<size_t>(c)], c * w, static_cast<int>(r) * h);
   write_file_atomic(out_png, encode_png(sheet));
 }
 
@@ -118,18 +122,20 @@ DatasetStats dataset_stats(const fs::path& dataset) {
         if (id < kNumClasses) ++counts[id];
     }
     const std::lock_guard lock(mutex);
-    for (int c = 0; c < kNumClasses; ++c) stats.class_pixels[static_cast<size_t>(c)] += counts[static_cast<size_t>(c)];
+    for (int c = 0; c < kNumClasses; ++c)
+      stats.class_pixels[static_cast<size_t>(c)] += counts[static_cast<size_t>(c)];
   });
   return stats;
 }
 
 std::string format_stats(const DatasetStats& stats) {
-  std::string out = fmt::format("case {}: {} frames x {} agents = {} agent-frames", stats.case_name, stats.frames,
-                                stats.agents, stats.frames * stats.agents);
+  std::string out = fmt::format("case {}: {} frames x {} agents = {} agent-frames", stats.case_name,
+                                stats.frames, stats.agents, stats.frames * stats.agents);
   out += stats.edges > 0 ? fmt::format(" on {} edges\n", stats.edges) : "\n";
-  for (const auto& [split, count] : stats.frames_per_split) out += fmt::format("  {:<6} {} frames\n", split, count);
-  out += fmt::format("noise root: {} degraded agent-frames, {} holding another agent's clean view\n", stats.degraded,
-                     stats.copies);
+  for (const auto& [split, count] : stats.frames_per_split)
+    out += fmt::format("  {:<6} {} frames\n", split, count);
+  out += fmt::format("noise root: {} degraded agent-frames, {} holding another agent's clean view\n",
+                     stats.degraded, stats.copies);
   for (const auto& [name, count] : stats.degradations) out += fmt::format("  {:<16} {}\n", name, count);
   if (!stats.agents_per_class.empty()) out += "agent-frames per class:\n";
   for (const auto& [name, count] : stats.agents_per_class) out += fmt::format("  {:<16} {}\n", name, count);

@@ -9,8 +9,8 @@ std::string DatasetLayout::airsim_root(Root root) const {
 }
 
 std::string DatasetLayout::airsim_file(const std::string& modality, const std::string& edge,
-                                       const std::string& camera, const std::string& frame, const std::string& ext,
-                                       Root root) const {
+                                       const std::string& camera, const std::string& frame,
+                                       const std::string& ext, Root root) const {
   return fmt::format("{}/{}/{}/{}/{}/{}.{}", airsim_root(root), modality, kWeather, edge, camera, frame, ext);
 }
 
@@ -18,8 +18,8 @@ std::string DatasetLayout::label_prefix(Root root) const {
   return fmt::format("{}/scene/{}", airsim_root(root), kWeather);
 }
 
-std::string DatasetLayout::native_file(const std::string& edge, const std::string& camera, const std::string& frame,
-                                       const std::string& name) {
+std::string DatasetLayout::native_file(const std::string& edge, const std::string& camera,
+                                       const std::string& frame, const std::string& name) {
   return fmt::format("native/{}/{}/{}_{}", edge, camera, frame, name);
 }
 

@@ -1,9 +1,5 @@
 #include "output_folder.hpp"
 
-#include "layout.hpp"
-#include "ranks.hpp"
-
-#include <nlohmann/json.hpp>
 #include <signal.h>
 #include <unistd.h>
 
@@ -12,8 +8,12 @@
 #include <cerrno>
 #include <charconv>
 #include <cstdlib>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <thread>
+
+#include "layout.hpp"
+#include "ranks.hpp"
 
 namespace mapsim {
 
@@ -52,7 +52,8 @@ void remove_stale_temporaries(const fs::path& out) {
   std::vector<fs::path> stale;
   for (const auto& entry : fs::recursive_directory_iterator(out)) {
     const auto owner = temporary_owner(entry.path().filename().string());
-    if (owner && entry.is_regular_file() && ::kill(*owner, 0) != 0 && errno == ESRCH) stale.push_back(entry.path());
+    if (owner && entry.is_regular_file() && ::kill(*owner, 0) != 0 && errno == ESRCH)
+      stale.push_back(entry.path());
   }
   for (const auto& path : stale) fs::remove(path);
 }
@@ -67,18 +68,23 @@ OutputState check_output(const fs::path& out, const std::string& meta_text, bool
   const fs::path meta_path = out / DatasetLayout::kMeta;
   if (!fs::exists(meta_path)) {
     if (force) return OutputState::kNew;
-    throw_error("{}: not empty and not a MAPSim dataset (no {}); give a new or empty folder, or --force to write "
-                "the dataset beside what is there", out.string(), DatasetLayout::kMeta);
+    throw_error(
+        "{}: not empty and not a MAPSim dataset (no {}); give a new or empty folder, or --force to write "
+        "the dataset beside what is there",
+        out.string(), DatasetLayout::kMeta);
   }
   const std::string existing = read_text(meta_path);
   if (existing == meta_text) return OutputState::kResume;
   nlohmann::json old_meta = nlohmann::json::parse(existing, nullptr, false);
   if (old_meta.is_discarded() || !old_meta.is_object() || old_meta.value("format", "") != kDatasetFormat)
-    throw_error("{}: not empty and its {} is not a MAPSim dataset's; give a new or empty folder (--force never "
-                "overwrites a file)", out.string(), DatasetLayout::kMeta);
-  throw_error("{}: holds a MAPSim dataset of another config ({} differs); give a new or empty folder, or the "
-              "same config to resume it",
-              out.string(), first_difference(old_meta, nlohmann::json::parse(meta_text), ""));
+    throw_error(
+        "{}: not empty and its {} is not a MAPSim dataset's; give a new or empty folder (--force never "
+        "overwrites a file)",
+        out.string(), DatasetLayout::kMeta);
+  throw_error(
+      "{}: holds a MAPSim dataset of another config ({} differs); give a new or empty folder, or the "
+      "same config to resume it",
+      out.string(), first_difference(old_meta, nlohmann::json::parse(meta_text), ""));
 }
 
 void write_or_die_for_test(const fs::path& path, std::span<const uint8_t> bytes) {
@@ -89,7 +95,8 @@ void write_or_die_for_test(const fs::path& path, std::span<const uint8_t> bytes)
   static std::atomic<long> writes{0};
   if (kill_at > 0 && ++writes >= kill_at) {
     const auto half = bytes.first(bytes.size() / 2);
-    write_file_atomic(path.parent_path() / fmt::format(".{}.{}.tmp", path.filename().string(), ::getpid()), half);
+    write_file_atomic(path.parent_path() / fmt::format(".{}.{}.tmp", path.filename().string(), ::getpid()),
+                      half);
     ::raise(SIGKILL);
   }
   write_file_atomic(path, bytes);
@@ -110,9 +117,10 @@ int worker_threads(int requested, const Ranks& ranks) {
 void throw_interrupted(const fs::path& out, size_t units) {
   size_t done = 0;
   for (size_t u = 0; u < units; ++u) done += fs::exists(out / DatasetLayout::unit_record(u));
-  throw Interrupted(fmt::format("interrupted: {} of {} frames are complete in {}; run the same command again to "
-                                "continue",
-                                done, units, out.string()));
+  throw Interrupted(
+      fmt::format("interrupted: {} of {} frames are complete in {}; run the same command again to "
+                  "continue",
+                  done, units, out.string()));
 }
 
 nlohmann::json rows(const Eigen::MatrixXd& m) {

@@ -1,16 +1,15 @@
 #pragma once
 // The output folder of `mapsim generate`, shared by every case: refusing a folder that holds something
 // else, resuming this very dataset, unit records, atomic writes with the resume tests' fault injection.
-#include "mapsim/common/interrupt.hpp"
-#include "mapsim/common/io.hpp"
-
 #include <Eigen/Core>
-#include <nlohmann/json.hpp>
-
 #include <cstddef>
+#include <nlohmann/json.hpp>
 #include <span>
 #include <string>
 #include <vector>
+
+#include "mapsim/common/interrupt.hpp"
+#include "mapsim/common/io.hpp"
 
 namespace mapsim {
 

@@ -1,12 +1,13 @@
 #include "mapsim/generator/overlap.hpp"
 
-#include "mapsim/common/error.hpp"
-
 #include <cmath>
+
+#include "mapsim/common/error.hpp"
 
 namespace mapsim {
 
-Eigen::MatrixXd view_overlap(const std::vector<Camera>& cameras, const std::vector<const Image<float>*>& depth_planar,
+Eigen::MatrixXd view_overlap(const std::vector<Camera>& cameras,
+                             const std::vector<const Image<float>*>& depth_planar,
                              double relative_tolerance) {
   MAPSIM_CHECK_EQ(cameras.size(), depth_planar.size());
   const int n = static_cast<int>(cameras.size());
@@ -37,14 +38,16 @@ Eigen::MatrixXd view_overlap(const std::vector<Camera>& cameras, const std::vect
           if (!(u_c >= 0 && v_c >= 0 && u_c < k.width && v_c < k.height)) continue;
           const int u = static_cast<int>(u_c), v = static_cast<int>(v_c);
           const float z_j = (*depth_planar[static_cast<size_t>(j)])(u, v);
-          if (std::isfinite(z_j) && std::abs(z_j - point_camera_j.z()) <= relative_tolerance * point_camera_j.z())
+          if (std::isfinite(z_j) &&
+              std::abs(z_j - point_camera_j.z()) <= relative_tolerance * point_camera_j.z())
             ++seen[static_cast<size_t>(j)];
         }
       }
     if (hits == 0) continue;
     overlap(i, i) = 1;
     for (int j = 0; j < n; ++j)
-      if (j != i) overlap(i, j) = static_cast<double>(seen[static_cast<size_t>(j)]) / static_cast<double>(hits);
+      if (j != i)
+        overlap(i, j) = static_cast<double>(seen[static_cast<size_t>(j)]) / static_cast<double>(hits);
   }
   return overlap;
 }
@@ -53,7 +56,8 @@ std::vector<int> best_supporters(const Eigen::MatrixXd& overlap) {
   std::vector<int> best(static_cast<size_t>(overlap.rows()), -1);
   for (int i = 0; i < overlap.rows(); ++i)
     for (int j = 0; j < overlap.cols(); ++j)
-      if (j != i && (best[static_cast<size_t>(i)] < 0 || overlap(i, j) > overlap(i, best[static_cast<size_t>(i)])))
+      if (j != i &&
+          (best[static_cast<size_t>(i)] < 0 || overlap(i, j) > overlap(i, best[static_cast<size_t>(i)])))
         best[static_cast<size_t>(i)] = j;
   return best;
 }

@@ -17,8 +17,13 @@ std::string clock_text(double seconds) {
 }  // namespace
 
 Progress::Progress(size_t total_units, size_t agents_per_unit, bool quiet, std::string label)
-    : total_(total_units), agents_(agents_per_unit), quiet_(quiet), terminal_(::isatty(STDERR_FILENO) == 1),
-      label_(std::move(label)), start_(std::chrono::steady_clock::now()), last_print_(start_) {}
+    : total_(total_units),
+      agents_(agents_per_unit),
+      quiet_(quiet),
+      terminal_(::isatty(STDERR_FILENO) == 1),
+      label_(std::move(label)),
+      start_(std::chrono::steady_clock::now()),
+      last_print_(start_) {}
 
 void Progress::advance() {
   ++done_;
@@ -38,10 +43,11 @@ void Progress::print(bool final) {
   if (quiet_) return;
   const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   const double fps = elapsed > 0 ? static_cast<double>(done_ * agents_) / elapsed : 0.0;
-  const double left = done_ > 0 ? elapsed * static_cast<double>(total_ - done_) / static_cast<double>(done_) : 0.0;
+  const double left =
+      done_ > 0 ? elapsed * static_cast<double>(total_ - done_) / static_cast<double>(done_) : 0.0;
   const double fraction = total_ > 0 ? static_cast<double>(done_) / static_cast<double>(total_) : 1.0;
-  const std::string figures = fmt::format("{}/{} frames, {:.1f} agent-frames/s, {} left", done_, total_, fps,
-                                          clock_text(left));
+  const std::string figures =
+      fmt::format("{}/{} frames, {:.1f} agent-frames/s, {} left", done_, total_, fps, clock_text(left));
   if (terminal_) {
     constexpr int kWidth = 30;
     const int filled = static_cast<int>(fraction * kWidth);

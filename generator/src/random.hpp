@@ -8,7 +8,9 @@
 namespace mapsim {
 
 // Uniform in (0, 1) from the top 53 bits; never 0, so Box-Muller's log() stays finite.
-inline double uniform_open01(std::mt19937_64& rng) { return (static_cast<double>(rng() >> 11) + 0.5) * 0x1.0p-53; }
+inline double uniform_open01(std::mt19937_64& rng) {
+  return (static_cast<double>(rng() >> 11) + 0.5) * 0x1.0p-53;
+}
 
 // Uniform in [0, n): draws below 2^64 mod n are rejected so that every residue is equally likely.
 inline uint64_t uniform_below(std::mt19937_64& rng, uint64_t n) {

@@ -49,7 +49,8 @@ class EmbreeRenderer final : public Renderer {
  public:
   explicit EmbreeRenderer(const Scene& scene) : scene_(scene) {
     device_ = rtcNewDevice(nullptr);
-    if (!device_) throw_error("embree: cannot create a device (error {})", static_cast<int>(rtcGetDeviceError(nullptr)));
+    if (!device_)
+      throw_error("embree: cannot create a device (error {})", static_cast<int>(rtcGetDeviceError(nullptr)));
     rtc_scene_ = rtcNewScene(device_);
     rtcSetSceneBuildQuality(rtc_scene_, RTC_BUILD_QUALITY_HIGH);
     objects_.reserve(scene.meshes.size());
@@ -79,10 +80,11 @@ class EmbreeRenderer final : public Renderer {
     const int tiles_x = (width + kTileSide - 1) / kTileSide, tiles_y = (height + kTileSide - 1) / kTileSide;
     tbb::task_arena arena(options.threads > 0 ? options.threads : tbb::task_arena::automatic);
     arena.execute([&] {
-      tbb::parallel_for(tbb::blocked_range<int>(0, tiles_x * tiles_y), [&](const tbb::blocked_range<int>& range) {
-        for (int tile = range.begin(); tile != range.end(); ++tile)
-          render_tile(camera, options, (tile % tiles_x) * kTileSide, (tile / tiles_x) * kTileSide, out);
-      });
+      tbb::parallel_for(
+          tbb::blocked_range<int>(0, tiles_x * tiles_y), [&](const tbb::blocked_range<int>& range) {
+            for (int tile = range.begin(); tile != range.end(); ++tile)
+              render_tile(camera, options, (tile % tiles_x) * kTileSide, (tile / tiles_x) * kTileSide, out);
+          });
     });
     return out;
   }
@@ -90,12 +92,12 @@ class EmbreeRenderer final : public Renderer {
  private:
   void add_mesh(const TriangleMesh& mesh, unsigned id) {
     RTCGeometry geometry = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_TRIANGLE);
-    auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
-                                                                 3 * sizeof(float), mesh.positions.size()));
+    auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(
+        geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), mesh.positions.size()));
     for (size_t i = 0; i < mesh.positions.size(); ++i)
       for (int k = 0; k < 3; ++k) vertices[3 * i + k] = mesh.positions[i][k];
-    auto* indices = static_cast<unsigned*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
-                                                                   3 * sizeof(unsigned), mesh.triangles.size()));
+    auto* indices = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
+        geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), mesh.triangles.size()));
     for (size_t t = 0; t < mesh.triangles.size(); ++t)
       for (int k = 0; k < 3; ++k) indices[3 * t + k] = mesh.triangles[t][k];
     rtcCommitGeometry(geometry);
@@ -188,7 +190,8 @@ class EmbreeRenderer final : public Renderer {
   }
 
   // Linear radiance of every ray of the packet: Lambert under the sun with hard shadows, plus sky light.
-  void shade_block(const Vec3f& origin, const PacketHits& hits, const RenderOptions& options, Vec3f* radiance) const {
+  void shade_block(const Vec3f& origin, const PacketHits& hits, const RenderOptions& options,
+                   Vec3f* radiance) const {
     const Vec3f& to_sun = scene_.sun.direction_to_sun;
     alignas(64) int shadow_valid[kPacket];
     alignas(64) RTCRay16 shadow;
@@ -236,12 +239,14 @@ class EmbreeRenderer final : public Renderer {
       }
       // rtcOccluded16 sets tfar to -inf for rays that hit something.
       const bool lit = options.shadows ? (shadow_valid[i] && shadow.tfar[i] >= 0.0f) : cos_sun[i] > 0.0f;
-      const Vec3f irradiance = (lit ? cos_sun[i] : 0.0f) * sun + shading::sky_irradiance(scene_.sky, hits.normal[i]);
+      const Vec3f irradiance =
+          (lit ? cos_sun[i] : 0.0f) * sun + shading::sky_irradiance(scene_.sky, hits.normal[i]);
       radiance[i] = albedo_at(hits, i).cwiseProduct(irradiance);
     }
   }
 
-  void render_tile(const Camera& camera, const RenderOptions& options, int tile_x, int tile_y, RenderOutput& out) const {
+  void render_tile(const Camera& camera, const RenderOptions& options, int tile_x, int tile_y,
+                   RenderOutput& out) const {
     const Vec3f origin = camera.world_from_camera.translation().cast<float>();
     const int width = camera.intrinsics.width, height = camera.intrinsics.height;
     const int n = options.supersampling;
@@ -290,6 +295,8 @@ class EmbreeRenderer final : public Renderer {
 
 }  // namespace
 
-std::unique_ptr<Renderer> make_embree_renderer(const Scene& scene) { return std::make_unique<EmbreeRenderer>(scene); }
+std::unique_ptr<Renderer> make_embree_renderer(const Scene& scene) {
+  return std::make_unique<EmbreeRenderer>(scene);
+}
 
 }  // namespace mapsim

@@ -49,14 +49,16 @@ void write_glb(const std::filesystem::path& path, const Scene& scene) {
 
   std::map<const Image<Rgb8>*, int> texture_index;
   for (const Material& material : scene.materials) {
-    nlohmann::json pbr = {{"baseColorFactor", {material.albedo.x(), material.albedo.y(), material.albedo.z(), 1.0}},
-                          {"metallicFactor", 0.0},
-                          {"roughnessFactor", 1.0}};
+    nlohmann::json pbr = {
+        {"baseColorFactor", {material.albedo.x(), material.albedo.y(), material.albedo.z(), 1.0}},
+        {"metallicFactor", 0.0},
+        {"roughnessFactor", 1.0}};
     if (material.texture) {
       auto [it, added] = texture_index.try_emplace(material.texture.get(), static_cast<int>(textures.size()));
       if (added) {
         const auto png = encode_png(*material.texture);
-        images.push_back({{"bufferView", bin.add_view(png.data(), png.size(), 0, views)}, {"mimeType", "image/png"}});
+        images.push_back(
+            {{"bufferView", bin.add_view(png.data(), png.size(), 0, views)}, {"mimeType", "image/png"}});
         textures.push_back({{"source", images.size() - 1}, {"sampler", 0}});
       }
       pbr["baseColorTexture"] = {{"index", it->second}};
@@ -77,12 +79,13 @@ void write_glb(const std::filesystem::path& path, const Scene& scene) {
       hi = hi.cwiseMax(q);
     }
     if (part.positions.empty()) continue;
-    accessors.push_back({{"bufferView", bin.add_view(positions.data(), 4 * positions.size(), kArrayBuffer, views)},
-                         {"componentType", kFloat},
-                         {"count", part.positions.size()},
-                         {"type", "VEC3"},
-                         {"min", {lo.x(), lo.y(), lo.z()}},
-                         {"max", {hi.x(), hi.y(), hi.z()}}});
+    accessors.push_back(
+        {{"bufferView", bin.add_view(positions.data(), 4 * positions.size(), kArrayBuffer, views)},
+         {"componentType", kFloat},
+         {"count", part.positions.size()},
+         {"type", "VEC3"},
+         {"min", {lo.x(), lo.y(), lo.z()}},
+         {"max", {hi.x(), hi.y(), hi.z()}}});
     nlohmann::json attributes = {{"POSITION", accessors.size() - 1}};
     if (!part.uvs.empty()) {
       std::vector<float> uvs;
@@ -97,14 +100,18 @@ void write_glb(const std::filesystem::path& path, const Scene& scene) {
     for (size_t t = 0; t < part.triangles.size(); ++t)
       for (int k = 0; k < 3; ++k) by_class[part.triangle_classes[t]].push_back(part.triangles[t][k]);
     for (const auto& [cls, indices] : by_class) {
-      accessors.push_back({{"bufferView", bin.add_view(indices.data(), 4 * indices.size(), kElementArrayBuffer, views)},
-                           {"componentType", kUnsignedInt},
-                           {"count", indices.size()},
-                           {"type", "SCALAR"}});
+      accessors.push_back(
+          {{"bufferView", bin.add_view(indices.data(), 4 * indices.size(), kElementArrayBuffer, views)},
+           {"componentType", kUnsignedInt},
+           {"count", indices.size()},
+           {"type", "SCALAR"}});
       const std::string name = labelled_mesh_name(part.instance_id, cls);
       meshes.push_back({{"name", name},
-                        {"primitives", {{{"attributes", attributes}, {"indices", accessors.size() - 1},
-                                         {"material", part.material}, {"mode", 4}}}}});
+                        {"primitives",
+                         {{{"attributes", attributes},
+                           {"indices", accessors.size() - 1},
+                           {"material", part.material},
+                           {"mode", 4}}}}});
       nodes.push_back({{"name", name}, {"mesh", meshes.size() - 1}});
       children_of[part.instance_id].push_back(static_cast<int>(nodes.size() - 1));
     }

@@ -335,9 +335,10 @@ void load_mesh_file(const fs::path& path, const MeshLoadOptions& options, Scene&
       }
       mesh.material = materials.index(ai_mesh.mMaterialIndex);
       const Material& material = materials[mesh.material];
-      mesh.triangle_classes.assign(mesh.triangles.size(),
-                                   class_of(options, node_name, name, material.name,
-                                            mesh_label.class_id >= 0 ? mesh_label.class_id : node_label.class_id));
+      mesh.triangle_classes.assign(
+          mesh.triangles.size(),
+          class_of(options, node_name, name, material.name,
+                   mesh_label.class_id >= 0 ? mesh_label.class_id : node_label.class_id));
       mesh.positions.reserve(ai_mesh.mNumVertices);
       for (unsigned v = 0; v < ai_mesh.mNumVertices; ++v) {
         const aiVector3D& p = ai_mesh.mVertices[v];

@@ -1,14 +1,14 @@
 #include "mapsim/renderer/mesh_writer.hpp"
 
 #include <assimp/BlobIOSystem.h>
-#include <assimp/Exporter.hpp>
 #include <assimp/scene.h>
 #include <fmt/format.h>
 
+#include <assimp/Exporter.hpp>
 #include <map>
 
-#include "mapsim/common/error.hpp"
 #include "glb_writer.hpp"
+#include "mapsim/common/error.hpp"
 #include "mapsim/common/io.hpp"
 
 namespace mapsim {
@@ -30,7 +30,8 @@ std::string labelled_mesh_name(uint16_t instance, uint8_t class_id) {
 void write_scene_mesh(const std::filesystem::path& path, const Scene& scene) {
   if (path.extension() == ".glb") return write_glb(path, scene);
   const char* format = assimp_format(path.extension().string());
-  if (!format) throw_error("{}: unknown mesh format (use .glb or .obj; PLY and STL cannot carry labels)", path.string());
+  if (!format)
+    throw_error("{}: unknown mesh format (use .glb or .obj; PLY and STL cannot carry labels)", path.string());
 
   // Group the triangles: object -> (material, class) -> triangles of that part.
   struct Key {

@@ -1,15 +1,15 @@
 #include "mapsim/renderer/render_folder.hpp"
 
-#include "mapsim/common/io.hpp"
-#include "mapsim/common/json.hpp"
-#include "mapsim/common/labels.hpp"
-
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <nlohmann/json.hpp>
+
+#include "mapsim/common/io.hpp"
+#include "mapsim/common/json.hpp"
+#include "mapsim/common/labels.hpp"
 
 namespace mapsim {
 
@@ -21,8 +21,12 @@ nlohmann::json camera_json(const Camera& camera) {
   nlohmann::json k = nlohmann::json::array(), pose = nlohmann::json::array();
   for (int r = 0; r < 3; ++r) k.push_back({K(r, 0), K(r, 1), K(r, 2)});
   for (int r = 0; r < 4; ++r)
-    pose.push_back({world_from_camera(r, 0), world_from_camera(r, 1), world_from_camera(r, 2), world_from_camera(r, 3)});
-  return {{"width", camera.intrinsics.width}, {"height", camera.intrinsics.height}, {"K", k}, {"world_from_camera", pose}};
+    pose.push_back(
+        {world_from_camera(r, 0), world_from_camera(r, 1), world_from_camera(r, 2), world_from_camera(r, 3)});
+  return {{"width", camera.intrinsics.width},
+          {"height", camera.intrinsics.height},
+          {"K", k},
+          {"world_from_camera", pose}};
 }
 
 Camera camera_from_json(const fs::path& path) {
@@ -52,7 +56,8 @@ Camera camera_from_json(const fs::path& path) {
 
 double percentile(std::vector<float>& values, double fraction) {
   if (values.empty()) return 0.0;
-  const size_t k = std::min(values.size() - 1, static_cast<size_t>(fraction * static_cast<double>(values.size())));
+  const size_t k =
+      std::min(values.size() - 1, static_cast<size_t>(fraction * static_cast<double>(values.size())));
   std::nth_element(values.begin(), values.begin() + static_cast<long>(k), values.end());
   return values[k];
 }
@@ -68,7 +73,8 @@ void write_render_folder(const fs::path& dir, const Camera& camera, const Render
   files.emplace_back("instances.png", encode_png(output.instances));
   files.emplace_back("labels_color.png", encode_png(colorize_labels(output.labels)));
   if (!output.normals.empty()) {
-    const size_t shape[] = {static_cast<size_t>(output.normals.height()), static_cast<size_t>(output.normals.width()), 3};
+    const size_t shape[] = {static_cast<size_t>(output.normals.height()),
+                            static_cast<size_t>(output.normals.width()), 3};
     files.emplace_back("normals.npy", encode_npy(output.normals.data()->data(), shape));
   }
   const std::string camera_text = camera_json(camera).dump(2) + "\n";
@@ -96,7 +102,8 @@ RenderFolder read_render_folder(const fs::path& dir) {
   folder.instances = read_png_u16(dir / "instances.png");
   const int w = folder.camera.intrinsics.width, h = folder.camera.intrinsics.height;
   const auto check_size = [&](const char* name, int iw, int ih) {
-    if (iw != w || ih != h) throw_error("{}: {} is {}x{}, camera.json says {}x{}", dir.string(), name, iw, ih, w, h);
+    if (iw != w || ih != h)
+      throw_error("{}: {} is {}x{}, camera.json says {}x{}", dir.string(), name, iw, ih, w, h);
   };
   if (!folder.rgb.empty()) check_size("rgb.png", folder.rgb.width(), folder.rgb.height());
   check_size("depth.npy", folder.depth_planar.width(), folder.depth_planar.height());
@@ -105,11 +112,12 @@ RenderFolder read_render_folder(const fs::path& dir) {
   return folder;
 }
 
-CompareResult compare_render_folders(const fs::path& a_dir, const fs::path& b_dir, const CompareTolerances& tol) {
+CompareResult compare_render_folders(const fs::path& a_dir, const fs::path& b_dir,
+                                     const CompareTolerances& tol) {
   const RenderFolder a = read_render_folder(a_dir), b = read_render_folder(b_dir);
   if (a.labels.width() != b.labels.width() || a.labels.height() != b.labels.height())
-    throw_error("{} is {}x{} but {} is {}x{}", a_dir.string(), a.labels.width(), a.labels.height(), b_dir.string(),
-                b.labels.width(), b.labels.height());
+    throw_error("{} is {}x{} but {} is {}x{}", a_dir.string(), a.labels.width(), a.labels.height(),
+                b_dir.string(), b.labels.width(), b.labels.height());
   CompareResult r;
   const size_t n = a.labels.size();
   size_t same_label = 0, same_instance = 0, same_hit = 0;
@@ -150,9 +158,10 @@ CompareResult compare_render_folders(const fs::path& a_dir, const fs::path& b_di
       "instance agreement: {:.5f}\n"
       "hit agreement: {:.5f}\n"
       "depth error p99: {:.6f} m (max {:.6f} m) {}, median {:.6f} m\n",
-      have_rgb ? fmt::format("{:.2f} dB", r.psnr_db) : std::string("n/a (no rgb.png in one folder)"), tol.min_psnr_db,
-      verdict(rgb_ok), r.label_agreement, tol.min_label_agreement, verdict(labels_ok), r.instance_agreement,
-      r.hit_agreement, r.depth_error_p99_m, tol.max_depth_error_m, verdict(depth_ok), r.depth_error_median_m);
+      have_rgb ? fmt::format("{:.2f} dB", r.psnr_db) : std::string("n/a (no rgb.png in one folder)"),
+      tol.min_psnr_db, verdict(rgb_ok), r.label_agreement, tol.min_label_agreement, verdict(labels_ok),
+      r.instance_agreement, r.hit_agreement, r.depth_error_p99_m, tol.max_depth_error_m, verdict(depth_ok),
+      r.depth_error_median_m);
   return r;
 }
 

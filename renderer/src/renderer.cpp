@@ -1,9 +1,9 @@
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
 #include "mapsim/common/error.hpp"
 #include "mapsim/renderer/render.hpp"
 #include "registry.hpp"
-
-#include <fmt/format.h>
-#include <fmt/ranges.h>
 
 namespace mapsim {
 

@@ -1,8 +1,8 @@
 #include "mapsim/renderer/scene.hpp"
 
-#include "mapsim/common/error.hpp"
-
 #include <algorithm>
+
+#include "mapsim/common/error.hpp"
 
 namespace mapsim {
 
@@ -24,7 +24,8 @@ void Scene::validate() const {
     const std::string& name = mesh.name;
     if (mesh.instance_id == 0) throw_error("mesh '{}': instance id 0 is reserved for no hit", name);
     if (mesh.material >= materials.size())
-      throw_error("mesh '{}': material {} does not exist ({} materials)", name, mesh.material, materials.size());
+      throw_error("mesh '{}': material {} does not exist ({} materials)", name, mesh.material,
+                  materials.size());
     if (mesh.triangle_classes.size() != mesh.triangles.size())
       throw_error("mesh '{}': {} class ids for {} triangles", name, mesh.triangle_classes.size(),
                   mesh.triangles.size());

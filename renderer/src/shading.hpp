@@ -1,11 +1,11 @@
 #pragma once
 // Colour helpers shared by the backends (private to renderer/).
-#include "mapsim/common/image.hpp"
-#include "mapsim/renderer/scene.hpp"
-
 #include <algorithm>
 #include <array>
 #include <cmath>
+
+#include "mapsim/common/image.hpp"
+#include "mapsim/renderer/scene.hpp"
 
 namespace mapsim::shading {
 

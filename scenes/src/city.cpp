@@ -37,10 +37,11 @@ double point_segment_distance(const Vec2d& p, const Vec2d& a, const Vec2d& b) {
 double cross(const Vec2d& a, const Vec2d& b) { return a.x() * b.y() - a.y() * b.x(); }
 
 double segment_segment_distance(const Vec2d& a, const Vec2d& b, const Vec2d& c, const Vec2d& d) {
-  const double d1 = cross(b - a, c - a), d2 = cross(b - a, d - a), d3 = cross(d - c, a - c), d4 = cross(d - c, b - c);
+  const double d1 = cross(b - a, c - a), d2 = cross(b - a, d - a), d3 = cross(d - c, a - c),
+               d4 = cross(d - c, b - c);
   if (((d1 > 0) != (d2 > 0)) && ((d3 > 0) != (d4 > 0))) return 0.0;
-  return std::min({point_segment_distance(a, c, d), point_segment_distance(b, c, d), point_segment_distance(c, a, b),
-                   point_segment_distance(d, a, b)});
+  return std::min({point_segment_distance(a, c, d), point_segment_distance(b, c, d),
+                   point_segment_distance(c, a, b), point_segment_distance(d, a, b)});
 }
 
 // An oriented rectangle: centre, unit axis u (v = u turned left), half extents along u and v.
@@ -131,7 +132,8 @@ uint32_t add_uv_vertex(TriangleMesh& m, const Vec3f& p, const Vec2f& uv) {
   return static_cast<uint32_t>(m.positions.size() - 1);
 }
 
-void add_uv_quad(TriangleMesh& m, const std::array<Vec3f, 4>& p, const std::array<Vec2f, 4>& uv, uint8_t cls) {
+void add_uv_quad(TriangleMesh& m, const std::array<Vec3f, 4>& p, const std::array<Vec2f, 4>& uv,
+                 uint8_t cls) {
   uint32_t i[4];
   for (int k = 0; k < 4; ++k) i[k] = add_uv_vertex(m, p[k], uv[k]);
   add_triangle(m, i[0], i[1], i[2], cls);
@@ -148,12 +150,14 @@ void add_prism(TriangleMesh& m, const Rect& r, float z0, float z1, float tile_u,
     const Vec2d a = c[i], b = c[(i + 1) % 4];
     const float len = static_cast<float>((b - a).norm());
     const float u0 = along / tile_u, u1 = (along + len) / tile_u;
-    add_uv_quad(m, {lift(a, z0), lift(b, z0), lift(b, z1), lift(a, z1)},
-                {Vec2f(u0, z0 / tile_v), Vec2f(u1, z0 / tile_v), Vec2f(u1, z1 / tile_v), Vec2f(u0, z1 / tile_v)}, cls);
+    add_uv_quad(
+        m, {lift(a, z0), lift(b, z0), lift(b, z1), lift(a, z1)},
+        {Vec2f(u0, z0 / tile_v), Vec2f(u1, z0 / tile_v), Vec2f(u1, z1 / tile_v), Vec2f(u0, z1 / tile_v)},
+        cls);
     along += len;
   }
-  add_uv_quad(m, {lift(c[0], z1), lift(c[1], z1), lift(c[2], z1), lift(c[3], z1)}, {roof_uv, roof_uv, roof_uv, roof_uv},
-              cls);
+  add_uv_quad(m, {lift(c[0], z1), lift(c[1], z1), lift(c[2], z1), lift(c[3], z1)},
+              {roof_uv, roof_uv, roof_uv, roof_uv}, cls);
 }
 
 // A flat horizontal rectangle at height z, texture repeating every `tile` metres (world-aligned).
@@ -180,7 +184,8 @@ void add_gable_roof(TriangleMesh& m, const Rect& r, float z0, float rise, uint8_
               {Vec2f(0, 0), Vec2f(len, 0), Vec2f(len, slope), Vec2f(0, slope)}, cls);
   // Gable ends.
   for (const auto& [a, b, top] : {std::tuple{c[1], c[2], ridge_b}, std::tuple{c[3], c[0], ridge_a}}) {
-    const uint32_t i0 = add_uv_vertex(m, lift(a, z0), Vec2f(0, 0)), i1 = add_uv_vertex(m, lift(b, z0), Vec2f(1, 0)),
+    const uint32_t i0 = add_uv_vertex(m, lift(a, z0), Vec2f(0, 0)),
+                   i1 = add_uv_vertex(m, lift(b, z0), Vec2f(1, 0)),
                    i2 = add_uv_vertex(m, lift(top, z0 + rise), Vec2f(0.5f, 1));
     add_triangle(m, i0, i1, i2, cls);
   }
@@ -191,7 +196,11 @@ void add_gable_roof(TriangleMesh& m, const Rect& r, float z0, float rise, uint8_
 class CityBuilder {
  public:
   CityBuilder(Scene& scene, const RoadGraph& graph, const CityOptions& options)
-      : scene_(scene), graph_(graph), o_(options), rng_(options.seed), next_instance_(scene.next_instance_id()) {
+      : scene_(scene),
+        graph_(graph),
+        o_(options),
+        rng_(options.seed),
+        next_instance_(scene.next_instance_id()) {
     asphalt_ = textures::noise(rng_, 0.12f);
     grass_ = textures::noise(rng_, 0.25f);
     paving_ = textures::paving(rng_);
@@ -231,7 +240,8 @@ class CityBuilder {
   }
 
   uint16_t new_instance() {
-    if (next_instance_ == UINT16_MAX) throw_error("city: more than {} objects (instance ids are 16-bit)", UINT16_MAX - 1);
+    if (next_instance_ == UINT16_MAX)
+      throw_error("city: more than {} objects (instance ids are 16-bit)", UINT16_MAX - 1);
     return next_instance_++;
   }
 
@@ -252,12 +262,14 @@ class CityBuilder {
   // Distance from a footprint to the nearest road corridor edge (kerb), over every edge of the graph.
   double clearance(const Rect& r) const {
     double best = INFINITY;
-    for (const auto& f : graph_.edges) best = std::min(best, rect_segment_distance(r, f.from, f.to) - half_road(f));
+    for (const auto& f : graph_.edges)
+      best = std::min(best, rect_segment_distance(r, f.from, f.to) - half_road(f));
     return best;
   }
   double clearance(const Vec2d& p) const {
     double best = INFINITY;
-    for (const auto& f : graph_.edges) best = std::min(best, point_segment_distance(p, f.from, f.to) - half_road(f));
+    for (const auto& f : graph_.edges)
+      best = std::min(best, point_segment_distance(p, f.from, f.to) - half_road(f));
     return best;
   }
 
@@ -266,8 +278,10 @@ class CityBuilder {
     for (const auto& e : graph_.edges)
       for (const auto& p : {e.from, e.to}) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
     const Vec2d margin(250, 250);
-    const Rect ground{0.5 * (lo + hi), Vec2d(1, 0), 0.5 * (hi - lo).x() + margin.x(), 0.5 * (hi - lo).y() + margin.y()};
-    add_flat(part(new_instance(), "ground", Vec3f(0.28f, 0.25f, 0.2f), grass_), ground, -0.02f, 11.0f, kUnlabeled);
+    const Rect ground{0.5 * (lo + hi), Vec2d(1, 0), 0.5 * (hi - lo).x() + margin.x(),
+                      0.5 * (hi - lo).y() + margin.y()};
+    add_flat(part(new_instance(), "ground", Vec3f(0.28f, 0.25f, 0.2f), grass_), ground, -0.02f, 11.0f,
+             kUnlabeled);
   }
 
   void add_road(const RoadEdge& e) {
@@ -283,7 +297,9 @@ class CityBuilder {
       add_flat(paint, Rect{e.from + (t + 1.5) * d, d, 1.5, 0.08}, 0.02f, 1.0f, kRoad);
     if (e.length_m > 2 * trim)
       for (const int s : {-1, 1})
-        add_flat(paint, Rect{0.5 * (e.from + e.to) + s * (hw - 0.4) * Vec2d(-d.y(), d.x()), d, 0.5 * e.length_m - trim, 0.07},
+        add_flat(paint,
+                 Rect{0.5 * (e.from + e.to) + s * (hw - 0.4) * Vec2d(-d.y(), d.x()), d,
+                      0.5 * e.length_m - trim, 0.07},
                  0.02f, 1.0f, kRoad);
   }
 
@@ -299,7 +315,8 @@ class CityBuilder {
       const Vec2d q = p + (radius + 0.5) * Vec2d(std::cos(a), std::sin(a));
       add_uv_vertex(m, lift(q, 0.01f), (q / 7.0).cast<float>());
     }
-    for (int k = 0; k < kSides; ++k) add_triangle(m, centre, centre + 1 + k, centre + 1 + (k + 1) % kSides, kRoad);
+    for (int k = 0; k < kSides; ++k)
+      add_triangle(m, centre, centre + 1 + k, centre + 1 + (k + 1) % kSides, kRoad);
     add_traffic_lights(p, radius);
   }
 
@@ -316,8 +333,8 @@ class CityBuilder {
       TriangleMesh& m = part(id, "traffic_light", Vec3f(0.15f, 0.15f, 0.15f));
       add_cylinder(m, lift(base, kKerb), 0.1f, 5.0f, kPole, 8 * o_.detail);
       const Vec2d head = base - 0.4 * right;
-      add_box(m, lift(head, 0.0f) + Vec3f(-0.2f, -0.2f, 4.2f), lift(head, 0.0f) + Vec3f(0.2f, 0.2f, 5.2f), kPole,
-              static_cast<float>(std::atan2(away.y(), away.x())));
+      add_box(m, lift(head, 0.0f) + Vec3f(-0.2f, -0.2f, 4.2f), lift(head, 0.0f) + Vec3f(0.2f, 0.2f, 5.2f),
+              kPole, static_cast<float>(std::atan2(away.y(), away.x())));
       ++stats_.poles;
     }
   }
@@ -329,7 +346,8 @@ class CityBuilder {
     const auto free_at = [&](double t) {
       const Vec2d q = e.from + t * d + (hw + 0.5 * sw) * n;
       for (const auto& f : graph_.edges)
-        if (f.index != e.index && point_segment_distance(q, f.from, f.to) < half_road(f) + 0.5 * sw) return false;
+        if (f.index != e.index && point_segment_distance(q, f.from, f.to) < half_road(f) + 0.5 * sw)
+          return false;
       return true;
     };
     double run_start = -1;
@@ -367,14 +385,19 @@ class CityBuilder {
       while (t < e.length_m) {
         const double frontage = uniform_d(style.frontage_lo, style.frontage_hi);
         const double depth = uniform_d(style.depth_lo, style.depth_hi);
-        const Rect lot{e.from + (t + 0.5 * frontage) * d + (offset + 0.5 * depth) * n, d, 0.5 * frontage, 0.5 * depth};
+        const Rect lot{e.from + (t + 0.5 * frontage) * d + (offset + 0.5 * depth) * n, d, 0.5 * frontage,
+                       0.5 * depth};
         t += frontage + uniform_d(2.0, 6.0);
         if (clearance(lot) < sw + 0.25 || lots_.overlaps(lot)) continue;
         lots_.add(lot);
-        if (e.region == Region::kSuburban) add_house(lot, n);
-        else if (chance(o_.park_fraction)) add_park(lot);
-        else if (e.region == Region::kSkyscraper) add_tower(lot);
-        else add_shop_block(lot);
+        if (e.region == Region::kSuburban)
+          add_house(lot, n);
+        else if (chance(o_.park_fraction))
+          add_park(lot);
+        else if (e.region == Region::kSkyscraper)
+          add_tower(lot);
+        else
+          add_shop_block(lot);
       }
     }
   }
@@ -417,7 +440,8 @@ class CityBuilder {
     TriangleMesh& awning = part(id, "awning", vary(Vec3f(0.5f, 0.15f, 0.1f), 0.3f));
     const Rect a = body.shrunk(-1.2, -1.2);
     add_box(awning, lift(a.centre, 3.6f) - Vec3f(float(a.half_u), float(a.half_v), 0),
-            lift(a.centre, 3.6f) + Vec3f(float(a.half_u), float(a.half_v), 0.25f), kBuilding, static_cast<float>(a.yaw()));
+            lift(a.centre, 3.6f) + Vec3f(float(a.half_u), float(a.half_v), 0.25f), kBuilding,
+            static_cast<float>(a.yaw()));
     ++stats_.buildings;
   }
 
@@ -434,12 +458,13 @@ class CityBuilder {
     const float top = 3.0f * float(storeys);
     const auto& facade = facades_[integer(0, static_cast<int>(facades_.size()) - 1)];
     add_prism(part(id, "house", Vec3f::Ones(), facade), body, 0.0f, top, 4 * 2.8f, 4 * 3.0f, kBuilding);
-    add_gable_roof(part(id, "house_roof", vary(Vec3f(0.4f, 0.15f, 0.1f), 0.12f), roof_), body.shrunk(-0.4, -0.4), top,
-                   uniform(1.8f, 3.5f), kBuilding);
+    add_gable_roof(part(id, "house_roof", vary(Vec3f(0.4f, 0.15f, 0.1f), 0.12f), roof_),
+                   body.shrunk(-0.4, -0.4), top, uniform(1.8f, 3.5f), kBuilding);
     ++stats_.buildings;
     const int trees = integer(1, 3);
     for (int k = 0; k < trees; ++k) {
-      const Vec2d at = lot.centre + uniform_d(-0.7, 0.7) * lot.half_u * lot.u + uniform_d(0.35, 0.8) * lot.half_v * away_from_road;
+      const Vec2d at = lot.centre + uniform_d(-0.7, 0.7) * lot.half_u * lot.u +
+                       uniform_d(0.35, 0.8) * lot.half_v * away_from_road;
       add_tree(at, 0.03f);
     }
     if (chance(0.5)) {  // a hedge along the back of the garden
@@ -458,14 +483,17 @@ class CityBuilder {
   }
 
   void add_park(const Rect& lot) {
-    add_flat(part(new_instance(), "park_lawn", vary(Vec3f(0.16f, 0.3f, 0.09f), 0.04f), grass_), lot, 0.03f, 5.0f,
-             kVegetation);
+    add_flat(part(new_instance(), "park_lawn", vary(Vec3f(0.16f, 0.3f, 0.09f), 0.04f), grass_), lot, 0.03f,
+             5.0f, kVegetation);
     const int trees = static_cast<int>(lot.half_u * lot.half_v / 40.0) + 1;
     for (int k = 0; k < trees; ++k)
-      add_tree(lot.centre + uniform_d(-0.8, 0.8) * lot.half_u * lot.u + uniform_d(-0.8, 0.8) * lot.half_v * lot.v(), 0.03f);
+      add_tree(lot.centre + uniform_d(-0.8, 0.8) * lot.half_u * lot.u +
+                   uniform_d(-0.8, 0.8) * lot.half_v * lot.v(),
+               0.03f);
     const Vec2d bench = lot.centre + 0.3 * lot.half_u * lot.u;
-    add_box(part(new_instance(), "bench", Vec3f(0.35f, 0.22f, 0.12f)), lift(bench, 0.0f) - Vec3f(0.9f, 0.25f, 0),
-            lift(bench, 0.0f) + Vec3f(0.9f, 0.25f, 0.5f), kUnlabeled, static_cast<float>(lot.yaw()));
+    add_box(part(new_instance(), "bench", Vec3f(0.35f, 0.22f, 0.12f)),
+            lift(bench, 0.0f) - Vec3f(0.9f, 0.25f, 0), lift(bench, 0.0f) + Vec3f(0.9f, 0.25f, 0.5f),
+            kUnlabeled, static_cast<float>(lot.yaw()));
   }
 
   void add_tree(const Vec2d& at, float ground) {
@@ -477,7 +505,8 @@ class CityBuilder {
     if (chance(0.3))  // a conifer
       add_cone(leaves, lift(at, ground + 0.4f * height), crown, 0.7f * height, kVegetation, 10 * o_.detail);
     else
-      add_sphere(leaves, lift(at, ground + height - crown), crown, kVegetation, 6 * o_.detail, 10 * o_.detail);
+      add_sphere(leaves, lift(at, ground + height - crown), crown, kVegetation, 6 * o_.detail,
+                 10 * o_.detail);
     ++stats_.trees;
   }
 
@@ -492,13 +521,14 @@ class CityBuilder {
       const Vec3f leg = base + lift(0.11 * k * side, 0.0f);
       add_box(body, leg - Vec3f(0.07f, 0.07f, 0) * s, leg + Vec3f(0.07f, 0.07f, 0.85f * s), kPerson, yaw);
     }
-    add_box(body, base - Vec3f(0.14f, 0.22f, -0.85f) * s, base + Vec3f(0.14f, 0.22f, 1.45f) * s, kPerson, yaw);
+    add_box(body, base - Vec3f(0.14f, 0.22f, -0.85f) * s, base + Vec3f(0.14f, 0.22f, 1.45f) * s, kPerson,
+            yaw);
     for (const int k : {-1, 1}) {  // arms
       const Vec3f arm = base + lift(0.29 * s * k * side, 0.0f);
       add_box(body, arm - Vec3f(0.05f, 0.05f, -0.8f) * s, arm + Vec3f(0.05f, 0.05f, 1.42f) * s, kPerson, yaw);
     }
-    add_sphere(part(id, "head", vary(Vec3f(0.6f, 0.42f, 0.3f), 0.2f)), base + Vec3f(0, 0, 1.6f * s), 0.12f * s,
-               kPerson, 5 * o_.detail, 8 * o_.detail);
+    add_sphere(part(id, "head", vary(Vec3f(0.6f, 0.42f, 0.3f), 0.2f)), base + Vec3f(0, 0, 1.6f * s),
+               0.12f * s, kPerson, 5 * o_.detail, 8 * o_.detail);
     ++stats_.people;
   }
 
@@ -508,21 +538,25 @@ class CityBuilder {
     const double trim = hw + sw + 2.0;
     const auto on_sidewalk = [&](double t, double offset, double room) {
       const Vec2d p = e.from + t * d + offset * n;
-      return t > trim && t < e.length_m - trim && clearance(p) > room ? std::optional<Vec2d>(p) : std::nullopt;
+      return t > trim && t < e.length_m - trim && clearance(p) > room ? std::optional<Vec2d>(p)
+                                                                      : std::nullopt;
     };
     for (double t = uniform_d(5, 25); t < e.length_m; t += uniform_d(25, 35))  // street lights at the kerb
       if (const auto p = on_sidewalk(t, hw + 0.5, 0.3)) {
         TriangleMesh& m = part(new_instance(), "street_light", Vec3f(0.25f, 0.25f, 0.27f));
         add_cylinder(m, lift(*p, kKerb), 0.1f, 7.5f, kPole, 8 * o_.detail);
         const Vec2d arm_end = *p - 1.6 * n;
-        add_box(m, lift(0.5 * (*p + arm_end), 7.3f) - Vec3f(0.8f, 0.06f, 0), lift(0.5 * (*p + arm_end), 7.3f) + Vec3f(0.8f, 0.06f, 0.12f),
-                kPole, static_cast<float>(std::atan2(n.y(), n.x())));
+        add_box(m, lift(0.5 * (*p + arm_end), 7.3f) - Vec3f(0.8f, 0.06f, 0),
+                lift(0.5 * (*p + arm_end), 7.3f) + Vec3f(0.8f, 0.06f, 0.12f), kPole,
+                static_cast<float>(std::atan2(n.y(), n.x())));
         ++stats_.poles;
       }
     if (e.region != Region::kSkyscraper || chance(0.3))
       for (double t = uniform_d(8, 18); t < e.length_m; t += uniform_d(12, 20))  // street trees
         if (const auto p = on_sidewalk(t, hw + 0.6 * sw, 1.0)) add_tree(*p, kKerb);
-    const double rate = o_.people_per_100m * (e.region == Region::kShopping ? 2.0 : e.region == Region::kSuburban ? 0.3 : 1.0);
+    const double rate = o_.people_per_100m * (e.region == Region::kShopping   ? 2.0
+                                              : e.region == Region::kSuburban ? 0.3
+                                                                              : 1.0);
     const int people = static_cast<int>(std::lround(rate * e.length_m / 100.0 * uniform_d(0.6, 1.4)));
     for (int k = 0; k < people; ++k)
       if (const auto p = on_sidewalk(uniform_d(0, e.length_m), hw + uniform_d(0.8, sw - 0.5), 0.5))
@@ -534,7 +568,7 @@ class CityBuilder {
     const uint8_t cls = class_id(kind);
     const float yaw = static_cast<float>(std::atan2(dir.y(), dir.x()));
     const Vec3f c = lift(centre, 0.0f);
-    const Vec3f paint = kind == SemanticClass::kCar ? vary(Vec3f(0.4f, 0.4f, 0.4f), 0.38f)
+    const Vec3f paint = kind == SemanticClass::kCar   ? vary(Vec3f(0.4f, 0.4f, 0.4f), 0.38f)
                         : kind == SemanticClass::kBus ? vary(Vec3f(0.7f, 0.55f, 0.1f), 0.2f)
                                                       : vary(Vec3f(0.6f, 0.6f, 0.62f), 0.3f);
     // Parts by index: creating the second part may move the first in scene_.meshes.
@@ -552,7 +586,8 @@ class CityBuilder {
       box(body, Vec2d::Zero(), 0.5f * len, 0.5f * width, 0.3f, 0.45f * height + 0.3f);
       box(dark, -0.05 * len * dir, 0.28f * len, 0.45f * width, 0.45f * height + 0.3f, height);
       for (const double a : {-0.33, 0.33})
-        for (const double b : {-0.5, 0.5}) box(dark, a * len * dir + b * width * side, 0.33f, 0.12f, 0.0f, 0.66f);
+        for (const double b : {-0.5, 0.5})
+          box(dark, a * len * dir + b * width * side, 0.33f, 0.12f, 0.0f, 0.66f);
     } else if (kind == SemanticClass::kBus) {
       const float len = uniform(10.5f, 12.5f);
       box(body, Vec2d::Zero(), 0.5f * len, 1.25f, 0.35f, 3.2f);
@@ -571,7 +606,9 @@ class CityBuilder {
     const Vec2d d = (e.to - e.from).normalized(), n = side * Vec2d(-d.y(), d.x());
     const double hw = half_road(e);
     const double trim = hw + o_.sidewalk_width_m + 3.0;
-    const double region_rate = e.region == Region::kShopping ? 1.5 : e.region == Region::kSuburban ? 0.5 : 1.0;
+    const double region_rate = e.region == Region::kShopping   ? 1.5
+                               : e.region == Region::kSuburban ? 0.5
+                                                               : 1.0;
     const Vec2d heading = side < 0 ? d : Vec2d(-d);  // drive on the right
     // Two rows per side: the driving lane at the middle of the half road and the parking row at the kerb.
     for (const double offset : {0.5 * hw, hw - 1.2}) {
@@ -579,7 +616,9 @@ class CityBuilder {
       double t = trim + uniform_d(0, 10);
       while (t < e.length_m - trim) {
         const int pick = integer(0, 19);
-        const SemanticClass kind = pick < 16 ? SemanticClass::kCar : pick < 18 ? SemanticClass::kBus : SemanticClass::kTruck;
+        const SemanticClass kind = pick < 16   ? SemanticClass::kCar
+                                   : pick < 18 ? SemanticClass::kBus
+                                               : SemanticClass::kTruck;
         const double length = kind == SemanticClass::kCar ? 5.0 : 12.5;
         if (t + length > e.length_m - trim) break;
         const Vec2d centre = e.from + (t + 0.5 * length) * d + offset * n;
@@ -611,15 +650,19 @@ class CityBuilder {
 
 double road_width_m(Region region) {
   switch (region) {
-    case Region::kSkyscraper: return 16.0;
-    case Region::kShopping: return 14.0;
-    case Region::kSuburban: return 10.0;
+    case Region::kSkyscraper:
+      return 16.0;
+    case Region::kShopping:
+      return 14.0;
+    case Region::kSuburban:
+      return 10.0;
   }
   return 12.0;
 }
 
 CityStats add_city(Scene& scene, const RoadGraph& graph, const CityOptions& options) {
-  if (options.detail < 1 || options.detail > 8) throw_error("city: detail {} is outside 1..8", options.detail);
+  if (options.detail < 1 || options.detail > 8)
+    throw_error("city: detail {} is outside 1..8", options.detail);
   if (!(options.sidewalk_width_m >= 1.5 && options.sidewalk_width_m <= 20))
     throw_error("city: sidewalk_width_m {} is outside [1.5, 20]", options.sidewalk_width_m);
   return CityBuilder(scene, graph, options).build();
@@ -640,9 +683,10 @@ void generate_city(ConfigMap& section, Scene& scene) {
   section.get("grid_nx", grid_nx, 2, 100);
   section.get("grid_ny", grid_ny, 2, 100);
   section.get("grid_spacing_m", grid_spacing, 20.0, 2000.0);
-  const RoadGraph road_graph = graph == "reference" ? reference_road_graph()
-                               : graph == "grid"    ? grid_road_graph(grid_nx, grid_ny, grid_spacing)
-                                                    : load_road_graph(std::filesystem::path(section.file()).parent_path() / graph);
+  const RoadGraph road_graph =
+      graph == "reference" ? reference_road_graph()
+      : graph == "grid"    ? grid_road_graph(grid_nx, grid_ny, grid_spacing)
+                           : load_road_graph(std::filesystem::path(section.file()).parent_path() / graph);
   add_city(scene, road_graph, o);
 }
 

@@ -1,11 +1,11 @@
 #include "mapsim/scenes/grid_city.hpp"
 
+#include <random>
+#include <string>
+
 #include "mapsim/common/error.hpp"
 #include "mapsim/common/labels.hpp"
 #include "mapsim/scenes/primitives.hpp"
-
-#include <random>
-#include <string>
 
 namespace mapsim {
 
@@ -62,8 +62,8 @@ void add_vehicle(CityBuilder& city, const Vec3f& centre, float yaw, SemanticClas
   add_box(mesh, centre - half + Vec3f(0, 0, 0.35f), centre + half + Vec3f(0, 0, 0.6f * size.height), id, yaw);
   // A cabin on top, narrower than the body.
   const Vec3f cabin(0.3f * size.length, 0.45f * size.width, 0.0f);
-  add_box(mesh, centre - cabin + Vec3f(0, 0, 0.6f * size.height), centre + cabin + Vec3f(0, 0, size.height), id,
-          yaw);
+  add_box(mesh, centre - cabin + Vec3f(0, 0, 0.6f * size.height), centre + cabin + Vec3f(0, 0, size.height),
+          id, yaw);
 }
 
 }  // namespace
@@ -87,8 +87,9 @@ void add_grid_city(Scene& scene, const GridCityOptions& o) {
     for (int by = 0; by < o.blocks_y; ++by) {
       const Vec3f lo = origin + Vec3f(o.road_width + bx * pitch, o.road_width + by * pitch, 0.0f);
       const Vec3f hi = lo + Vec3f(o.block_size, o.block_size, 0.15f);
-      add_box(city.object("sidewalk_" + std::to_string(bx) + "_" + std::to_string(by), Vec3f(0.45f, 0.43f, 0.4f)),
-              lo, hi, kSidewalk);
+      add_box(
+          city.object("sidewalk_" + std::to_string(bx) + "_" + std::to_string(by), Vec3f(0.45f, 0.43f, 0.4f)),
+          lo, hi, kSidewalk);
 
       // Buildings on a 2 x 2 grid of lots, set back from the sidewalk edge.
       const float lot = 0.5f * (o.block_size - 8.0f);
@@ -99,7 +100,8 @@ void add_grid_city(Scene& scene, const GridCityOptions& o) {
           const float height = city.uniform(8.0f, 60.0f);
           TriangleMesh& mesh = city.object("building_" + std::to_string(building++),
                                            city.jitter(Vec3f(0.55f, 0.5f, 0.45f), 0.25f));
-          add_box(mesh, lot_lo + Vec3f(inset, inset, 0), lot_lo + Vec3f(lot - inset, lot - inset, height), kBuilding);
+          add_box(mesh, lot_lo + Vec3f(inset, inset, 0), lot_lo + Vec3f(lot - inset, lot - inset, height),
+                  kBuilding);
           if (height > 30.0f)  // a setback storey
             add_box(mesh, lot_lo + Vec3f(2 * inset, 2 * inset, height),
                     lot_lo + Vec3f(lot - 2 * inset, lot - 2 * inset, height + 0.3f * height), kBuilding);
@@ -109,12 +111,15 @@ void add_grid_city(Scene& scene, const GridCityOptions& o) {
       for (int k = 0; k < 4; ++k) {
         const float x = lo.x() + (k + 0.5f) * o.block_size / 4.0f;
         const Vec3f base(x, lo.y() + 1.5f, 0.15f);
-        TriangleMesh& t = city.object("tree_" + std::to_string(tree++), city.jitter(Vec3f(0.15f, 0.35f, 0.1f), 0.08f));
+        TriangleMesh& t =
+            city.object("tree_" + std::to_string(tree++), city.jitter(Vec3f(0.15f, 0.35f, 0.1f), 0.08f));
         add_cylinder(t, base, 0.2f, 3.0f, kVegetation, 8 * o.detail);
-        add_sphere(t, base + Vec3f(0, 0, 4.0f), city.uniform(1.5f, 2.5f), kVegetation, 12 * o.detail, 24 * o.detail);
+        add_sphere(t, base + Vec3f(0, 0, 4.0f), city.uniform(1.5f, 2.5f), kVegetation, 12 * o.detail,
+                   24 * o.detail);
         TriangleMesh& p = city.object("pole_" + std::to_string(pole++), Vec3f(0.3f, 0.3f, 0.32f));
         add_cylinder(p, base + Vec3f(2.5f, -0.8f, 0), 0.12f, 7.0f, kPole, 8 * o.detail);
-        TriangleMesh& h = city.object("person_" + std::to_string(person++), city.jitter(Vec3f(0.4f, 0.3f, 0.3f), 0.3f));
+        TriangleMesh& h =
+            city.object("person_" + std::to_string(person++), city.jitter(Vec3f(0.4f, 0.3f, 0.3f), 0.3f));
         const Vec3f feet = base + Vec3f(city.uniform(-4.0f, -1.0f), city.uniform(-0.5f, 0.5f), 0);
         add_cylinder(h, feet, 0.22f, 1.45f, kPerson, 8 * o.detail);
         add_sphere(h, feet + Vec3f(0, 0, 1.6f), 0.14f, kPerson, 6 * o.detail, 12 * o.detail);
@@ -124,9 +129,11 @@ void add_grid_city(Scene& scene, const GridCityOptions& o) {
       const float lane_y = lo.y() - 0.3f * o.road_width;
       for (int k = 0; k < 3; ++k) {
         const int pick = city.integer(0, 5);
-        const SemanticClass kind = pick < 4 ? SemanticClass::kCar : pick == 4 ? SemanticClass::kBus : SemanticClass::kTruck;
-        add_vehicle(city, Vec3f(lo.x() + (k + 0.5f) * o.block_size / 3.0f, lane_y, 0.0f), city.uniform(-0.1f, 0.1f),
-                    kind, vehicle++);
+        const SemanticClass kind = pick < 4    ? SemanticClass::kCar
+                                   : pick == 4 ? SemanticClass::kBus
+                                               : SemanticClass::kTruck;
+        add_vehicle(city, Vec3f(lo.x() + (k + 0.5f) * o.block_size / 3.0f, lane_y, 0.0f),
+                    city.uniform(-0.1f, 0.1f), kind, vehicle++);
       }
     }
 }

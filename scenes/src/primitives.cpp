@@ -20,7 +20,8 @@ void add_triangle(TriangleMesh& mesh, uint32_t a, uint32_t b, uint32_t c, uint8_
 
 }  // namespace
 
-void add_quad(TriangleMesh& mesh, const Vec3f& a, const Vec3f& b, const Vec3f& c, const Vec3f& d, uint8_t class_id) {
+void add_quad(TriangleMesh& mesh, const Vec3f& a, const Vec3f& b, const Vec3f& c, const Vec3f& d,
+              uint8_t class_id) {
   const uint32_t ia = add_vertex(mesh, a), ib = add_vertex(mesh, b), ic = add_vertex(mesh, c),
                  id = add_vertex(mesh, d);
   add_triangle(mesh, ia, ib, ic, class_id);
@@ -38,17 +39,20 @@ void add_box(TriangleMesh& mesh, const Vec3f& lo, const Vec3f& hi, uint8_t class
   // Faces as corner indices, counter-clockwise seen from outside.
   static constexpr int kFaces[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
                                        {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
-  for (const auto& f : kFaces) add_quad(mesh, corner(f[0]), corner(f[1]), corner(f[2]), corner(f[3]), class_id);
+  for (const auto& f : kFaces)
+    add_quad(mesh, corner(f[0]), corner(f[1]), corner(f[2]), corner(f[3]), class_id);
 }
 
-void add_sphere(TriangleMesh& mesh, const Vec3f& centre, float radius, uint8_t class_id, int rings, int segments) {
+void add_sphere(TriangleMesh& mesh, const Vec3f& centre, float radius, uint8_t class_id, int rings,
+                int segments) {
   const uint32_t first = static_cast<uint32_t>(mesh.positions.size());
   for (int r = 0; r <= rings; ++r) {
     const double theta = kPi * r / rings;
     for (int s = 0; s < segments; ++s) {
       const double phi = 2.0 * kPi * s / segments;
       const Vec3f dir(static_cast<float>(std::sin(theta) * std::cos(phi)),
-                      static_cast<float>(std::sin(theta) * std::sin(phi)), static_cast<float>(std::cos(theta)));
+                      static_cast<float>(std::sin(theta) * std::sin(phi)),
+                      static_cast<float>(std::cos(theta)));
       add_vertex(mesh, centre + radius * dir);
     }
   }
@@ -87,11 +91,13 @@ void add_frustum(TriangleMesh& mesh, const Vec3f& base, float r0, float r1, floa
 
 }  // namespace
 
-void add_cylinder(TriangleMesh& mesh, const Vec3f& base, float radius, float height, uint8_t class_id, int segments) {
+void add_cylinder(TriangleMesh& mesh, const Vec3f& base, float radius, float height, uint8_t class_id,
+                  int segments) {
   add_frustum(mesh, base, radius, radius, height, class_id, segments);
 }
 
-void add_cone(TriangleMesh& mesh, const Vec3f& base, float radius, float height, uint8_t class_id, int segments) {
+void add_cone(TriangleMesh& mesh, const Vec3f& base, float radius, float height, uint8_t class_id,
+              int segments) {
   add_frustum(mesh, base, radius, 0.0f, height, class_id, segments);
 }
 

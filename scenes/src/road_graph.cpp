@@ -22,9 +22,11 @@ Region reference_region(const Vec2d& from, const Vec2d& to) {
   return Region::kSkyscraper;
 }
 
-// Whole numbers print without a decimal point; from 2^53 on every double is whole and may not fit a long long.
+// Whole numbers print without a decimal point; from 2^53 on every double is whole and may not fit a long
+// long.
 std::string number(double v) {
-  return v == std::round(v) && std::abs(v) < 0x1p53 ? fmt::format("{}", static_cast<long long>(v)) : fmt::format("{}", v);
+  return v == std::round(v) && std::abs(v) < 0x1p53 ? fmt::format("{}", static_cast<long long>(v))
+                                                    : fmt::format("{}", v);
 }
 
 std::string reference_folder(const Vec2d& from, const Vec2d& to) {
@@ -57,9 +59,12 @@ Vec2d parse_point(const nlohmann::json& j, const std::string& where) {
 
 const char* region_name(Region region) {
   switch (region) {
-    case Region::kSkyscraper: return "skyscraper";
-    case Region::kShopping: return "shopping";
-    case Region::kSuburban: return "suburban";
+    case Region::kSkyscraper:
+      return "skyscraper";
+    case Region::kShopping:
+      return "shopping";
+    case Region::kSuburban:
+      return "suburban";
   }
   return "?";
 }
@@ -97,7 +102,8 @@ RoadGraph parse_road_graph(const std::string& text, const std::string& source) {
     for (size_t i = 0; i < root["nodes"].size(); ++i)
       nodes.push_back(parse_point(root["nodes"][i], fmt::format("{}: nodes[{}]", source, i)));
   }
-  static const std::set<std::string> kKnown = {"index", "from", "to", "length_m", "region", "folder", "split"};
+  static const std::set<std::string> kKnown = {"index",  "from",   "to",   "length_m",
+                                               "region", "folder", "split"};
   RoadGraph graph;
   std::set<std::pair<std::pair<double, double>, std::pair<double, double>>> seen;
   const auto& edges = root["edges"];
@@ -113,7 +119,8 @@ RoadGraph parse_road_graph(const std::string& text, const std::string& source) {
       if (j[key].is_number_integer()) {
         const auto id = j[key].get<long long>();
         if (id < 0 || id >= static_cast<long long>(nodes.size()))
-          throw_error("{}.{}: node {} does not exist (dangling edge; {} nodes)", where, key, id, nodes.size());
+          throw_error("{}.{}: node {} does not exist (dangling edge; {} nodes)", where, key, id,
+                      nodes.size());
         return nodes[static_cast<size_t>(id)];
       }
       return parse_point(j[key], where + "." + key);
@@ -151,8 +158,10 @@ RoadGraph load_road_graph(const std::filesystem::path& path) {
 RoadGraph reference_road_graph() { return parse_road_graph(kReferenceRoadGraphJson, "reference road graph"); }
 
 RoadGraph grid_road_graph(int nx, int ny, double spacing, Region region) {
-  if (nx < 2 || ny < 2 || nx * ny > 10000) throw_error("grid graph: {} x {} intersections is outside 2..100 x 2..100", nx, ny);
-  if (!(spacing >= 20.0 && spacing <= 2000.0)) throw_error("grid graph: spacing {} m is outside [20, 2000]", spacing);
+  if (nx < 2 || ny < 2 || nx * ny > 10000)
+    throw_error("grid graph: {} x {} intersections is outside 2..100 x 2..100", nx, ny);
+  if (!(spacing >= 20.0 && spacing <= 2000.0))
+    throw_error("grid graph: spacing {} m is outside [20, 2000]", spacing);
   RoadGraph graph;
   const Vec2d origin(-0.5 * (nx - 1) * spacing, -0.5 * (ny - 1) * spacing);
   const auto node = [&](int i, int j) { return Vec2d(origin.x() + i * spacing, origin.y() + j * spacing); };

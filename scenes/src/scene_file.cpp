@@ -1,14 +1,14 @@
 #include "mapsim/scenes/scene_file.hpp"
 
+#include <fmt/ranges.h>
+
+#include <algorithm>
+
 #include "generators.hpp"
 #include "mapsim/common/config.hpp"
 #include "mapsim/common/labels.hpp"
 #include "mapsim/renderer/mesh_loader.hpp"
 #include "mapsim/scenes/grid_city.hpp"
-
-#include <fmt/ranges.h>
-
-#include <algorithm>
 
 namespace mapsim {
 
@@ -30,13 +30,15 @@ bool is_gltf(const fs::path& path) { return path.extension() == ".glb" || path.e
 Vec3f read_vec3(ConfigMap& map, const std::string& key, const Vec3f& fallback) {
   std::array<double, 3> v{fallback.x(), fallback.y(), fallback.z()};
   map.get(key, v);
-  if (!std::all_of(v.begin(), v.end(), [](double x) { return std::isfinite(x); })) map.fail(key, "must be finite");
+  if (!std::all_of(v.begin(), v.end(), [](double x) { return std::isfinite(x); }))
+    map.fail(key, "must be finite");
   return Vec3f(static_cast<float>(v[0]), static_cast<float>(v[1]), static_cast<float>(v[2]));
 }
 
 Vec3f read_colour(ConfigMap& map, const std::string& key, const Vec3f& fallback) {
   const Vec3f c = read_vec3(map, key, fallback);
-  if ((c.array() < 0.0f).any() || (c.array() > 1.0f).any()) map.fail(key, "colour components must be in [0, 1]");
+  if ((c.array() < 0.0f).any() || (c.array() > 1.0f).any())
+    map.fail(key, "colour components must be in [0, 1]");
   return c;
 }
 
@@ -130,7 +132,8 @@ Scene load_scene(const fs::path& path) {
   }
   for (ConfigMap& entry : root.list_of_maps("meshes")) read_mesh_entry(entry, path.parent_path(), scene);
   root.finish();
-  if (scene.meshes.empty()) throw_error("{}: the scene has no geometry (no generate: or meshes: entries)", path.string());
+  if (scene.meshes.empty())
+    throw_error("{}: the scene has no geometry (no generate: or meshes: entries)", path.string());
   return scene;
 }
 

@@ -15,7 +15,9 @@ uint8_t to_byte(float linear) {
 
 Rgb8 to_rgb(const Vec3f& linear) { return {to_byte(linear.x()), to_byte(linear.y()), to_byte(linear.z())}; }
 
-float uniform(std::mt19937_64& rng, float lo, float hi) { return std::uniform_real_distribution<float>(lo, hi)(rng); }
+float uniform(std::mt19937_64& rng, float lo, float hi) {
+  return std::uniform_real_distribution<float>(lo, hi)(rng);
+}
 
 }  // namespace
 
@@ -29,10 +31,11 @@ Texture facade(std::mt19937_64& rng, const Vec3f& wall, const Vec3f& glass, int 
       const float lit = uniform(rng, 0.6f, 1.4f);  // some windows reflect more sky, some are lit
       for (int y = 0; y < kCell; ++y)
         for (int x = 0; x < kCell; ++x) {
-          const bool frame = x == margin_x - 1 || x == kCell - margin_x || y == margin_top - 1 ||
-                             y == kCell - margin_bottom;
-          const bool window = x >= margin_x && x < kCell - margin_x && y >= margin_top && y < kCell - margin_bottom;
-          Vec3f colour = window ? Vec3f(glass * lit * (1.0f - 0.3f * float(y - margin_top) / kCell))
+          const bool frame =
+              x == margin_x - 1 || x == kCell - margin_x || y == margin_top - 1 || y == kCell - margin_bottom;
+          const bool window =
+              x >= margin_x && x < kCell - margin_x && y >= margin_top && y < kCell - margin_bottom;
+          Vec3f colour = window  ? Vec3f(glass * lit * (1.0f - 0.3f * float(y - margin_top) / kCell))
                          : frame ? Vec3f(wall * 0.55f)
                                  : Vec3f(wall * uniform(rng, 0.93f, 1.07f));
           (*image)(c * kCell + x, r * kCell + y) = to_rgb(colour);
@@ -47,7 +50,7 @@ Texture shop_front(std::mt19937_64& rng, const Vec3f& wall, const Vec3f& glass) 
     for (int x = 0; x < 64; ++x) {
       const bool sign = y < 6;
       const bool window = y >= 8 && y < 28 && (x % 32) >= 3 && (x % 32) < 29;
-      const Vec3f colour = sign ? Vec3f(0.7f, 0.15f, 0.1f) * uniform(rng, 0.9f, 1.1f)
+      const Vec3f colour = sign     ? Vec3f(0.7f, 0.15f, 0.1f) * uniform(rng, 0.9f, 1.1f)
                            : window ? Vec3f(glass * (0.8f + 0.4f * float(x % 7) / 7.0f))
                                     : Vec3f(wall * uniform(rng, 0.9f, 1.1f));
       (*image)(x, y) = to_rgb(colour);

@@ -11,7 +11,8 @@ namespace mapsim::textures {
 using Texture = std::shared_ptr<const Image<Rgb8>>;
 
 // A facade of cols x rows windows: wall colour, window colour, frames; window brightness varies.
-Texture facade(std::mt19937_64& rng, const Vec3f& wall, const Vec3f& glass, int cols, int rows, float window_fill);
+Texture facade(std::mt19937_64& rng, const Vec3f& wall, const Vec3f& glass, int cols, int rows,
+               float window_fill);
 // Shop fronts: one row of large windows over a plinth.
 Texture shop_front(std::mt19937_64& rng, const Vec3f& wall, const Vec3f& glass);
 // Grey value noise around 1 (to multiply an albedo): asphalt, concrete, grass.

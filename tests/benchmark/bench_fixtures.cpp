@@ -1,11 +1,11 @@
 #include "bench_fixtures.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
+#include <nlohmann/json.hpp>
 #include <random>
 #include <vector>
-
-#include <fmt/format.h>
-#include <nlohmann/json.hpp>
 
 #include "mapsim/common/io.hpp"
 
@@ -17,12 +17,14 @@ using nlohmann::json;
 
 std::vector<std::string> cameras(const std::string& case_name) {
   if (case_name == "srms") return {"target", "normal1", "normal2", "normal3", "normal4"};
-  if (case_name == "shapes") return {"view0", "view1", "view2", "view3", "view4", "view5", "view6", "view7", "view8"};
+  if (case_name == "shapes")
+    return {"view0", "view1", "view2", "view3", "view4", "view5", "view6", "view7", "view8"};
   return {"agent1", "agent2", "agent3", "agent4", "agent5", "agent6"};
 }
 
 Rgb8 colour_of(int class_id) {
-  static const Rgb8 palette[] = {{0, 0, 0}, {220, 40, 40}, {40, 200, 40}, {40, 40, 220}, {220, 220, 40}, {200, 40, 200}};
+  static const Rgb8 palette[] = {{0, 0, 0},     {220, 40, 40},  {40, 200, 40},
+                                 {40, 40, 220}, {220, 220, 40}, {200, 40, 200}};
   return palette[class_id % 6];
 }
 
@@ -34,11 +36,14 @@ struct View {
 
 View clean_view(int class_id, int size, std::mt19937& rng) {
   std::uniform_int_distribution<int> jitter(-20, 20);
-  View v{Image<Rgb8>(size, size), Image<Rgb8>(size, size, Rgb8{uint8_t(class_id), uint8_t(class_id), uint8_t(class_id)}), class_id};
+  View v{Image<Rgb8>(size, size),
+         Image<Rgb8>(size, size, Rgb8{uint8_t(class_id), uint8_t(class_id), uint8_t(class_id)}), class_id};
   const Rgb8 c = colour_of(class_id);
   for (int y = 0; y < size; ++y)
     for (int x = 0; x < size; ++x)
-      for (int k = 0; k < 3; ++k) v.rgb(x, y)[static_cast<size_t>(k)] = static_cast<uint8_t>(std::clamp(c[static_cast<size_t>(k)] + jitter(rng), 0, 255));
+      for (int k = 0; k < 3; ++k)
+        v.rgb(x, y)[static_cast<size_t>(k)] =
+            static_cast<uint8_t>(std::clamp(c[static_cast<size_t>(k)] + jitter(rng), 0, 255));
   return v;
 }
 
@@ -46,7 +51,8 @@ Image<Rgb8> noise_image(int size, std::mt19937& rng) {
   std::uniform_int_distribution<int> value(0, 255);
   Image<Rgb8> image(size, size);
   for (int y = 0; y < size; ++y)
-    for (int x = 0; x < size; ++x) image(x, y) = Rgb8{uint8_t(value(rng)), uint8_t(value(rng)), uint8_t(value(rng))};
+    for (int x = 0; x < size; ++x)
+      image(x, y) = Rgb8{uint8_t(value(rng)), uint8_t(value(rng)), uint8_t(value(rng))};
   return image;
 }
 
@@ -62,15 +68,19 @@ void write_fixture(const std::filesystem::path& dir, const FixtureOptions& o) {
   const std::vector<std::string> names = cameras(o.case_name);
   const int n = static_cast<int>(names.size());
   const bool shapes = o.case_name == "shapes";
-  const std::string clean_root = "airsim-" + o.case_name + "-data", noise_root = "airsim-" + o.case_name + "-noise-data";
+  const std::string clean_root = "airsim-" + o.case_name + "-data",
+                    noise_root = "airsim-" + o.case_name + "-noise-data";
   const std::string weather = "async_rotate_fog_000_clear", edge = "0_0__100_0";
   fs::create_directories(dir);
   std::mt19937 rng(static_cast<uint32_t>(o.seed));
   std::uniform_int_distribution<int> pick_class(1, o.classes_used);
 
-  json meta = {{"case", o.case_name}, {"image_size", {{"width", o.size}, {"height", o.size}}}, {"seed", o.seed}};
-  for (int a = 0; a < n; ++a) meta["agents"].push_back({{"index", a}, {"name", names[static_cast<size_t>(a)]}});
-  for (int c = 0; c < (shapes ? o.classes_used + 1 : 11); ++c) meta["classes"].push_back({{"id", c}, {"name", fmt::format("class{}", c)}});
+  json meta = {
+      {"case", o.case_name}, {"image_size", {{"width", o.size}, {"height", o.size}}}, {"seed", o.seed}};
+  for (int a = 0; a < n; ++a)
+    meta["agents"].push_back({{"index", a}, {"name", names[static_cast<size_t>(a)]}});
+  for (int c = 0; c < (shapes ? o.classes_used + 1 : 11); ++c)
+    meta["classes"].push_back({{"id", c}, {"name", fmt::format("class{}", c)}});
   write_text_atomic(dir / "meta.json", meta.dump());
 
   std::string frames_jsonl, gt;
@@ -110,7 +120,11 @@ void write_fixture(const std::filesystem::path& dir, const FixtureOptions& o) {
       const int link = agent_degraded ? 1 : a;
       noise_flags[static_cast<size_t>(a)] = agent_degraded;
       links[static_cast<size_t>(a)] = link;
-      json aj = {{"index", a}, {"name", camera}, {"rgb", path(clean_root, "scene")}, {"degraded", agent_degraded}, {"link", link}};
+      json aj = {{"index", a},
+                 {"name", camera},
+                 {"rgb", path(clean_root, "scene")},
+                 {"degraded", agent_degraded},
+                 {"link", link}};
       json noise = {{"rgb", path(noise_root, "scene")}};
       if (!shapes) {
         aj["segmentation"] = path(clean_root, "segmentation_decoded");
@@ -121,21 +135,24 @@ void write_fixture(const std::filesystem::path& dir, const FixtureOptions& o) {
       }
       aj["noise"] = noise;
       if (agent_degraded)
-        aj["degradation"] = {{"name", o.degradations[static_cast<size_t>(f / 2) % o.degradations.size()]}, {"severity", 1.0}};
+        aj["degradation"] = {{"name", o.degradations[static_cast<size_t>(f / 2) % o.degradations.size()]},
+                             {"severity", 1.0}};
       agents.push_back(aj);
     }
     const char* split = f % 5 < 3 ? "train" : f % 5 == 3 ? "val" : "test";
     json line = {{"index", f}, {"edge", edge}, {"frame", frame}, {"split", split}, {"agents", agents}};
     if (o.case_name == "srms") line["srms_label"] = degraded ? 0 : -1;
     frames_jsonl += line.dump() + "\n";
-    const std::string label_path = fmt::format("{}/scene/{}/{}/{}/{}", clean_root, weather, edge, names[0], frame);
+    const std::string label_path =
+        fmt::format("{}/scene/{}/{}/{}/{}", clean_root, weather, edge, names[0], frame);
     if (o.case_name == "srms")
       gt += fmt::format("{} {} {}\n", f, degraded ? 0 : -1, label_path);
     else
       gt += fmt::format("({}) ({}) {}\n", fmt::join(noise_flags, ", "), fmt::join(links, ", "), label_path);
   }
   if (!shapes) {
-    const std::string gt_name = o.case_name == "srms" ? "gt_when_to_communicate.txt" : "gt_mimo_communicate.txt";
+    const std::string gt_name =
+        o.case_name == "srms" ? "gt_when_to_communicate.txt" : "gt_mimo_communicate.txt";
     write_text_atomic(dir / noise_root / gt_name, gt);
   }
   write_text_atomic(dir / "frames.jsonl", frames_jsonl);

@@ -15,7 +15,8 @@ struct FixtureOptions {
   int size = 32;                   // image width and height, pixels
   int classes_used = 4;            // ids 1..classes_used appear
   uint64_t seed = 1;
-  std::vector<std::string> degradations = {"gaussian_noise", "occlusion"};  // named in turn, frame by degraded frame
+  std::vector<std::string> degradations = {"gaussian_noise",
+                                           "occlusion"};  // named in turn, frame by degraded frame
 };
 
 void write_fixture(const std::filesystem::path& dir, const FixtureOptions& options = {});

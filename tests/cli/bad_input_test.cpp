@@ -1,9 +1,10 @@
 // Every bad input of docs/reliability.md, one CTest case each: the user sees one line on stderr that
 // names the flag, file or key at fault, the exit status is non-zero (not a signal), and the output
 // folder holds nothing new.
+#include "bad_input.hpp"
+
 #include <gtest/gtest.h>
 
-#include "bad_input.hpp"
 #include "test_support.hpp"
 
 namespace mapsim {
@@ -18,12 +19,18 @@ std::string example(const std::string& name) { return (test::source_dir() / name
 const std::string kCity = "scenes/examples/ci_city.yaml";
 
 std::vector<std::string> render_args(const fs::path& dir, const std::string& scene) {
-  return {"render", "--scene", scene, "--eye", "0,-60,40", "--look-at", "0,0,0", "--width", "32", "--height", "24",
-          "--out", (dir / "out").string()};
+  return {"render",  "--scene", scene,      "--eye", "0,-60,40", "--look-at",           "0,0,0",
+          "--width", "32",      "--height", "24",    "--out",    (dir / "out").string()};
 }
 std::vector<std::string> generate_args(const fs::path& dir, const std::string& config_text) {
   write(dir / "bad.yaml", config_text);
-  return {"generate", "--preset", "ci", "--config", (dir / "bad.yaml").string(), "--quiet", "--out",
+  return {"generate",
+          "--preset",
+          "ci",
+          "--config",
+          (dir / "bad.yaml").string(),
+          "--quiet",
+          "--out",
           (dir / "out").string()};
 }
 std::vector<std::string> scene_args(const fs::path& dir, const std::string& file, const std::string& text) {
@@ -34,50 +41,89 @@ std::vector<std::string> scene_args(const fs::path& dir, const std::string& file
 const BadInput kCases[] = {
     // Flags
     {"NoSubcommand", [](const fs::path&) { return std::vector<std::string>{}; }, {"subcommand"}},
-    {"UnknownFlag", [](const fs::path& d) { auto a = render_args(d, example(kCity)); a.push_back("--bogus"); return a; },
+    {"UnknownFlag",
+     [](const fs::path& d) {
+       auto a = render_args(d, example(kCity));
+       a.push_back("--bogus");
+       return a;
+     },
      {"--bogus"}},
     {"ZeroImageWidth",
-     [](const fs::path& d) { auto a = render_args(d, example(kCity)); a[8] = "0"; return a; }, {"--width"}},
+     [](const fs::path& d) {
+       auto a = render_args(d, example(kCity));
+       a[8] = "0";
+       return a;
+     },
+     {"--width"}},
     {"EyeWithTwoNumbers",
-     [](const fs::path& d) { auto a = render_args(d, example(kCity)); a[4] = "1,2"; return a; }, {"--eye", "three"}},
+     [](const fs::path& d) {
+       auto a = render_args(d, example(kCity));
+       a[4] = "1,2";
+       return a;
+     },
+     {"--eye", "three"}},
     {"EyeEqualsLookAt",
-     [](const fs::path& d) { auto a = render_args(d, example(kCity)); a[4] = "0,0,0"; return a; }, {"camera"}},
+     [](const fs::path& d) {
+       auto a = render_args(d, example(kCity));
+       a[4] = "0,0,0";
+       return a;
+     },
+     {"camera"}},
     {"UnknownBackend",
-     [](const fs::path& d) { auto a = render_args(d, example(kCity)); a.insert(a.end(), {"--backend", "vulkan"}); return a; },
+     [](const fs::path& d) {
+       auto a = render_args(d, example(kCity));
+       a.insert(a.end(), {"--backend", "vulkan"});
+       return a;
+     },
      {"vulkan"}},
     {"NegativeFov",
-     [](const fs::path& d) { auto a = render_args(d, example(kCity)); a.insert(a.end(), {"--fov", "-5"}); return a; },
+     [](const fs::path& d) {
+       auto a = render_args(d, example(kCity));
+       a.insert(a.end(), {"--fov", "-5"});
+       return a;
+     },
      {"--fov"}},
     {"GenerateWithoutConfigOrPreset",
-     [](const fs::path& d) { return std::vector<std::string>{"generate", "--out", (d / "out").string()}; },
+     [](const fs::path& d) {
+       return std::vector<std::string>{"generate", "--out", (d / "out").string()};
+     },
      {"--config", "--preset"}},
     {"UnknownGeneratePreset",
-     [](const fs::path& d) { return std::vector<std::string>{"generate", "--preset", "huge", "--out", (d / "out").string()}; },
+     [](const fs::path& d) {
+       return std::vector<std::string>{"generate", "--preset", "huge", "--out", (d / "out").string()};
+     },
      {"--preset huge", "ci"}},
     {"UnknownCase",
      [](const fs::path& d) {
-       return std::vector<std::string>{"generate", "--preset", "ci", "--case", "nope", "--out", (d / "out").string()};
+       return std::vector<std::string>{"generate", "--preset",          "ci", "--case", "nope",
+                                       "--out",    (d / "out").string()};
      },
      {"--case nope", "mrms", "shapes"}},
     {"ShardBeyondCount",
      [](const fs::path& d) {
-       return std::vector<std::string>{"generate", "--preset", "ci", "--shard", "3/2", "--out", (d / "out").string()};
+       return std::vector<std::string>{"generate", "--preset",          "ci", "--shard", "3/2",
+                                       "--out",    (d / "out").string()};
      },
      {"--shard 3/2"}},
     {"ShardNotANumber",
      [](const fs::path& d) {
-       return std::vector<std::string>{"generate", "--preset", "ci", "--shard", "a/b", "--out", (d / "out").string()};
+       return std::vector<std::string>{"generate", "--preset",          "ci", "--shard", "a/b",
+                                       "--out",    (d / "out").string()};
      },
      {"--shard a/b"}},
     {"CompareMissingFolder",
-     [](const fs::path& d) { return std::vector<std::string>{"compare", (d / "a").string(), (d / "b").string()}; },
+     [](const fs::path& d) {
+       return std::vector<std::string>{"compare", (d / "a").string(), (d / "b").string()};
+     },
      {"{dir}/a"}},
     {"CompareCameraWidthNotAnInteger",
      [](const fs::path& d) {
        const std::string identity = "[[1,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,0,1]]";
        for (const char* name : {"a", "b"})
-         write(d / name / "camera.json", R"({"width": 1e300, "height": 24, "K": [[20,0,16],[0,20,12],[0,0,1]],)"
-                                         R"( "world_from_camera": )" + identity + "}");
+         write(d / name / "camera.json",
+               R"({"width": 1e300, "height": 24, "K": [[20,0,16],[0,20,12],[0,0,1]],)"
+               R"( "world_from_camera": )" +
+                   identity + "}");
        return std::vector<std::string>{"compare", (d / "a").string(), (d / "b").string()};
      },
      {"{dir}/a/camera.json", "'width'"}},
@@ -88,20 +134,28 @@ const BadInput kCases[] = {
      },
      {"{dir}/x", "frames.jsonl"}},
     // Generation config files
-    {"ConfigUnknownKey", [](const fs::path& d) { return generate_args(d, "camera:\n  widht: 64\n"); },
+    {"ConfigUnknownKey",
+     [](const fs::path& d) { return generate_args(d, "camera:\n  widht: 64\n"); },
      {"{dir}/bad.yaml", "camera.widht"}},
-    {"ConfigValueOutOfRange", [](const fs::path& d) { return generate_args(d, "camera:\n  width: 0\n"); },
+    {"ConfigValueOutOfRange",
+     [](const fs::path& d) { return generate_args(d, "camera:\n  width: 0\n"); },
      {"{dir}/bad.yaml", "camera.width"}},
-    {"ConfigWrongType", [](const fs::path& d) { return generate_args(d, "camera:\n  width: abc\n"); },
+    {"ConfigWrongType",
+     [](const fs::path& d) { return generate_args(d, "camera:\n  width: abc\n"); },
      {"{dir}/bad.yaml", "camera.width", "integer"}},
-    {"ConfigNotYaml", [](const fs::path& d) { return generate_args(d, "camera: [1, 2\n"); },
+    {"ConfigNotYaml",
+     [](const fs::path& d) { return generate_args(d, "camera: [1, 2\n"); },
      {"{dir}/bad.yaml", "line 2"}},
-    {"ConfigTopLevelIsAList", [](const fs::path& d) { return generate_args(d, "- 1\n- 2\n"); }, {"{dir}/bad.yaml"}},
+    {"ConfigTopLevelIsAList",
+     [](const fs::path& d) { return generate_args(d, "- 1\n- 2\n"); },
+     {"{dir}/bad.yaml"}},
     {"ConfigUnknownDegradation",
      [](const fs::path& d) { return generate_args(d, "degradation:\n  options:\n    - {name: rain}\n"); },
      {"{dir}/bad.yaml", "name", "rain", "gaussian_noise"}},
     {"ConfigDegradationSeverityAboveOne",
-     [](const fs::path& d) { return generate_args(d, "degradation:\n  options:\n    - {name: blur, severity: 2}\n"); },
+     [](const fs::path& d) {
+       return generate_args(d, "degradation:\n  options:\n    - {name: blur, severity: 2}\n");
+     },
      {"{dir}/bad.yaml", "severity"}},
     {"ConfigDegradedFractionNegative",
      [](const fs::path& d) { return generate_args(d, "degradation:\n  fraction: -0.5\n"); },
@@ -113,19 +167,27 @@ const BadInput kCases[] = {
        return a;
      },
      {"dragon"}},
-    {"ConfigMissingGraphFile", [](const fs::path& d) { return generate_args(d, "world:\n  graph: roads.json\n"); },
+    {"ConfigMissingGraphFile",
+     [](const fs::path& d) { return generate_args(d, "world:\n  graph: roads.json\n"); },
      {"{dir}/roads.json"}},
-    {"ConfigMissingSceneFile", [](const fs::path& d) { return generate_args(d, "world:\n  scene: city.glb\n"); },
+    {"ConfigMissingSceneFile",
+     [](const fs::path& d) { return generate_args(d, "world:\n  scene: city.glb\n"); },
      {"{dir}/city.glb"}},
     // Scene files and meshes
-    {"SceneFileMissing", [](const fs::path& d) { return render_args(d, (d / "nope.yaml").string()); }, {"{dir}/nope.yaml"}},
-    {"SceneFileEmpty", [](const fs::path& d) { return scene_args(d, "empty.yaml", ""); }, {"{dir}/empty.yaml"}},
-    {"SceneUnknownKey", [](const fs::path& d) { return scene_args(d, "s.yaml", "sun:\n  intensty: 3\n"); },
+    {"SceneFileMissing",
+     [](const fs::path& d) { return render_args(d, (d / "nope.yaml").string()); },
+     {"{dir}/nope.yaml"}},
+    {"SceneFileEmpty",
+     [](const fs::path& d) { return scene_args(d, "empty.yaml", ""); },
+     {"{dir}/empty.yaml"}},
+    {"SceneUnknownKey",
+     [](const fs::path& d) { return scene_args(d, "s.yaml", "sun:\n  intensty: 3\n"); },
      {"{dir}/s.yaml", "sun.intensty"}},
     {"SceneMeshMissing",
      [](const fs::path& d) { return scene_args(d, "s.yaml", "meshes:\n  - path: gone.obj\n"); },
      {"{dir}/gone.obj"}},
-    {"MeshCorrupt", [](const fs::path& d) { return scene_args(d, "bad.obj", "garbage \x01\x02 not a mesh\n"); },
+    {"MeshCorrupt",
+     [](const fs::path& d) { return scene_args(d, "bad.obj", "garbage \x01\x02 not a mesh\n"); },
      {"{dir}/bad.obj"}},
     {"MeshEmpty", [](const fs::path& d) { return scene_args(d, "empty.obj", ""); }, {"{dir}/empty.obj"}},
     {"MeshNanVertex",
@@ -135,12 +197,17 @@ const BadInput kCases[] = {
      [](const fs::path& d) { return scene_args(d, "inf.obj", "v 1e999 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"); },
      {"{dir}/inf.obj"}},
     {"MeshIsAnImage",
-     [](const fs::path& d) { return scene_args(d, "picture.glb", std::string("\x89PNG\r\n\x1a\n", 8) + "IHDR"); },
+     [](const fs::path& d) {
+       return scene_args(d, "picture.glb", std::string("\x89PNG\r\n\x1a\n", 8) + "IHDR");
+     },
      {"{dir}/picture.glb"}},
     {"OffWithTruncatedFaces",
-     [](const fs::path& d) { return scene_args(d, "cut.off", "OFF\n4 2 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 1 2\n"); },
+     [](const fs::path& d) {
+       return scene_args(d, "cut.off", "OFF\n4 2 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 1 2\n");
+     },
      {"{dir}/cut.off"}},
-    {"MeshGivenAsTheSceneMissing", [](const fs::path& d) { return render_args(d, (d / "nothing.obj").string()); },
+    {"MeshGivenAsTheSceneMissing",
+     [](const fs::path& d) { return render_args(d, (d / "nothing.obj").string()); },
      {"{dir}/nothing.obj"}},
     {"GlbWithAGarbledHeader",
      [](const fs::path& d) {
@@ -148,13 +215,20 @@ const BadInput kCases[] = {
        return scene_args(d, "bad.glb", "glTF\x02\x00\x00\x00\xff\xff\x00\x00garbage"s);
      },
      {"{dir}/bad.glb"}},
-    {"TextFileNamedPly", [](const fs::path& d) { return scene_args(d, "bad.ply", "this is not a mesh\n"); },
+    {"TextFileNamedPly",
+     [](const fs::path& d) { return scene_args(d, "bad.ply", "this is not a mesh\n"); },
      {"{dir}/bad.ply"}},
-    {"JsonThatIsNoMesh", [](const fs::path& d) { return scene_args(d, "bad.json", "{\"a\": 1}\n"); },
+    {"JsonThatIsNoMesh",
+     [](const fs::path& d) { return scene_args(d, "bad.json", "{\"a\": 1}\n"); },
      {"{dir}/bad.json"}},
     // Output paths
     {"ZeroImageHeight",
-     [](const fs::path& d) { auto a = render_args(d, example(kCity)); a[10] = "0"; return a; }, {"--height"}},
+     [](const fs::path& d) {
+       auto a = render_args(d, example(kCity));
+       a[10] = "0";
+       return a;
+     },
+     {"--height"}},
     {"OutputUnderAFile",
      [](const fs::path& d) {
        write(d / "notes.txt", "x");
@@ -164,50 +238,62 @@ const BadInput kCases[] = {
      },
      {"{dir}/notes.txt"}},
     {"OutputInProc",
-     [](const fs::path& d) { auto a = render_args(d, example(kCity)); a.back() = "/proc/mapsim/out"; return a; },
+     [](const fs::path& d) {
+       auto a = render_args(d, example(kCity));
+       a.back() = "/proc/mapsim/out";
+       return a;
+     },
      {"/proc/mapsim/out"}},
     // Road graphs and the city
     {"GraphNotJson",
      [](const fs::path& d) {
        write(d / "g.json", "{\"edges\": [");
-       return std::vector<std::string>{"city", "--graph", (d / "g.json").string(), "--out", (d / "out" / "c.glb").string()};
+       return std::vector<std::string>{"city", "--graph", (d / "g.json").string(), "--out",
+                                       (d / "out" / "c.glb").string()};
      },
      {"{dir}/g.json", "JSON"}},
     {"GraphEdgeWithoutEnd",
      [](const fs::path& d) {
        write(d / "g.json", R"({"edges": [{"from": [0, 0]}]})");
-       return std::vector<std::string>{"city", "--graph", (d / "g.json").string(), "--out", (d / "out" / "c.glb").string()};
+       return std::vector<std::string>{"city", "--graph", (d / "g.json").string(), "--out",
+                                       (d / "out" / "c.glb").string()};
      },
      {"{dir}/g.json"}},
     {"CityUnsupportedFormat",
-     [](const fs::path& d) { return std::vector<std::string>{"city", "--out", (d / "out" / "c.ply").string()}; },
+     [](const fs::path& d) {
+       return std::vector<std::string>{"city", "--out", (d / "out" / "c.ply").string()};
+     },
      {"c.ply"}},
     // Datasets
     {"GenerateIntoAForeignFolder",
      [](const fs::path& d) {
        write(d / "out" / "thesis.tex", "precious");
-       return std::vector<std::string>{"generate", "--preset", "ci", "--quiet", "--out", (d / "out").string()};
+       return std::vector<std::string>{"generate", "--preset", "ci",
+                                       "--quiet",  "--out",    (d / "out").string()};
      },
      {"{dir}/out", "not a MAPSim dataset", "--force"}},
     {"ForceDoesNotOverwriteAForeignMetaJson",
      [](const fs::path& d) {
        write(d / "out" / "meta.json", "{\"mine\": true}");
-       return std::vector<std::string>{"generate", "--preset", "ci", "--quiet", "--force", "--out", (d / "out").string()};
+       return std::vector<std::string>{"generate", "--preset",          "ci", "--quiet", "--force",
+                                       "--out",    (d / "out").string()};
      },
      {"{dir}/out", "meta.json", "not a MAPSim dataset's"}},
     {"PreviewOfACorruptFramesJsonl",
      [](const fs::path& d) {
        write(d / "ds" / "meta.json", "{}");
        write(d / "ds" / "frames.jsonl", "not json\n");
-       return std::vector<std::string>{"preview", (d / "ds").string(), "--frame", "0", "--out",
-                                       (d / "out" / "p.png").string()};
+       return std::vector<std::string>{"preview", (d / "ds").string(),           "--frame", "0",
+                                       "--out",   (d / "out" / "p.png").string()};
      },
      {"{dir}/ds/frames.jsonl:1"}},
 };
 
 class BadInputTest : public testing::TestWithParam<BadInput> {};
 
-TEST_P(BadInputTest, OneLineNamingTheCulpritNonZeroExitNothingWritten) { test::expect_refused_cleanly(GetParam()); }
+TEST_P(BadInputTest, OneLineNamingTheCulpritNonZeroExitNothingWritten) {
+  test::expect_refused_cleanly(GetParam());
+}
 
 INSTANTIATE_TEST_SUITE_P(Cli, BadInputTest, testing::ValuesIn(kCases), test::bad_input_name);
 

@@ -27,8 +27,8 @@ TEST(RenderCli, WritesExactlyTheFilesOfTheSpec) {
   TempDir dir;
   const auto result = run_mapsim(render_args(dir / "out"));
   ASSERT_EQ(result.exit_code, 0) << result.err;
-  const std::vector<std::string> expected = {"camera.json",   "depth.npy", "instances.png",
-                                             "labels.png", "labels_color.png", "rgb.png"};
+  const std::vector<std::string> expected = {"camera.json", "depth.npy",        "instances.png",
+                                             "labels.png",  "labels_color.png", "rgb.png"};
   EXPECT_EQ(list_files(dir / "out"), expected);
   const RenderFolder folder = read_render_folder(dir / "out");
   EXPECT_EQ(folder.rgb.width(), 96);
@@ -88,9 +88,9 @@ void expect_matches_golden(const std::string& backend, const std::string& golden
   TempDir dir;
   const auto rendered = run_mapsim(render_args(dir / "out", {"--backend", backend, "--supersampling", "2"}));
   ASSERT_EQ(rendered.exit_code, 0) << rendered.err;
-  const auto result = run_mapsim({"compare", (test::source_dir() / "tests/golden" / golden).string(),
-                                  (dir / "out").string(), "--min-psnr", "40", "--min-label-agreement", "0.998",
-                                  "--max-depth-error", "0.001"});
+  const auto result =
+      run_mapsim({"compare", (test::source_dir() / "tests/golden" / golden).string(), (dir / "out").string(),
+                  "--min-psnr", "40", "--min-label-agreement", "0.998", "--max-depth-error", "0.001"});
   EXPECT_EQ(result.exit_code, 0) << result.out << result.err;
 }
 

@@ -1,6 +1,7 @@
+#include "mapsim/common/config.hpp"
+
 #include <gtest/gtest.h>
 
-#include "mapsim/common/config.hpp"
 #include "test_support.hpp"
 
 namespace mapsim {

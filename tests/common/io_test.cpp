@@ -1,9 +1,10 @@
+#include "mapsim/common/io.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <limits>
 
-#include "mapsim/common/io.hpp"
 #include "test_support.hpp"
 
 namespace mapsim {

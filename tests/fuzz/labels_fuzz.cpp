@@ -42,7 +42,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const Case& c = kCases[data[0] % 3];
   const auto dir = case_dir(c);
   const char* file = c.name == std::string("srms") ? "gt_when_to_communicate.txt" : "gt_mimo_communicate.txt";
-  mapsim::fuzz::write_file(dir / (std::string("airsim-") + c.name + "-noise-data") / file, data + 1, size - 1);
+  mapsim::fuzz::write_file(dir / (std::string("airsim-") + c.name + "-noise-data") / file, data + 1,
+                           size - 1);
   try {
     (void)mapsim::bench::read_dataset(dir);
   } catch (const mapsim::Error&) {

@@ -1,5 +1,7 @@
 // The segmentation cases' degraded roots and communication ground truth (SPEC section 6): who is
 // degraded, who holds whose clean view, the label files, and the geometric overlap of MRMPS.
+#include "mapsim/generator/cases.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -10,7 +12,6 @@
 #include <set>
 
 #include "generator_fixtures.hpp"
-#include "mapsim/generator/cases.hpp"
 #include "mapsim/generator/overlap.hpp"
 
 namespace mapsim {
@@ -91,7 +92,8 @@ TEST(CommunicationPlan, FractionZeroDegradesNobodyAndFractionOneDegradesHalfTheS
     const CommunicationPlan none = c.plan(n, 0.0, rng);
     EXPECT_EQ(std::count(none.degraded.begin(), none.degraded.end(), true), 0) << name;
     const CommunicationPlan all = c.plan(n, 1.0, rng);
-    EXPECT_EQ(std::count(all.degraded.begin(), all.degraded.end(), true), name == "srms" ? 1 : long(n / 2)) << name;
+    EXPECT_EQ(std::count(all.degraded.begin(), all.degraded.end(), true), name == "srms" ? 1 : long(n / 2))
+        << name;
   }
 }
 
@@ -207,7 +209,9 @@ void expect_noise_root_follows_the_labels(const std::string& case_name) {
 }
 
 TEST(NoiseRoot, SrmsSupporterHoldsTheTargetsCleanImage) { expect_noise_root_follows_the_labels("srms"); }
-TEST(NoiseRoot, MrmsSupportersHoldTheDegradedAgentsCleanImages) { expect_noise_root_follows_the_labels("mrms"); }
+TEST(NoiseRoot, MrmsSupportersHoldTheDegradedAgentsCleanImages) {
+  expect_noise_root_follows_the_labels("mrms");
+}
 
 TEST(NoiseRoot, MrmpsDegradesWithoutCopiesAndLinksToTheBestOverlap) {
   TempDir dir;
@@ -251,7 +255,8 @@ TEST(NoiseRoot, LabelFilesOfBothRootsMatchFramesJsonl) {
   const auto noise = read_lines(ds / "airsim-srms-noise-data" / "gt_when_to_communicate.txt");
   ASSERT_EQ(clean.size(), frames.size());
   ASSERT_EQ(noise.size(), frames.size());
-  const std::regex line(R"((\d+) (-?\d) (airsim-srms(-noise)?-data/scene/async_rotate_fog_000_clear/\S+/target/\d{6}))");
+  const std::regex line(
+      R"((\d+) (-?\d) (airsim-srms(-noise)?-data/scene/async_rotate_fog_000_clear/\S+/target/\d{6}))");
   for (size_t f = 0; f < frames.size(); ++f) {
     std::smatch m;
     ASSERT_TRUE(std::regex_match(clean[f], m, line)) << clean[f];
@@ -269,8 +274,10 @@ TEST(NoiseRoot, DegradationsAreTheConfiguredMixAndDependOnTheSeedOnly) {
   TempDir dir;
   const fs::path config = dir / "blur.yaml";
   std::ofstream(config) << "degradation:\n  fraction: 1\n  options:\n    - {name: blur, severity: 0.5}\n";
-  test::generate(dir / "a", {"--preset", "ci", "--case", "mrms", "--config", config.string(), "--threads", "1"});
-  test::generate(dir / "b", {"--preset", "ci", "--case", "mrms", "--config", config.string(), "--threads", "2"});
+  test::generate(dir / "a",
+                 {"--preset", "ci", "--case", "mrms", "--config", config.string(), "--threads", "1"});
+  test::generate(dir / "b",
+                 {"--preset", "ci", "--case", "mrms", "--config", config.string(), "--threads", "2"});
   test::expect_same_tree(dir / "a", dir / "b");
   for (const nlohmann::json& frame : test::read_frames(dir / "a")) {
     int degraded = 0;

@@ -28,16 +28,19 @@ void expect_user_error(const test::RunResult& result, const std::string& names) 
 TEST(GenerateCli, ConfigWithAnUnknownKeyIsRefusedBeforeAnythingIsWritten) {
   TempDir dir;
   std::ofstream(dir / "bad.yaml") << "swarm:\n  altitude_m: 30\n  sped_mps: 4\n";
-  expect_user_error(run_mapsim(generate_args(dir / "out", {"--config", (dir / "bad.yaml").string()})), "swarm.sped_mps");
+  expect_user_error(run_mapsim(generate_args(dir / "out", {"--config", (dir / "bad.yaml").string()})),
+                    "swarm.sped_mps");
   EXPECT_FALSE(fs::exists(dir / "out"));
 }
 
 TEST(GenerateCli, ImpossibleValuesNameTheirKey) {
   TempDir dir;
   std::ofstream(dir / "bad.yaml") << "camera:\n  hfov_deg: 0\n";
-  expect_user_error(run_mapsim(generate_args(dir / "out", {"--config", (dir / "bad.yaml").string()})), "camera.hfov_deg");
+  expect_user_error(run_mapsim(generate_args(dir / "out", {"--config", (dir / "bad.yaml").string()})),
+                    "camera.hfov_deg");
   std::ofstream(dir / "edges.yaml") << "edges:\n  indices: [3, 99]\n";
-  expect_user_error(run_mapsim(generate_args(dir / "out", {"--config", (dir / "edges.yaml").string()})), "edges.indices: 99");
+  expect_user_error(run_mapsim(generate_args(dir / "out", {"--config", (dir / "edges.yaml").string()})),
+                    "edges.indices: 99");
   EXPECT_FALSE(fs::exists(dir / "out"));
 }
 
@@ -87,7 +90,8 @@ TEST(GenerateCli, ShardOutOfRangeOrMalformedIsRefused) {
 TEST(GenerateCli, UnknownCaseAndPresetListTheKnownOnes) {
   TempDir dir;
   expect_user_error(run_mapsim(generate_args(dir / "out", {"--case", "crowd"})), "srms, mrms, mrmps");
-  expect_user_error(run_mapsim({"generate", "--preset", "tiny", "--out", (dir / "out").string()}), "ci, cpu, paper");
+  expect_user_error(run_mapsim({"generate", "--preset", "tiny", "--out", (dir / "out").string()}),
+                    "ci, cpu, paper");
 }
 
 TEST(GenerateCli, StatsFlagPrintsRenderOnlyAndEndToEndRates) {
@@ -110,7 +114,8 @@ TEST(GenerateCli, ProgressGoesToStderrUnlessQuiet) {
 TEST(PreviewCli, ContactSheetHasARowPerAgentOfRgbNoiseRgbDepthAndLabels) {
   TempDir dir;
   test::generate(dir / "ds");
-  const auto result = run_mapsim({"preview", (dir / "ds").string(), "--frame", "4", "--out", (dir / "sheet.png").string()});
+  const auto result =
+      run_mapsim({"preview", (dir / "ds").string(), "--frame", "4", "--out", (dir / "sheet.png").string()});
   ASSERT_EQ(result.exit_code, 0) << result.err;
   const Image<Rgb8> sheet = read_png_rgb(dir / "sheet.png");
   EXPECT_EQ(sheet.width(), 4 * 96);
@@ -123,8 +128,9 @@ TEST(PreviewCli, ContactSheetHasARowPerAgentOfRgbNoiseRgbDepthAndLabels) {
 TEST(PreviewCli, FrameBeyondTheDatasetIsAnError) {
   TempDir dir;
   test::generate(dir / "ds");
-  expect_user_error(run_mapsim({"preview", (dir / "ds").string(), "--frame", "6", "--out", (dir / "s.png").string()}),
-                    "frames 0..5");
+  expect_user_error(
+      run_mapsim({"preview", (dir / "ds").string(), "--frame", "6", "--out", (dir / "s.png").string()}),
+      "frames 0..5");
   EXPECT_FALSE(fs::exists(dir / "s.png"));
 }
 
@@ -133,8 +139,10 @@ TEST(StatsCli, PrintsFrameCountsAndEveryClassFrequency) {
   test::generate(dir / "ds");
   const auto result = run_mapsim({"stats", (dir / "ds").string()});
   ASSERT_EQ(result.exit_code, 0) << result.err;
-  EXPECT_NE(result.out.find("6 frames x 5 agents = 30 agent-frames on 2 edges"), std::string::npos) << result.out;
-  for (const auto name : kClassNames) EXPECT_NE(result.out.find(std::string(name)), std::string::npos) << name;
+  EXPECT_NE(result.out.find("6 frames x 5 agents = 30 agent-frames on 2 edges"), std::string::npos)
+      << result.out;
+  for (const auto name : kClassNames)
+    EXPECT_NE(result.out.find(std::string(name)), std::string::npos) << name;
 }
 
 TEST(StatsCli, FolderWithoutADatasetIsAnError) {

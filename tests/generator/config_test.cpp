@@ -1,4 +1,6 @@
 // The generate config: presets, the example file, strict keys, resolution of the case's formation.
+#include "mapsim/generator/config.hpp"
+
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -7,14 +9,13 @@
 #include "mapsim/common/error.hpp"
 #include "mapsim/common/io.hpp"
 #include "mapsim/generator/cases.hpp"
-#include "mapsim/generator/config.hpp"
 #include "test_support.hpp"
 
 namespace mapsim {
 namespace {
 
-using test::TempDir;
 using test::error_of;
+using test::TempDir;
 
 fs::path write_yaml(const TempDir& dir, const std::string& text) {
   const fs::path path = dir / "config.yaml";
@@ -67,10 +68,13 @@ TEST(GenerateConfig, UnknownKeyIsAnErrorNamingFileAndKey) {
 TEST(GenerateConfig, OutOfRangeValueNamesTheKey) {
   TempDir dir;
   GenerateConfig config;
-  EXPECT_NE(error_of([&] { apply_config_file(config, write_yaml(dir, "sim:\n  capture_every: 0\n")); })
-                .find("sim.capture_every"),
+  EXPECT_NE(error_of([&] {
+              apply_config_file(config, write_yaml(dir, "sim:\n  capture_every: 0\n"));
+            }).find("sim.capture_every"),
             std::string::npos);
-  EXPECT_NE(error_of([&] { apply_config_file(config, write_yaml(dir, "camera:\n  width: -3\n")); }).find("camera.width"),
+  EXPECT_NE(error_of([&] {
+              apply_config_file(config, write_yaml(dir, "camera:\n  width: -3\n"));
+            }).find("camera.width"),
             std::string::npos);
 }
 
@@ -79,8 +83,9 @@ TEST(GenerateConfig, HugeGridCountIsAnErrorNamingTheKey) {
   TempDir dir;
   GenerateConfig config;
   for (const char* grid : {"[1e300, 2, 80]", "[3, .inf, 80]", "[1, 2, 80]"})
-    EXPECT_NE(error_of([&] { apply_config_file(config, write_yaml(dir, fmt::format("world:\n  grid: {}\n", grid))); })
-                  .find("world.grid"),
+    EXPECT_NE(error_of([&] {
+                apply_config_file(config, write_yaml(dir, fmt::format("world:\n  grid: {}\n", grid)));
+              }).find("world.grid"),
               std::string::npos)
         << grid;
 }

@@ -1,4 +1,6 @@
 // The degradations of SPEC section 7, each measured against the definition in its source file.
+#include "mapsim/generator/degradation.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -8,7 +10,6 @@
 #include <string>
 
 #include "mapsim/common/error.hpp"
-#include "mapsim/generator/degradation.hpp"
 #include "test_support.hpp"
 
 namespace mapsim {
@@ -18,7 +19,9 @@ using test::error_of;
 
 constexpr float kSky = std::numeric_limits<float>::infinity();
 
-Image<Rgb8> grey(int width, int height, uint8_t level) { return Image<Rgb8>(width, height, Rgb8{level, level, level}); }
+Image<Rgb8> grey(int width, int height, uint8_t level) {
+  return Image<Rgb8>(width, height, Rgb8{level, level, level});
+}
 
 // Gradients and waves a few pixels long, like a render's detail (finer stripes would be lost to JPEG's
 // chroma subsampling at any quality); no pixel is black.
@@ -26,8 +29,9 @@ Image<Rgb8> textured(int width, int height) {
   Image<Rgb8> image(width, height);
   for (int y = 0; y < height; ++y)
     for (int x = 0; x < width; ++x)
-      image(x, y) = Rgb8{static_cast<uint8_t>(20 + (x * 200) / width), static_cast<uint8_t>(20 + (y * 200) / height),
-                         static_cast<uint8_t>(std::lround(100 + 80 * std::sin(x / 5.0) * std::cos(y / 7.0)))};
+      image(x, y) =
+          Rgb8{static_cast<uint8_t>(20 + (x * 200) / width), static_cast<uint8_t>(20 + (y * 200) / height),
+               static_cast<uint8_t>(std::lround(100 + 80 * std::sin(x / 5.0) * std::cos(y / 7.0)))};
   return image;
 }
 
@@ -137,7 +141,8 @@ TEST(Degradation, BlurKeepsAUniformImageAndSmoothsACheckerboard) {
 
   Image<Rgb8> checker(256, 256);
   for (int y = 0; y < 256; ++y)
-    for (int x = 0; x < 256; ++x) checker(x, y) = ((x / 4 + y / 4) % 2) ? Rgb8{220, 220, 220} : Rgb8{30, 30, 30};
+    for (int x = 0; x < 256; ++x)
+      checker(x, y) = ((x / 4 + y / 4) % 2) ? Rgb8{220, 220, 220} : Rgb8{30, 30, 30};
   const Image<Rgb8> blurred = apply(checker, "blur", 0.5);
   EXPECT_LT(channel_variance(blurred, 0), 0.25 * channel_variance(checker, 0));
 }
@@ -152,7 +157,8 @@ TEST(Degradation, SaltAndPepperChangesItsFractionOfPixels) {
     other_changes += p != Rgb8{128, 128, 128} && p != Rgb8{255, 255, 255} && p != Rgb8{0, 0, 0};
   }
   EXPECT_EQ(other_changes, 0u);
-  EXPECT_EQ(salt + pepper, static_cast<size_t>(std::llround(0.2 * 0.5 * clean.size())));  // exact by definition
+  EXPECT_EQ(salt + pepper,
+            static_cast<size_t>(std::llround(0.2 * 0.5 * clean.size())));  // exact by definition
   EXPECT_NEAR(static_cast<double>(salt) / (salt + pepper), 0.5, 0.02);
 }
 
@@ -205,8 +211,8 @@ TEST(Degradation, SameSeedSameBytesOtherSeedOtherBytes) {
   for (const std::string& name : degradation_names()) {
     const Image<Rgb8> a = degrade(clean, depth, {name, 0.5}, 11);
     EXPECT_EQ(a, degrade(clean, depth, {name, 0.5}, 11)) << name;
-    const bool random = name == "gaussian_noise" || name == "low_light" || name == "salt_and_pepper" ||
-                        name == "dead_sensor";
+    const bool random =
+        name == "gaussian_noise" || name == "low_light" || name == "salt_and_pepper" || name == "dead_sensor";
     if (random) {
       EXPECT_NE(a, degrade(clean, depth, {name, 0.5}, 12)) << name;
     }
@@ -226,10 +232,11 @@ TEST(Degradation, CleanInputIsNeverModifiedAndSeverityZeroIsIdentity) {
 
 TEST(Degradation, EveryNameIsRegisteredOnce) {
   const std::vector<std::string> names = degradation_names();
-  for (const char* expected : {"gaussian_noise", "occlusion", "blur", "fog", "low_light", "salt_and_pepper", "jpeg",
-                               "dead_sensor", "none"})
+  for (const char* expected : {"gaussian_noise", "occlusion", "blur", "fog", "low_light", "salt_and_pepper",
+                               "jpeg", "dead_sensor", "none"})
     EXPECT_EQ(std::count(names.begin(), names.end(), expected), 1) << expected;
-  EXPECT_NE(error_of([] { apply(grey(4, 4, 1), "rain", 1.0); }).find("known: none, gaussian_noise"), std::string::npos);
+  EXPECT_NE(error_of([] { apply(grey(4, 4, 1), "rain", 1.0); }).find("known: none, gaussian_noise"),
+            std::string::npos);
 }
 
 TEST(DegradationConfig, ParsesNameAndSeverity) {
@@ -285,8 +292,10 @@ TEST(DegradationMix, ErrorsNameFileAndKey) {
       parse_degradation_mix(map);
     });
   };
-  EXPECT_NE(parse("{options: [{name: blur, weight: -1}]}").find("degradation.options[0].weight"), std::string::npos);
-  EXPECT_NE(parse("{options: [{name: blur}, {name: snow}]}").find("degradation.options[1].name"), std::string::npos);
+  EXPECT_NE(parse("{options: [{name: blur, weight: -1}]}").find("degradation.options[0].weight"),
+            std::string::npos);
+  EXPECT_NE(parse("{options: [{name: blur}, {name: snow}]}").find("degradation.options[1].name"),
+            std::string::npos);
   EXPECT_NE(parse("{options: []}").find("degradation.options: needs at least one"), std::string::npos);
   EXPECT_NE(parse("{options: [{name: blur, weight: 0}]}").find("all weights are 0"), std::string::npos);
   EXPECT_NE(parse("{option: []}").find("degradation.option: unknown key"), std::string::npos);

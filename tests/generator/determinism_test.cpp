@@ -29,7 +29,8 @@ TEST(Determinism, SecondRunOfACompleteDatasetRendersNothingAndChangesNothing) {
   TempDir dir;
   test::generate(dir / "a");
   test::generate(dir / "b");
-  const auto result = test::run_mapsim({"generate", "--preset", "ci", "--quiet", "--out", (dir / "b").string()});
+  const auto result =
+      test::run_mapsim({"generate", "--preset", "ci", "--quiet", "--out", (dir / "b").string()});
   ASSERT_EQ(result.exit_code, 0) << result.err;
   EXPECT_NE(result.out.find("0 rendered now, 6 already there"), std::string::npos) << result.out;
   test::expect_same_tree(dir / "a", dir / "b");
@@ -40,8 +41,8 @@ TEST(Determinism, SecondRunOfACompleteDatasetRendersNothingAndChangesNothing) {
 void expect_resumed_run_matches(int kill_at_write) {
   TempDir dir;
   test::generate(dir / "whole");
-  const std::vector<std::string> command = {MAPSIM_BINARY, "generate", "--preset", "ci",
-                                            "--quiet",     "--out",    (dir / "killed").string()};
+  const std::vector<std::string> command = {
+      MAPSIM_BINARY, "generate", "--preset", "ci", "--quiet", "--out", (dir / "killed").string()};
   const auto killed = test::run_program(command, {"MAPSIM_TEST_KILL_AT=" + std::to_string(kill_at_write)});
   ASSERT_EQ(killed.signal, SIGKILL) << killed.err;
   EXPECT_FALSE(fs::exists(dir / "killed" / "frames.jsonl"));
@@ -59,8 +60,8 @@ TEST(Resume, KilledInALaterUnitCompletesIdentically) { expect_resumed_run_matche
 TEST(Resume, KilledRunLeavesOnlyCompleteFilesUnderFinalNames) {
   TempDir dir;
   // One thread: exactly one file is being written when the process dies.
-  const auto killed = test::run_program({MAPSIM_BINARY, "generate", "--preset", "ci", "--quiet", "--threads", "1",
-                                         "--out", (dir / "killed").string()},
+  const auto killed = test::run_program({MAPSIM_BINARY, "generate", "--preset", "ci", "--quiet", "--threads",
+                                         "1", "--out", (dir / "killed").string()},
                                         {"MAPSIM_TEST_KILL_AT=50"});
   ASSERT_EQ(killed.signal, SIGKILL);
   size_t temporaries = 0;
@@ -68,7 +69,8 @@ TEST(Resume, KilledRunLeavesOnlyCompleteFilesUnderFinalNames) {
     const fs::path path = dir / "killed" / name;
     if (path.filename().string().ends_with(".tmp")) {
       ++temporaries;
-    } else if (name.starts_with("airsim-mrmps-data/scene/") || name.starts_with("airsim-mrmps-data/segmentation")) {
+    } else if (name.starts_with("airsim-mrmps-data/scene/") ||
+               name.starts_with("airsim-mrmps-data/segmentation")) {
       EXPECT_NO_THROW(read_png_rgb(path)) << name;  // scene and segmentation: complete RGB PNGs
     }
   }
@@ -81,10 +83,10 @@ TEST(Distributed, TwoMpiRanksWriteTheSameDatasetAsOneProcess) {
   test::generate(dir / "one");
   // Open MPI leaves its unloaded components' memory allocated at exit, where LeakSanitizer cannot tell
   // whose it is: a sanitized build checks the ranks for memory errors and undefined behaviour, not leaks.
-  const auto result = test::run_program({"/usr/bin/mpirun", "--allow-run-as-root", "--oversubscribe", "-np", "2",
-                                         MAPSIM_BINARY, "generate", "--preset", "ci", "--quiet", "--out",
-                                         (dir / "two").string()},
-                                        {"ASAN_OPTIONS=detect_leaks=0"});
+  const auto result = test::run_program(
+      {"/usr/bin/mpirun", "--allow-run-as-root", "--oversubscribe", "-np", "2", MAPSIM_BINARY, "generate",
+       "--preset", "ci", "--quiet", "--out", (dir / "two").string()},
+      {"ASAN_OPTIONS=detect_leaks=0"});
   ASSERT_EQ(result.exit_code, 0) << result.out << result.err;
   test::expect_same_tree(dir / "one", dir / "two");
   // Rank 0 alone reports: one summary line.

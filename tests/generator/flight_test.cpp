@@ -1,7 +1,7 @@
 // Swarm flights: the camera mount, the capture clock, positions and yaw along an edge.
-#include <gtest/gtest.h>
-
 #include "mapsim/generator/flight.hpp"
+
+#include <gtest/gtest.h>
 
 namespace mapsim {
 namespace {

@@ -15,7 +15,10 @@ class SmallDisk {
  public:
   SmallDisk(const fs::path& dir, const std::string& size) : dir_(dir) {
     fs::create_directories(dir);
-    mounted_ = ::geteuid() == 0 && test::run_program({"mount", "-t", "tmpfs", "-o", "size=" + size, "tmpfs", dir.string()}).exit_code == 0;
+    mounted_ =
+        ::geteuid() == 0 &&
+        test::run_program({"mount", "-t", "tmpfs", "-o", "size=" + size, "tmpfs", dir.string()}).exit_code ==
+            0;
   }
   ~SmallDisk() {
     if (mounted_) test::run_program({"umount", dir_.string()});
@@ -34,8 +37,8 @@ TEST(FullDisk, GenerationStopsWithAClearErrorAndContinuesOnceSpaceIsFreed) {
   TempDir dir;
   SmallDisk disk(dir / "disk", "300k");
   if (!disk.mounted()) GTEST_SKIP() << "needs root to mount a size-limited tmpfs";
-  const std::vector<std::string> command = {MAPSIM_BINARY, "generate", "--preset", "ci", "--quiet",
-                                            "--out", (dir / "disk" / "ds").string()};
+  const std::vector<std::string> command = {
+      MAPSIM_BINARY, "generate", "--preset", "ci", "--quiet", "--out", (dir / "disk" / "ds").string()};
   const auto full = test::run_program(command);
   EXPECT_EQ(full.exit_code, 1) << full.err;
   EXPECT_NE(full.err.find("No space left on device"), std::string::npos) << full.err;

@@ -2,9 +2,9 @@
 // Helpers of the generator tests: running programs other than mapsim, generating small datasets,
 // comparing folder trees byte for byte.
 #include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 

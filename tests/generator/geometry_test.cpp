@@ -41,9 +41,9 @@ std::vector<View> read_views(const fs::path& dataset, size_t frame) {
 }
 
 struct Agreement {
-  size_t landed = 0;       // pixels of i that project inside j's image, in front of it
-  size_t same_depth = 0;   // ... where j sees the point itself (not something in front of it)
-  size_t same_class = 0;   // ... and the same class
+  size_t landed = 0;      // pixels of i that project inside j's image, in front of it
+  size_t same_depth = 0;  // ... where j sees the point itself (not something in front of it)
+  size_t same_class = 0;  // ... and the same class
 };
 
 Agreement reproject(const View& i, const Camera& j_camera, const View& j) {
@@ -71,10 +71,11 @@ Agreement reproject(const View& i, const Camera& j_camera, const View& j) {
 // A formation close enough for every pair of views to overlap: no yaw, 6 m apart.
 fs::path overlapping_dataset(const TempDir& dir) {
   const fs::path config = dir / "overlap.yaml";
-  std::ofstream(config) << "swarm:\n  formation_spacing_m: 6\n  agents:\n"
-                           "    - {offset_m: [-6, -6]}\n    - {offset_m: [-6, 6]}\n    - {offset_m: [6, -6]}\n"
-                           "    - {offset_m: [6, 6]}\n    - {offset_m: [0, 0]}\n"
-                           "camera: {pitch_deg: 60, width: 96, height: 96}\n";
+  std::ofstream(config)
+      << "swarm:\n  formation_spacing_m: 6\n  agents:\n"
+         "    - {offset_m: [-6, -6]}\n    - {offset_m: [-6, 6]}\n    - {offset_m: [6, -6]}\n"
+         "    - {offset_m: [6, 6]}\n    - {offset_m: [0, 0]}\n"
+         "camera: {pitch_deg: 60, width: 96, height: 96}\n";
   test::generate(dir / "ds", {"--preset", "ci", "--config", config.string()});
   return dir / "ds";
 }

@@ -12,8 +12,9 @@ using test::TempDir;
 TEST(Interrupt, SigintStopsAfterTheCurrentFrameAndTheSameCommandContinues) {
   TempDir dir;
   test::generate(dir / "whole", {"--preset", "ci", "--threads", "1"});
-  const std::vector<std::string> command = {MAPSIM_BINARY, "generate", "--preset", "ci", "--quiet", "--threads", "1",
-                                            "--out", (dir / "stopped").string()};
+  const std::vector<std::string> command = {MAPSIM_BINARY, "generate", "--preset",
+                                            "ci",          "--quiet",  "--threads",
+                                            "1",           "--out",    (dir / "stopped").string()};
   const auto stopped = test::run_program(command, {"MAPSIM_TEST_SIGINT_AFTER=2"});
   EXPECT_EQ(stopped.exit_code, 130) << stopped.err;
   EXPECT_NE(stopped.err.find("interrupted: 2 of 6 frames are complete"), std::string::npos) << stopped.err;
@@ -29,8 +30,9 @@ TEST(Interrupt, SigintStopsAfterTheCurrentFrameAndTheSameCommandContinues) {
 TEST(Interrupt, SigintStopsTheShapesCaseBetweenUnitsToo) {
   TempDir dir;
   test::generate(dir / "whole", {"--preset", "ci", "--case", "shapes"});
-  const std::vector<std::string> command = {MAPSIM_BINARY, "generate", "--preset", "ci", "--case", "shapes", "--quiet",
-                                            "--out", (dir / "stopped").string()};
+  const std::vector<std::string> command = {MAPSIM_BINARY, "generate", "--preset",
+                                            "ci",          "--case",   "shapes",
+                                            "--quiet",     "--out",    (dir / "stopped").string()};
   const auto stopped = test::run_program(command, {"MAPSIM_TEST_SIGINT_AFTER=3"});
   EXPECT_EQ(stopped.exit_code, 130) << stopped.err;
   EXPECT_NE(stopped.err.find("interrupted: 3 of"), std::string::npos) << stopped.err;

@@ -15,8 +15,8 @@ namespace {
 
 using test::TempDir;
 
-const std::vector<std::string> kMrmpsCameras = {"DroneNN_main", "DroneNP_main", "DronePN_main", "DronePP_main",
-                                                "DroneZZ_main"};
+const std::vector<std::string> kMrmpsCameras = {"DroneNN_main", "DroneNP_main", "DronePN_main",
+                                                "DronePP_main", "DroneZZ_main"};
 
 // The ci preset flies the first two edges of a 3 x 2 grid of 80 m, three frames each.
 std::vector<std::string> ci_edge_folders() {
@@ -32,7 +32,8 @@ TEST(DatasetLayout, AirsimRootHoldsExactlyTheFilesOfSpecSection8) {
     for (const auto& camera : kMrmpsCameras)
       for (const std::string frame : {"000000", "000001", "000002"}) {
         for (const std::string modality : {"scene", "segmentation_decoded", "depth_encoded"})
-          expected.push_back(modality + "/async_rotate_fog_000_clear/" + edge + "/" + camera + "/" + frame + ".png");
+          expected.push_back(modality + "/async_rotate_fog_000_clear/" + edge + "/" + camera + "/" + frame +
+                             ".png");
         expected.push_back("pose/async_rotate_fog_000_clear/" + edge + "/" + camera + "/" + frame + ".txt");
       }
   std::sort(expected.begin(), expected.end());
@@ -46,7 +47,8 @@ TEST(DatasetLayout, MimoLabelLinesHaveTheReferenceFormatAndKeyAnExistingImage) {
   test::generate(dir / "ds");
   const fs::path root = dir / "ds" / "airsim-mrmps-data";
   std::istringstream lines(read_text(root / "gt_mimo_communicate.txt"));
-  const std::regex format(R"(\(0, 0, 0, 0, 0\) \(0, 1, 2, 3, 4\) airsim-mrmps-data/scene/async_rotate_fog_000_clear/([^/]+)/DroneNN_main/(\d{6}))");
+  const std::regex format(
+      R"(\(0, 0, 0, 0, 0\) \(0, 1, 2, 3, 4\) airsim-mrmps-data/scene/async_rotate_fog_000_clear/([^/]+)/DroneNN_main/(\d{6}))");
   std::string line;
   int count = 0;
   while (std::getline(lines, line)) {
@@ -66,7 +68,8 @@ TEST(DatasetLayout, SrmsCaseUsesItsCamerasAndWhenToCommunicateLines) {
   test::generate(dir / "ds", {"--preset", "ci", "--case", "srms"});
   const fs::path root = dir / "ds" / "airsim-srms-data";
   std::set<std::string> cameras;
-  for (const auto& e : fs::directory_iterator(root / "scene/async_rotate_fog_000_clear" / ci_edge_folders()[0]))
+  for (const auto& e :
+       fs::directory_iterator(root / "scene/async_rotate_fog_000_clear" / ci_edge_folders()[0]))
     cameras.insert(e.path().filename().string());
   EXPECT_EQ(cameras, (std::set<std::string>{"normal1", "normal2", "normal3", "normal4", "target"}));
   std::istringstream lines(read_text(root / "gt_when_to_communicate.txt"));
@@ -126,7 +129,8 @@ TEST(DatasetLayout, PoseFileIsTimestampPositionAndUnitQuaternionOfWorldFromCamer
   for (int r = 0; r < 4; ++r)
     for (int c = 0; c < 4; ++c) world_from_camera(r, c) = agent["world_from_camera"][r][c];
   EXPECT_TRUE(q.toRotationMatrix().isApprox(world_from_camera.topLeftCorner<3, 3>(), 1e-12));
-  EXPECT_TRUE(Vec3d(values[1], values[2], values[3]).isApprox(world_from_camera.topRightCorner<3, 1>(), 1e-12));
+  EXPECT_TRUE(
+      Vec3d(values[1], values[2], values[3]).isApprox(world_from_camera.topRightCorner<3, 1>(), 1e-12));
 }
 
 TEST(DatasetLayout, MetaHoldsClassesIntrinsicsAgentsSeedAndResolvedConfig) {

@@ -13,11 +13,12 @@ using test::TempDir;
 constexpr const char* kPython = "/usr/bin/python3";
 
 TEST(PythonReader, LoadsEveryAgentOfAFrameWithItsImagesPoseAndK) {
-  if (test::run_program({kPython, "-c", "import numpy"}).exit_code != 0) GTEST_SKIP() << kPython << " lacks numpy";
+  if (test::run_program({kPython, "-c", "import numpy"}).exit_code != 0)
+    GTEST_SKIP() << kPython << " lacks numpy";
   TempDir dir;
   test::generate(dir / "ds");
-  const auto result =
-      test::run_program({kPython, (test::source_dir() / "scripts/read_dataset.py").string(), (dir / "ds").string(), "--frame", "3"});
+  const auto result = test::run_program({kPython, (test::source_dir() / "scripts/read_dataset.py").string(),
+                                         (dir / "ds").string(), "--frame", "3"});
   ASSERT_EQ(result.exit_code, 0) << result.err;
   const auto summary = nlohmann::json::parse(result.out);
   const auto frame = test::read_frames(dir / "ds")[3];

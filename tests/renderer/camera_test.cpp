@@ -1,9 +1,10 @@
+#include "mapsim/renderer/camera.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "mapsim/common/error.hpp"
-#include "mapsim/renderer/camera.hpp"
 
 namespace mapsim {
 namespace {

@@ -19,7 +19,8 @@ TriangleMesh& add_object(Scene& scene, const char* name) {
   return mesh;
 }
 
-Camera make_camera(int w, int h, double fov, const Vec3d& eye, const Vec3d& target, const Vec3d& up = Vec3d::UnitZ()) {
+Camera make_camera(int w, int h, double fov, const Vec3d& eye, const Vec3d& target,
+                   const Vec3d& up = Vec3d::UnitZ()) {
   Camera camera;
   camera.intrinsics = Intrinsics::from_hfov(w, h, fov);
   camera.world_from_camera = look_at(eye, target, up);
@@ -73,8 +74,8 @@ TEST(EmbreeAnalytic, SphereGivesTheAnalyticRaySphereRange) {
   const Vec3d centre(10, 2, 3);
   const double radius = 2.0;
   const int rings = 256;
-  add_sphere(add_object(scene, "sphere"), centre.cast<float>(), float(radius), class_id(SemanticClass::kPerson),
-             rings, 2 * rings);
+  add_sphere(add_object(scene, "sphere"), centre.cast<float>(), float(radius),
+             class_id(SemanticClass::kPerson), rings, 2 * rings);
   const Camera camera = make_camera(96, 96, 40.0, Vec3d(0, 0, 4), centre);
   const RenderOutput out = render(scene, camera);
   // The tessellation is inscribed: it lies inside the sphere by at most the sagitta of one facet.
@@ -124,7 +125,8 @@ TEST(EmbreeAnalytic, TwoObjectsGiveExactClassAndInstanceIds) {
       const Vec3d d = camera.world_from_camera.linear() * camera.ray_camera(x + 0.5, y + 0.5);
       // Classify with the boxes shrunk and grown by 2 cm; skip the pixels where the two disagree.
       const auto classify = [&](const Vec3d& grow) {
-        const auto ta = ray_box(eye, d, lo_a - grow, hi_a + grow), tb = ray_box(eye, d, lo_b - grow, hi_b + grow);
+        const auto ta = ray_box(eye, d, lo_a - grow, hi_a + grow),
+                   tb = ray_box(eye, d, lo_b - grow, hi_b + grow);
         if (!ta && !tb) return 0;
         if (ta && (!tb || *ta < *tb)) return 1;
         return 2;
@@ -157,7 +159,8 @@ TEST(EmbreeAnalytic, ProjectedWorldPointComesBackFromItsPixelsDepth) {
   std::mt19937 rng(1337);
   const Vec3d eye = camera.world_from_camera.translation();
   for (int trial = 0; trial < 200; ++trial) {
-    const int px = std::uniform_int_distribution<int>(0, 199)(rng), py = std::uniform_int_distribution<int>(0, 149)(rng);
+    const int px = std::uniform_int_distribution<int>(0, 199)(rng),
+              py = std::uniform_int_distribution<int>(0, 149)(rng);
     const Vec3d d = camera.world_from_camera.linear() * camera.ray_camera(px + 0.5, py + 0.5);
     const double t = (offset - n.dot(eye)) / n.dot(d);
     const Vec3d point = eye + t * d;
@@ -183,7 +186,8 @@ TEST(EmbreeAnalytic, NothingHitIsSkyInstanceZeroAndInfiniteDepth) {
 }
 
 TEST(EmbreeAnalytic, NormalsFaceTheCameraAndAreUnit) {
-  const Camera camera = make_camera(8, 8, 60.0, Vec3d(0, 0, -10), Vec3d(1, 0, 0));  // below the ground, looking up
+  const Camera camera =
+      make_camera(8, 8, 60.0, Vec3d(0, 0, -10), Vec3d(1, 0, 0));  // below the ground, looking up
   RenderOptions options;
   options.normals = true;
   const RenderOutput out = render(ground_scene(), camera, options);
@@ -217,7 +221,8 @@ TEST(EmbreeAnalytic, ImageIsIdenticalForOneAndTwoThreads) {
   Scene scene;
   add_grid_city(scene, GridCityOptions{});
   const auto renderer = make_renderer("embree", scene);
-  const Camera camera = make_camera(203, 157, 90.0, Vec3d(-150, -170, 90), Vec3d(0, 0, 0));  // not tile multiples
+  const Camera camera =
+      make_camera(203, 157, 90.0, Vec3d(-150, -170, 90), Vec3d(0, 0, 0));  // not tile multiples
   RenderOptions one, two;
   one.threads = 1;
   two.threads = 2;

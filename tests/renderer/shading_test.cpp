@@ -1,9 +1,9 @@
 // The renderer's private colour helpers (renderer/src/shading.hpp).
+#include "../../renderer/src/shading.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
-
-#include "../../renderer/src/shading.hpp"
 
 namespace mapsim {
 namespace {
@@ -16,7 +16,8 @@ TEST(Shading, TabulatedSrgbEncodingEqualsTheExactCurveRounded) {
 }
 
 TEST(Shading, SrgbDecodingInvertsEncodingOnEveryByte) {
-  for (int k = 0; k < 256; ++k) EXPECT_EQ(int(shading::linear_to_srgb8(shading::srgb_to_linear(uint8_t(k)))), k);
+  for (int k = 0; k < 256; ++k)
+    EXPECT_EQ(int(shading::linear_to_srgb8(shading::srgb_to_linear(uint8_t(k)))), k);
 }
 
 }  // namespace

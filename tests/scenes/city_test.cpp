@@ -1,3 +1,5 @@
+#include "mapsim/scenes/city.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -5,9 +7,8 @@
 #include <set>
 
 #include "mapsim/common/labels.hpp"
-#include "mapsim/renderer/render.hpp"
 #include "mapsim/renderer/mesh_writer.hpp"
-#include "mapsim/scenes/city.hpp"
+#include "mapsim/renderer/render.hpp"
 #include "mapsim/scenes/scene_file.hpp"
 #include "test_support.hpp"
 
@@ -86,7 +87,8 @@ TEST(City, NoBuildingStandsOnARoad) {
       for (int k = 0; k < 3; ++k) {
         const Vec3f& p = m.positions[m.triangles[t][k]];
         for (const auto& e : graph.edges)
-          ASSERT_GT(point_segment_distance(p.head<2>().cast<double>(), e.from, e.to), 0.5 * road_width_m(e.region))
+          ASSERT_GT(point_segment_distance(p.head<2>().cast<double>(), e.from, e.to),
+                    0.5 * road_width_m(e.region))
               << m.name << " on edge " << e.folder;
         ++checked;
       }
@@ -107,7 +109,8 @@ TEST(City, LookingDownAtEveryEdgeMidpointShowsRoad) {
   for (const auto& e : reference_road_graph().edges) {
     const Vec2d mid = 0.5 * (e.from + e.to);
     const Vec2d dir = (e.to - e.from).normalized();
-    const Camera c = camera(Vec3d(mid.x(), mid.y(), 40.0), Vec3d(mid.x(), mid.y(), 0.0), Vec3d(dir.x(), dir.y(), 0), 33);
+    const Camera c =
+        camera(Vec3d(mid.x(), mid.y(), 40.0), Vec3d(mid.x(), mid.y(), 0.0), Vec3d(dir.x(), dir.y(), 0), 33);
     const RenderOutput out = reference_renderer().render(c, geometry);
     EXPECT_EQ(out.labels(16, 16), class_id(SemanticClass::kRoad)) << e.folder;
   }
@@ -166,7 +169,9 @@ TEST_P(CityRoundTrip, ExportedCityReimportsWithClassesAndInstancesIntact) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Formats, CityRoundTrip, testing::Values(".glb", ".obj"),
-                         [](const testing::TestParamInfo<std::string>& param) { return param.param.substr(1); });
+                         [](const testing::TestParamInfo<std::string>& param) {
+                           return param.param.substr(1);
+                         });
 
 }  // namespace
 }  // namespace mapsim

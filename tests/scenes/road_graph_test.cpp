@@ -1,3 +1,5 @@
+#include "mapsim/scenes/road_graph.hpp"
+
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -5,7 +7,6 @@
 #include <nlohmann/json.hpp>
 
 #include "mapsim/common/error.hpp"
-#include "mapsim/scenes/road_graph.hpp"
 #include "test_support.hpp"
 
 namespace mapsim {
@@ -50,8 +51,9 @@ TEST(RoadGraph, DerivedRegionAndFolderReproduceTheReference) {
 }
 
 TEST(RoadGraph, NodeIndexFormReadsLikeCoordinates) {
-  const RoadGraph graph =
-      parse_road_graph(R"({"nodes": [[0, 0], [100, 0], [100, 50]], "edges": [{"from": 0, "to": 1}, {"from": 1, "to": 2}]})", "g");
+  const RoadGraph graph = parse_road_graph(
+      R"({"nodes": [[0, 0], [100, 0], [100, 50]], "edges": [{"from": 0, "to": 1}, {"from": 1, "to": 2}]})",
+      "g");
   ASSERT_EQ(graph.edges.size(), 2u);
   EXPECT_EQ(graph.edges[1].from, Vec2d(100, 0));
   EXPECT_DOUBLE_EQ(graph.edges[1].length_m, 50.0);
@@ -65,8 +67,10 @@ TEST(RoadGraph, GridGraphHasEveryStreet) {
 }
 
 TEST(RoadGraph, DanglingNodeIndexNamesTheEdge) {
-  const auto message = parse_error(R"({"nodes": [[0, 0], [10, 0]], "edges": [{"from": 0, "to": 1}, {"from": 1, "to": 5}]})");
-  EXPECT_NE(message.find("g.json: edges[1].to: node 5 does not exist (dangling edge"), std::string::npos) << message;
+  const auto message =
+      parse_error(R"({"nodes": [[0, 0], [10, 0]], "edges": [{"from": 0, "to": 1}, {"from": 1, "to": 5}]})");
+  EXPECT_NE(message.find("g.json: edges[1].to: node 5 does not exist (dangling edge"), std::string::npos)
+      << message;
 }
 
 TEST(RoadGraph, ZeroLengthEdgeNamesTheEdge) {
@@ -75,17 +79,21 @@ TEST(RoadGraph, ZeroLengthEdgeNamesTheEdge) {
 }
 
 TEST(RoadGraph, DuplicateEdgeIsAnError) {
-  const auto message = parse_error(R"({"edges": [{"from": [0, 0], "to": [9, 0]}, {"from": [0, 0], "to": [9, 0]}]})");
+  const auto message =
+      parse_error(R"({"edges": [{"from": [0, 0], "to": [9, 0]}, {"from": [0, 0], "to": [9, 0]}]})");
   EXPECT_NE(message.find("edges[1]: duplicates an earlier edge"), std::string::npos) << message;
 }
 
 TEST(RoadGraph, UnknownKeyWrongRegionAndBadJsonAreErrors) {
-  EXPECT_NE(parse_error(R"({"edges": [{"from": [0, 0], "to": [9, 0], "lanes": 2}]})").find("edges[0].lanes: unknown key"),
+  EXPECT_NE(parse_error(R"({"edges": [{"from": [0, 0], "to": [9, 0], "lanes": 2}]})")
+                .find("edges[0].lanes: unknown key"),
             std::string::npos);
-  EXPECT_NE(parse_error(R"({"edges": [{"from": [0, 0], "to": [9, 0], "region": "downtown"}]})").find("downtown"),
-            std::string::npos);
-  EXPECT_NE(parse_error(R"({"edges": [{"from": [0], "to": [9, 0]}]})").find("edges[0].from: expected a point"),
-            std::string::npos);
+  EXPECT_NE(
+      parse_error(R"({"edges": [{"from": [0, 0], "to": [9, 0], "region": "downtown"}]})").find("downtown"),
+      std::string::npos);
+  EXPECT_NE(
+      parse_error(R"({"edges": [{"from": [0], "to": [9, 0]}]})").find("edges[0].from: expected a point"),
+      std::string::npos);
   EXPECT_NE(parse_error("{not json").find("g.json: not valid JSON"), std::string::npos);
   EXPECT_NE(parse_error(R"({"edges": []})").find("no edges"), std::string::npos);
 }

@@ -1,3 +1,5 @@
+#include "mapsim/scenes/scene_file.hpp"
+
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -5,7 +7,6 @@
 
 #include "mapsim/common/labels.hpp"
 #include "mapsim/scenes/grid_city.hpp"
-#include "mapsim/scenes/scene_file.hpp"
 #include "test_support.hpp"
 
 namespace mapsim {
@@ -80,13 +81,15 @@ TEST(SceneFile, UnknownGeneratorKeyNamesItsPath) {
 TEST(SceneFile, UnknownGeneratorNameListsTheKnownOnes) {
   TempDir dir;
   const auto message = load_error(write(dir, "s.yaml", "generate:\n  - {type: forest}\n"));
-  EXPECT_NE(message.find("generate[0].type: unknown scene generator 'forest' (known: grid_city"), std::string::npos)
+  EXPECT_NE(message.find("generate[0].type: unknown scene generator 'forest' (known: grid_city"),
+            std::string::npos)
       << message;
 }
 
 TEST(SceneFile, WrongTypeNamesTheKey) {
   TempDir dir;
-  const auto message = load_error(write(dir, "s.yaml", "sun: {intensity: bright}\ngenerate: [{type: grid_city}]\n"));
+  const auto message =
+      load_error(write(dir, "s.yaml", "sun: {intensity: bright}\ngenerate: [{type: grid_city}]\n"));
   EXPECT_NE(message.find("s.yaml: sun.intensity: expected a number"), std::string::npos) << message;
 }
 
@@ -105,8 +108,8 @@ TEST(SceneFile, MissingMeshPathNamesTheMesh) {
 TEST(SceneFile, LabelRuleThatDoesNotCompileNamesTheKey) {
   TempDir dir;
   write(dir, "m.obj", "o car\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
-  const auto message =
-      load_error(write(dir, "s.yaml", "meshes:\n  - path: m.obj\n    label_rules: [{match: 'car(', class: car}]\n"));
+  const auto message = load_error(
+      write(dir, "s.yaml", "meshes:\n  - path: m.obj\n    label_rules: [{match: 'car(', class: car}]\n"));
   EXPECT_NE(message.find("s.yaml: meshes[0].label_rules[0].match"), std::string::npos) << message;
 }
 
@@ -119,10 +122,12 @@ TEST(SceneFile, UnknownClassNameListsTheClasses) {
 
 TEST(SceneFile, MeshEntryAppliesClassRulesAndTransform) {
   TempDir dir;
-  write(dir, "m.obj", "o car_1\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\no wall\nv 0 0 1\nv 1 0 1\nv 0 1 1\nf 4 5 6\n");
-  const Scene scene = load_scene(write(dir, "s.yaml",
-                                       "meshes:\n  - path: m.obj\n    class: building\n    translate: [10, 0, 0]\n"
-                                       "    scale: 2\n    label_rules: [{match: '^car', class: car}]\n"));
+  write(dir, "m.obj",
+        "o car_1\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\no wall\nv 0 0 1\nv 1 0 1\nv 0 1 1\nf 4 5 6\n");
+  const Scene scene =
+      load_scene(write(dir, "s.yaml",
+                       "meshes:\n  - path: m.obj\n    class: building\n    translate: [10, 0, 0]\n"
+                       "    scale: 2\n    label_rules: [{match: '^car', class: car}]\n"));
   ASSERT_EQ(scene.meshes.size(), 2u);
   std::set<uint8_t> classes;
   float min_x = 1e9f;
@@ -156,7 +161,8 @@ TEST(SceneFile, ShippedExamplesLoad) {
 
 TEST(SceneFile, CadModelFillsTheGivenRadius) {
   test::TempDir dir;
-  std::ofstream(dir / "s.yaml") << "generate: [{type: cad_model, class: bottle, radius_m: 2, centre: [5, 0, 0]}]\n";
+  std::ofstream(dir / "s.yaml")
+      << "generate: [{type: cad_model, class: bottle, radius_m: 2, centre: [5, 0, 0]}]\n";
   const Scene scene = load_scene(dir / "s.yaml");
   ASSERT_EQ(scene.meshes.size(), 1u);
   float farthest = 0;

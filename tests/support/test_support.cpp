@@ -1,7 +1,5 @@
 #include "test_support.hpp"
 
-#include "mapsim/common/error.hpp"
-
 #include <fcntl.h>
 #include <spawn.h>
 #include <sys/wait.h>
@@ -12,6 +10,8 @@
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+
+#include "mapsim/common/error.hpp"
 
 namespace mapsim::test {
 

@@ -22,7 +22,7 @@ class TempDir {
 };
 
 struct RunResult {
-  int exit_code = -1;       // -1 when killed by a signal
+  int exit_code = -1;  // -1 when killed by a signal
   int signal = 0;
   std::string out;
   std::string err;

@@ -18,6 +18,8 @@ class AllNorm : public Method {
 
 }  // namespace
 
-std::shared_ptr<Method> make_allnorm(const NetworkOptions& options) { return std::make_shared<AllNorm>(options); }
+std::shared_ptr<Method> make_allnorm(const NetworkOptions& options) {
+  return std::make_shared<AllNorm>(options);
+}
 
 }  // namespace mapsim::bench

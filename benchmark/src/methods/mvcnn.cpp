@@ -12,7 +12,8 @@ class Mvcnn : public Method {
 
  protected:
   Fusion fuse(const torch::Tensor&, const torch::Tensor& f, const ForwardOptions&) override {
-    const torch::Tensor pooled = std::get<0>(f.max(1, /*keepdim=*/true)).expand(f.sizes());  // (B, N, C, h, w)
+    const torch::Tensor pooled =
+        std::get<0>(f.max(1, /*keepdim=*/true)).expand(f.sizes());  // (B, N, C, h, w)
     return {pooled, {}, all_others(f.size(0), f.size(1), f.device())};
   }
 };

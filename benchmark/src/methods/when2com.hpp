@@ -28,8 +28,8 @@ class When2com : public Method {
 
   HandshakeVariant variant_;
   KeyQuery key_query_{nullptr};
-  torch::nn::Linear match_{
-      nullptr};  // W_g (and the released code's b): Q -> K; or, local only, K -> N slot scores
+  // W_g (and the released code's b): Q -> K; or, local only, K -> N slot scores
+  torch::nn::Linear match_{nullptr};
 };
 
 }  // namespace mapsim::bench

@@ -1,9 +1,9 @@
 // blur: defocus or motion smear, as a Gaussian of standard deviation severity * min(W, H) / 64 pixels
 // (4 px at 256 x 256), so that a severity looks the same at every resolution. Separable, kernel
 // truncated at 3 sigma and renormalised, edges replicated; computed in 8-bit code values.
-#include "kernels.hpp"
-
 #include <vector>
+
+#include "kernels.hpp"
 
 namespace mapsim::degradations {
 

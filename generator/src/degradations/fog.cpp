@@ -3,7 +3,6 @@
 // with severity; the fog colour A is a light grey. Planar depth stands in for the distance along the
 // ray (they differ by under 10% within 25 degrees of the optical axis). Sky (depth +inf) is all fog.
 #include "kernels.hpp"
-
 #include "mapsim/common/error.hpp"
 
 namespace mapsim::degradations {

@@ -1,14 +1,12 @@
 // jpeg: compression artefacts of a lossy link, by re-encoding with OpenCV (libjpeg, 4:2:0 chroma) at
 // quality 100 - round(95 s) (5 at severity 1) and decoding.
-#include "kernels.hpp"
-
-#include "mapsim/common/error.hpp"
-
+#include <cstring>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
-
-#include <cstring>
 #include <vector>
+
+#include "kernels.hpp"
+#include "mapsim/common/error.hpp"
 
 namespace mapsim::degradations {
 

@@ -1,15 +1,15 @@
 #pragma once
 // What the degradation files share: the kernel signature, reproducible random numbers (see
 // degradation.hpp for why not the <random> distributions) and the sRGB transfer curve.
-#include "mapsim/common/image.hpp"
-#include "../random.hpp"
-
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
 #include <numbers>
 #include <random>
+
+#include "../random.hpp"
+#include "mapsim/common/image.hpp"
 
 namespace mapsim::degradations {
 
@@ -49,7 +49,9 @@ class NormalSource {
 };
 
 // Rounds to the nearest 8-bit level, clamping to [0, 255].
-inline uint8_t to_u8(double value) { return static_cast<uint8_t>(std::clamp(std::floor(value + 0.5), 0.0, 255.0)); }
+inline uint8_t to_u8(double value) {
+  return static_cast<uint8_t>(std::clamp(std::floor(value + 0.5), 0.0, 255.0));
+}
 
 // The sRGB curve (IEC 61966-2-1): 8-bit code to linear light in [0, 1] and back.
 inline double srgb_to_linear(uint8_t code) {

@@ -1,12 +1,11 @@
 // The degradations by name (one table: a new degradation is one file plus one line here), the seeding,
 // and the strict config reading of a degradation and of a mix.
-#include "mapsim/generator/degradation.hpp"
-
-#include "kernels.hpp"
-
 #include <fmt/ranges.h>
 
 #include <numeric>
+
+#include "kernels.hpp"
+#include "mapsim/generator/degradation.hpp"
 
 namespace mapsim {
 
@@ -39,7 +38,8 @@ const Entry* find(const std::string& name) {
 enum Stream : uint32_t { kDegradeStream = 1, kMixStream = 2 };
 
 std::mt19937_64 seeded_rng(uint64_t seed, Stream stream) {
-  std::seed_seq sequence{static_cast<uint32_t>(seed), static_cast<uint32_t>(seed >> 32), static_cast<uint32_t>(stream)};
+  std::seed_seq sequence{static_cast<uint32_t>(seed), static_cast<uint32_t>(seed >> 32),
+                         static_cast<uint32_t>(stream)};
   return std::mt19937_64(sequence);
 }
 
@@ -54,7 +54,8 @@ std::vector<std::string> degradation_names() {
 Image<Rgb8> degrade(const Image<Rgb8>& clean, const Image<float>& depth, const DegradationSpec& spec,
                     uint64_t seed) {
   const Entry* entry = find(spec.name);
-  if (!entry) throw_error("degradation {}: unknown (known: {})", spec.name, fmt::join(degradation_names(), ", "));
+  if (!entry)
+    throw_error("degradation {}: unknown (known: {})", spec.name, fmt::join(degradation_names(), ", "));
   MAPSIM_CHECK(spec.severity >= 0 && spec.severity <= 1);
   Image<Rgb8> image = clean;
   if (spec.severity == 0 || image.empty()) return image;
@@ -67,7 +68,8 @@ DegradationSpec parse_degradation(ConfigMap& map) {
   DegradationSpec spec;
   spec.name = map.require<std::string>("name");
   if (!find(spec.name))
-    map.fail("name", fmt::format("unknown degradation '{}' (known: {})", spec.name, fmt::join(degradation_names(), ", ")));
+    map.fail("name", fmt::format("unknown degradation '{}' (known: {})", spec.name,
+                                 fmt::join(degradation_names(), ", ")));
   map.get("severity", spec.severity, 0.0, 1.0);
   map.finish();
   return spec;
@@ -101,7 +103,8 @@ DegradationMix parse_degradation_mix(ConfigMap& map) {
   }
   map.finish();  // first, so that a misspelt `options` is reported as such
   if (mix.options.empty()) map.fail("options", "needs at least one degradation");
-  if (std::accumulate(mix.weights.begin(), mix.weights.end(), 0.0) <= 0) map.fail("options", "all weights are 0");
+  if (std::accumulate(mix.weights.begin(), mix.weights.end(), 0.0) <= 0)
+    map.fail("options", "all weights are 0");
   return mix;
 }
 

@@ -1,9 +1,9 @@
 // salt_and_pepper: impulse noise. Exactly round(0.2 * s * W * H) distinct pixels, chosen uniformly,
 // become white or black with equal odds.
-#include "kernels.hpp"
-
 #include <numeric>
 #include <vector>
+
+#include "kernels.hpp"
 
 namespace mapsim::degradations {
 

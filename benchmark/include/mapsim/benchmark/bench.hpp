@@ -25,8 +25,8 @@ struct BenchConfig {
   int shapes_output_stride = 0;
   std::string backbone = "resnet18";  // the trunk: resnet18 (the paper's) or convnet (docs/benchmark.md)
   double width = 0.25;                // channel multiplier (1 = the paper's ResNet18)
-  int output_stride =
-      32;  // encoder output stride: resnet18 32 (the paper's), 16 or 8 (dilated); convnet 4 to 32
+  // The encoder's output stride: resnet18 32 (the paper's), 16 or 8 (dilated); convnet 4 to 32.
+  int output_stride = 32;
   int key_query_stride = 0;     // When2com's key/query trunk's, as output_stride, or 0 = output_stride
   int batch = 2;                // frames per step, each with all N agents
   int64_t iterations = 1000;    // training steps per method

@@ -50,8 +50,8 @@ struct ForwardOptions {
 struct MethodOutput {
   torch::Tensor logits;     // segmentation (B, N, classes, H, W); shapes (B, N, classes)
   torch::Tensor attention;  // (B, N, N) the learned matching matrix M, rows sum to 1; undefined where none
-  torch::Tensor
-      kept;  // (B, N, N) weight of agent j's features in agent i's fusion; off-diagonal nonzeros are links
+  // (B, N, N) weight of agent j's features in agent i's fusion; off-diagonal nonzeros are links
+  torch::Tensor kept;
 };
 
 // What one link and one handshake cost, for the MB-per-frame figure (docs/benchmark.md).
@@ -96,12 +96,14 @@ class Method : public torch::nn::Module {
 // The agents' own features `f` (B, N, C, h, w) as a decoder reads them beside a fused map: in training,
 // each agent's are zeroed with probability options.own_dropout, drawn from options.seed.
 torch::Tensor own_features(const torch::Tensor& f, const ForwardOptions& options);
-torch::Tensor weighted_sum(const torch::Tensor& weights,
-                           const torch::Tensor& f);                    // (B, N, N) x (B, N, C, h, w)
-torch::Tensor self_mask(int64_t agents, const torch::Device& device);  // (N, N) bool, true on the diagonal
-torch::Tensor all_others(int64_t batch, int64_t agents,
-                         const torch::Device& device);  // (B, N, N) ones off the diagonal
-torch::Tensor no_links(int64_t batch, int64_t agents, const torch::Device& device);  // (B, N, N) identity
+// (B, N, N) x (B, N, C, h, w) -> (B, N, C, h, w)
+torch::Tensor weighted_sum(const torch::Tensor& weights, const torch::Tensor& f);
+// (N, N) bool, true on the diagonal
+torch::Tensor self_mask(int64_t agents, const torch::Device& device);
+// (B, N, N) ones off the diagonal
+torch::Tensor all_others(int64_t batch, int64_t agents, const torch::Device& device);
+// (B, N, N) identity
+torch::Tensor no_links(int64_t batch, int64_t agents, const torch::Device& device);
 
 struct MethodInfo {
   std::string name;

@@ -1,8 +1,6 @@
 #pragma once
 // Strict reading of YAML config and scene files: every key must be known, every value of the right
 // type and in range, and every error names the file and the key path ("city.yaml: sun.intensity: ...").
-#include "mapsim/common/error.hpp"
-
 #include <yaml-cpp/yaml.h>
 
 #include <array>
@@ -11,6 +9,8 @@
 #include <set>
 #include <string>
 #include <vector>
+
+#include "mapsim/common/error.hpp"
 
 namespace mapsim {
 
@@ -31,7 +31,8 @@ class ConfigMap {
   template <typename T>
   void get(const std::string& key, T& value, T lo, T hi) {
     get(key, value);
-    if (has(key) && !(value >= lo && value <= hi)) fail(key, fmt::format("{} is outside [{}, {}]", value, lo, hi));
+    if (has(key) && !(value >= lo && value <= hi))
+      fail(key, fmt::format("{} is outside [{}, {}]", value, lo, hi));
   }
   template <typename T>
   T require(const std::string& key) {
@@ -40,7 +41,7 @@ class ConfigMap {
     return convert<T>(*node, key);
   }
 
-  ConfigMap map(const std::string& key);                 // a nested mapping (empty when absent)
+  ConfigMap map(const std::string& key);  // a nested mapping (empty when absent)
   std::vector<ConfigMap> list_of_maps(const std::string& key);
   std::optional<YAML::Node> raw(const std::string& key);  // any value; marks the key as read
 
@@ -52,7 +53,6 @@ class ConfigMap {
   std::string where(const std::string& key) const;
 
  private:
-
   template <typename T>
   T convert(const YAML::Node& node, const std::string& key) const {
     try {

@@ -24,19 +24,19 @@ template <typename... Args>
 
 }  // namespace mapsim
 
-#define MAPSIM_CHECK(cond)                                                     \
-  do {                                                                         \
+#define MAPSIM_CHECK(cond)                                                       \
+  do {                                                                           \
     if (!(cond)) ::mapsim::check_failed(__FILE__, __LINE__, "CHECK(" #cond ")"); \
   } while (0)
 
-#define MAPSIM_CHECK_OP(a, op, b)                                                               \
-  do {                                                                                          \
-    const auto& mapsim_a_ = (a);                                                                \
-    const auto& mapsim_b_ = (b);                                                                \
-    if (!(mapsim_a_ op mapsim_b_))                                                              \
-      ::mapsim::check_failed(__FILE__, __LINE__,                                                \
-                             fmt::format("CHECK({} " #op " {}) with {} = {}, {} = {}", #a, #b, #a, \
-                                         mapsim_a_, #b, mapsim_b_));                            \
+#define MAPSIM_CHECK_OP(a, op, b)                                                                           \
+  do {                                                                                                      \
+    const auto& mapsim_a_ = (a);                                                                            \
+    const auto& mapsim_b_ = (b);                                                                            \
+    if (!(mapsim_a_ op mapsim_b_))                                                                          \
+      ::mapsim::check_failed(                                                                               \
+          __FILE__, __LINE__,                                                                               \
+          fmt::format("CHECK({} " #op " {}) with {} = {}, {} = {}", #a, #b, #a, mapsim_a_, #b, mapsim_b_)); \
   } while (0)
 
 #define MAPSIM_CHECK_EQ(a, b) MAPSIM_CHECK_OP(a, ==, b)

@@ -1,10 +1,10 @@
 #pragma once
 // A dense row-major image of pixels of type T; row 0 is the top of the picture.
-#include "mapsim/common/error.hpp"
-
 #include <array>
 #include <cstdint>
 #include <vector>
+
+#include "mapsim/common/error.hpp"
 
 namespace mapsim {
 

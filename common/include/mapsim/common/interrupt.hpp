@@ -2,9 +2,9 @@
 // Ctrl-C (SIGINT) or SIGTERM during a long job (generation, training) as a request to stop after the
 // current unit of work, whose files are then complete: the job checks `requested()` between units and
 // throws Interrupted, and the same command continues where it stopped. A second signal kills at once.
-#include "mapsim/common/error.hpp"
-
 #include <csignal>
+
+#include "mapsim/common/error.hpp"
 
 namespace mapsim {
 
@@ -16,7 +16,7 @@ class Interrupted : public Error {
 
 class StopRequest {
  public:
-  StopRequest();  // installs the handlers for SIGINT and SIGTERM
+  StopRequest();   // installs the handlers for SIGINT and SIGTERM
   ~StopRequest();  // puts the previous handlers back
   StopRequest(const StopRequest&) = delete;
   StopRequest& operator=(const StopRequest&) = delete;

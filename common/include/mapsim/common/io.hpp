@@ -1,11 +1,11 @@
 #pragma once
 // File I/O with the guarantee that a file appears complete under its final name or not at all.
-#include "mapsim/common/image.hpp"
-
 #include <filesystem>
 #include <span>
 #include <string>
 #include <vector>
+
+#include "mapsim/common/image.hpp"
 
 namespace mapsim {
 

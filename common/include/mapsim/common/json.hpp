@@ -1,9 +1,8 @@
 #pragma once
 // What every reader of MAPSim's JSON files (frames, cameras, results) checks before get<int>.
-#include <nlohmann/json.hpp>
-
 #include <climits>
 #include <cstdint>
+#include <nlohmann/json.hpp>
 
 namespace mapsim {
 

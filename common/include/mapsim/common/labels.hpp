@@ -1,11 +1,11 @@
 #pragma once
 // The reference (AirSim-MAP) semantic label set; ids are fixed (SPEC section 3).
-#include "mapsim/common/image.hpp"
-
 #include <array>
 #include <cstdint>
 #include <optional>
 #include <string_view>
+
+#include "mapsim/common/image.hpp"
 
 namespace mapsim {
 
@@ -25,8 +25,9 @@ enum class SemanticClass : uint8_t {
 
 constexpr int kNumClasses = 11;
 
-constexpr std::array<std::string_view, kNumClasses> kClassNames = {
-    "unlabeled", "person", "sidewalk", "road", "sky", "pole", "building", "car", "bus", "truck", "vegetation"};
+constexpr std::array<std::string_view, kNumClasses> kClassNames = {"unlabeled", "person", "sidewalk",  "road",
+                                                                   "sky",       "pole",   "building",  "car",
+                                                                   "bus",       "truck",  "vegetation"};
 
 constexpr std::array<Rgb8, kNumClasses> kClassPalette = {{{0, 0, 0},
                                                           {135, 169, 180},

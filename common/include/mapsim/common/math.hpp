@@ -3,7 +3,6 @@
 // OpenCV (x right, y down, z forward); a transform named a_from_b maps points in frame b to frame a.
 #include <Eigen/Core>
 #include <Eigen/Geometry>
-
 #include <numbers>
 
 namespace mapsim {

@@ -1,10 +1,10 @@
 #pragma once
 // The AirSim-MAP compatible image encodings (SPEC section 8).
-#include "mapsim/common/image.hpp"
-
 #include <cstdint>
 #include <filesystem>
 #include <vector>
+
+#include "mapsim/common/image.hpp"
 
 namespace mapsim {
 

@@ -1,14 +1,13 @@
 #pragma once
 // The segmentation cases of SPEC section 6, by name: the swarm's camera names, its default formation
 // and the AirSim-MAP communication label file of its roots.
-#include "mapsim/generator/config.hpp"
-
-#include <nlohmann/json.hpp>
-
 #include <cstdint>
+#include <nlohmann/json.hpp>
 #include <random>
 #include <string>
 #include <vector>
+
+#include "mapsim/generator/config.hpp"
 
 namespace mapsim {
 
@@ -22,17 +21,17 @@ struct CommunicationPlan {
 };
 
 struct SwarmCase {
-  std::string name;                       // "srms", "mrms", "mrmps"
-  std::vector<std::string> cameras;       // the reference loader's camera folder names, in agent order
-  std::vector<AgentConfig> formation;     // offsets in units of the formation spacing
-  std::string label_file;                 // gt_when_to_communicate.txt or gt_mimo_communicate.txt
+  std::string name;                    // "srms", "mrms", "mrmps"
+  std::vector<std::string> cameras;    // the reference loader's camera folder names, in agent order
+  std::vector<AgentConfig> formation;  // offsets in units of the formation spacing
+  std::string label_file;              // gt_when_to_communicate.txt or gt_mimo_communicate.txt
   // Draws the frame's plan: which agents are degraded (`fraction`: see GenerateConfig) and, where the
   // case keeps a clean copy, which agent holds it.
   CommunicationPlan (*plan)(size_t agents, double fraction, std::mt19937_64& rng);
   // The frame's line of `label_file`; `path` is "<prefix>/<edge folder>/<camera>/<frame>" and
   // `best_supporters` the geometric ones (overlap.hpp), which MRMPS names as the link of a degraded agent.
-  std::string (*label_line)(size_t frame_index, const CommunicationPlan& plan, const std::vector<int>& best_supporters,
-                            const std::string& path);
+  std::string (*label_line)(size_t frame_index, const CommunicationPlan& plan,
+                            const std::vector<int>& best_supporters, const std::string& path);
   // The frame's label in frames.jsonl beside the per-agent fields (srms: "srms_label"), or null.
   nlohmann::json (*frame_label)(const CommunicationPlan& plan);
 };

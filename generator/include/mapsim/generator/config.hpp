@@ -3,15 +3,14 @@
 // and the renderer's options. Defaults are written here; presets (ci, cpu, paper) change some of them, a
 // YAML file (docs/dataset-format.md) overrides them key by key. Lengths in metres, angles in degrees,
 // rates per second.
-#include "mapsim/common/math.hpp"
-#include "mapsim/generator/degradation.hpp"
-
-#include <nlohmann/json.hpp>
-
 #include <cstdint>
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
+
+#include "mapsim/common/math.hpp"
+#include "mapsim/generator/degradation.hpp"
 
 namespace mapsim {
 
@@ -25,19 +24,19 @@ struct AgentConfig {
 
 // The 3D-shape case (SPEC section 6): the MVCNN rig around each model, and trials of 3 triplets.
 struct ShapesConfig {
-  std::string source = "cad";       // "cad" (the procedural library) or a ModelNet40 folder
+  std::string source = "cad";        // "cad" (the procedural library) or a ModelNet40 folder
   std::vector<std::string> classes;  // empty: all 40
   int models_per_class = 100;        // cad source: models made per class (train + test), as the paper's
   double test_fraction = 0.2;        // cad source: the last models of a class are test
   int views = 12;                    // cameras every 360/views degrees around the up axis
   double elevation_deg = 30;
-  int size = 224;                    // square images
-  double hfov_deg = 50;              // wide enough for the unit sphere at the rig's distance
+  int size = 224;        // square images
+  double hfov_deg = 50;  // wide enough for the unit sphere at the rig's distance
   int train_trials = 8000, val_trials = 1000, test_trials = 2000;  // val trials draw from the train models
 };
 
 struct GenerateConfig {
-  uint64_t seed = 2019;          // seeds the procedural city
+  uint64_t seed = 2019;             // seeds the procedural city
   std::string case_name = "mrmps";  // srms, mrms or mrmps (SPEC section 6): agent names and formation
 
   // World: the road graph flown, and the scene rendered (empty: the procedural city around the graph).

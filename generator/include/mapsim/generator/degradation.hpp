@@ -8,12 +8,12 @@
 // Box-Muller from its bits and integers by rejection, never by the <random> distributions, whose
 // output differs between standard libraries. So the bytes depend on the seed only: not on thread
 // counts, and across platforms only through the last bits of libm's log/sin/cos/exp/pow.
-#include "mapsim/common/config.hpp"
-#include "mapsim/common/image.hpp"
-
 #include <cstdint>
 #include <string>
 #include <vector>
+
+#include "mapsim/common/config.hpp"
+#include "mapsim/common/image.hpp"
 
 namespace mapsim {
 

@@ -4,10 +4,10 @@
 // across to the left) and turns at its own yaw rate. The simulation clock steps at a fixed rate and a
 // frame is captured every N steps. Poses are closed-form in the step number, so any process computes
 // bit-identical poses for any frame.
+#include <vector>
+
 #include "mapsim/generator/config.hpp"
 #include "mapsim/scenes/road_graph.hpp"
-
-#include <vector>
 
 namespace mapsim {
 
@@ -18,11 +18,11 @@ Pose body_from_camera(double pitch_deg);
 int frames_on_edge(const RoadEdge& edge, const GenerateConfig& config);
 
 struct CapturedFrame {
-  int frame = 0;                         // 0-based along the edge
-  int64_t step = 0;                      // simulation step
-  double time_s = 0;                     // step / step_hz
-  std::vector<Pose> world_from_body;     // one per agent
-  std::vector<Pose> world_from_camera;   // world_from_body * body_from_camera
+  int frame = 0;                        // 0-based along the edge
+  int64_t step = 0;                     // simulation step
+  double time_s = 0;                    // step / step_hz
+  std::vector<Pose> world_from_body;    // one per agent
+  std::vector<Pose> world_from_camera;  // world_from_body * body_from_camera
 };
 
 CapturedFrame capture_frame(const RoadEdge& edge, const GenerateConfig& config, int frame);

@@ -1,12 +1,11 @@
 #pragma once
 // Geometric communication ground truth (SPEC section 6, MRMPS): how much of agent i's view agent j also
 // sees, from the depth and pose of both.
+#include <Eigen/Core>
+#include <vector>
+
 #include "mapsim/common/image.hpp"
 #include "mapsim/renderer/camera.hpp"
-
-#include <Eigen/Core>
-
-#include <vector>
 
 namespace mapsim {
 
@@ -15,7 +14,8 @@ namespace mapsim {
 // depth at that pixel within `relative_tolerance` of the point's, so occluded points do not count).
 // The diagonal is 1 (0 for an agent that sees only sky, whose row is all 0). Row i need not equal
 // column i: a wide view can contain a narrow one.
-Eigen::MatrixXd view_overlap(const std::vector<Camera>& cameras, const std::vector<const Image<float>*>& depth_planar,
+Eigen::MatrixXd view_overlap(const std::vector<Camera>& cameras,
+                             const std::vector<const Image<float>*>& depth_planar,
                              double relative_tolerance = 0.01);
 
 // Per agent, the other agent j != i with the largest overlap(i, j) (the lowest index among equals);

@@ -3,10 +3,10 @@
 // the MVCNN rig's views of every model, rendered once, and trials of 9 agents in 3 triplets (3 views
 // of one model each), one view per triplet degraded. The same work units, resume, shards and MPI ranks
 // as the swarm cases, so the bytes never depend on how the work was split.
+#include <vector>
+
 #include "mapsim/common/math.hpp"
 #include "mapsim/generator/dataset.hpp"
-
-#include <vector>
 
 namespace mapsim {
 

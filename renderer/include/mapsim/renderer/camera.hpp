@@ -1,9 +1,9 @@
 #pragma once
 // Pinhole camera with the OpenCV convention: camera frame x right, y down, z forward; pixel (u, v) has
 // its centre at (x + 0.5, y + 0.5); K = [fx 0 cx; 0 fy cy; 0 0 1] in pixels.
-#include "mapsim/common/math.hpp"
-
 #include <optional>
+
+#include "mapsim/common/math.hpp"
 
 namespace mapsim {
 

@@ -1,13 +1,13 @@
 #pragma once
 // Loads mesh files through assimp (OBJ, PLY, STL, OFF, glTF/GLB, FBX, 3DS, AC3D and the rest assimp
 // reads) into a Scene: one object (instance) per mesh of every node, in the world frame.
-#include "mapsim/common/math.hpp"
-#include "mapsim/renderer/scene.hpp"
-
 #include <filesystem>
 #include <regex>
 #include <string>
 #include <vector>
+
+#include "mapsim/common/math.hpp"
+#include "mapsim/renderer/scene.hpp"
 
 namespace mapsim {
 
@@ -25,12 +25,12 @@ struct LabelRule {
 enum class UpAxis { kZ, kY };
 
 struct MeshLoadOptions {
-  double unit_scale = 1.0;   // metres per file unit
+  double unit_scale = 1.0;  // metres per file unit
   // The file's up axis as assimp presents it; y-up files are turned so that their +y becomes +z. glTF and
   // AC3D are y-up; so is 3DS, as assimp's importer turns its z-up into y-up itself.
   UpAxis up = UpAxis::kZ;
   std::vector<LabelRule> label_rules;
-  uint8_t default_class = 0; // class where no rule matches (0 = unlabeled)
+  uint8_t default_class = 0;                // class where no rule matches (0 = unlabeled)
   Pose world_from_file = Pose::Identity();  // applied after unit scale and up axis
 };
 

@@ -1,13 +1,13 @@
 #pragma once
 // The renderer interface: a backend is built once per scene and renders any number of cameras.
 // Backends are chosen by name ("embree", "osmesa") through make_renderer().
-#include "mapsim/common/image.hpp"
-#include "mapsim/renderer/camera.hpp"
-#include "mapsim/renderer/scene.hpp"
-
 #include <memory>
 #include <string>
 #include <vector>
+
+#include "mapsim/common/image.hpp"
+#include "mapsim/renderer/camera.hpp"
+#include "mapsim/renderer/scene.hpp"
 
 namespace mapsim {
 
@@ -22,12 +22,12 @@ struct RenderOptions {
 // Every image is width x height of the camera. Where nothing is hit: depth +inf, class sky (4),
 // instance 0, normal (0, 0, 0).
 struct RenderOutput {
-  Image<Rgb8> rgb;              // sRGB
-  Image<float> depth_planar;    // z in the camera frame, metres
-  Image<float> depth_range;     // distance from the camera centre along the ray, metres
-  Image<uint8_t> labels;        // semantic class id
-  Image<uint16_t> instances;    // instance id
-  Image<Vec3f> normals;         // world frame, unit, facing the camera; empty unless requested
+  Image<Rgb8> rgb;            // sRGB
+  Image<float> depth_planar;  // z in the camera frame, metres
+  Image<float> depth_range;   // distance from the camera centre along the ray, metres
+  Image<uint8_t> labels;      // semantic class id
+  Image<uint16_t> instances;  // instance id
+  Image<Vec3f> normals;       // world frame, unit, facing the camera; empty unless requested
 };
 
 class Renderer {

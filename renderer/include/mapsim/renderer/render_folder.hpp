@@ -1,10 +1,10 @@
 #pragma once
 // The folder that `mapsim render` writes (SPEC section 12) and `mapsim compare` reads:
 // rgb.png, depth.npy, labels.png, instances.png, labels_color.png, camera.json (+ normals.npy).
-#include "mapsim/renderer/render.hpp"
-
 #include <filesystem>
 #include <string>
+
+#include "mapsim/renderer/render.hpp"
 
 namespace mapsim {
 
@@ -27,11 +27,11 @@ struct CompareTolerances {
 };
 
 struct CompareResult {
-  double psnr_db = 0;              // +inf for identical RGB
+  double psnr_db = 0;  // +inf for identical RGB
   double label_agreement = 0;
   double instance_agreement = 0;
-  double hit_agreement = 0;        // fraction of pixels where both hit or both miss
-  double depth_error_median_m = 0; // over pixels where both hit
+  double hit_agreement = 0;         // fraction of pixels where both hit or both miss
+  double depth_error_median_m = 0;  // over pixels where both hit
   double depth_error_p99_m = 0;
   bool passed = false;
   std::string summary;  // one line per figure, with its tolerance

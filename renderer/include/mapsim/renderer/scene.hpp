@@ -1,19 +1,19 @@
 #pragma once
 // What the renderer draws: triangle meshes in the world frame (metres, z up), each one object with an
 // instance id and a material, a semantic class per triangle, under one sun and a sky.
-#include "mapsim/common/image.hpp"
-#include "mapsim/common/math.hpp"
-
 #include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "mapsim/common/image.hpp"
+#include "mapsim/common/math.hpp"
+
 namespace mapsim {
 
 struct Material {
   std::string name;
-  Vec3f albedo{0.6f, 0.6f, 0.6f};          // linear RGB reflectance in [0, 1]
+  Vec3f albedo{0.6f, 0.6f, 0.6f};              // linear RGB reflectance in [0, 1]
   std::shared_ptr<const Image<Rgb8>> texture;  // sRGB-encoded; multiplies albedo; needs mesh UVs
 };
 
@@ -25,7 +25,7 @@ struct TriangleMesh {
   std::vector<uint8_t> triangle_classes;  // semantic class id per triangle (mapsim/common/labels.hpp)
   std::vector<Vec2f> uvs;                 // empty, or one texture coordinate per vertex
   uint16_t instance_id = 0;
-  uint32_t material = 0;                  // index into Scene::materials
+  uint32_t material = 0;  // index into Scene::materials
 };
 
 struct Sun {
@@ -39,7 +39,7 @@ struct Sky {
   Vec3f zenith_color{0.32f, 0.52f, 0.85f};
   Vec3f horizon_color{0.75f, 0.84f, 0.95f};
   Vec3f ground_color{0.30f, 0.28f, 0.26f};  // light bounced up from the ground, for downward normals
-  float intensity = 0.4f;                    // ambient irradiance scale
+  float intensity = 0.4f;                   // ambient irradiance scale
 };
 
 struct Scene {

@@ -4,10 +4,10 @@
 // suburban houses with pitched roofs and gardens), parks, trees, street lights, traffic-light poles,
 // parked and driving cars, buses and trucks, people on the sidewalks, and the ground. Every object has
 // its own instance id; facades, roofs, roads and vehicles vary in colour and texture.
+#include <cstdint>
+
 #include "mapsim/renderer/scene.hpp"
 #include "mapsim/scenes/road_graph.hpp"
-
-#include <cstdint>
 
 namespace mapsim {
 

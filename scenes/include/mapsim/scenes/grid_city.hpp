@@ -2,9 +2,9 @@
 // A small city on a regular street grid: ground, roads, sidewalks, buildings, trees, poles, cars,
 // buses, trucks and people, every object its own instance. Used as the built-in default scene, for
 // renderer tests (a scene with every class and a known size) and for the render benchmark.
-#include "mapsim/renderer/scene.hpp"
-
 #include <cstdint>
+
+#include "mapsim/renderer/scene.hpp"
 
 namespace mapsim {
 

@@ -18,6 +18,7 @@ void add_cylinder(TriangleMesh& mesh, const Vec3f& base, float radius, float hei
 void add_cone(TriangleMesh& mesh, const Vec3f& base, float radius, float height, uint8_t class_id,
               int segments = 16);
 // A flat quad with corners a, b, c, d, counter-clockwise seen from the side it faces.
-void add_quad(TriangleMesh& mesh, const Vec3f& a, const Vec3f& b, const Vec3f& c, const Vec3f& d, uint8_t class_id);
+void add_quad(TriangleMesh& mesh, const Vec3f& a, const Vec3f& b, const Vec3f& c, const Vec3f& d,
+              uint8_t class_id);
 
 }  // namespace mapsim

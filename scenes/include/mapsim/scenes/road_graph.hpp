@@ -2,11 +2,11 @@
 // The road graph a city is built around and a swarm flies along (SPEC section 4): directed edges
 // between intersections, in world metres (x east, y north), each with a region, a folder name and a
 // train/val/test split.
-#include "mapsim/common/math.hpp"
-
 #include <filesystem>
 #include <string>
 #include <vector>
+
+#include "mapsim/common/math.hpp"
 
 namespace mapsim {
 
@@ -15,7 +15,7 @@ const char* region_name(Region region);
 
 struct RoadEdge {
   int index = 0;
-  Vec2d from, to;      // metres
+  Vec2d from, to;  // metres
   double length_m = 0;
   Region region = Region::kSkyscraper;
   std::string folder;  // "{x0}_{-y0}__{x1}_{-y1}" in the reference dataset

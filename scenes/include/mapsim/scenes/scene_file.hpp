@@ -1,9 +1,9 @@
 #pragma once
 // Scene files (YAML, documented in docs/scene-format.md): generated content chosen by name, user meshes
 // with transforms and label rules, the sun and the sky. Any mesh file assimp reads is a scene too.
-#include "mapsim/renderer/scene.hpp"
-
 #include <filesystem>
+
+#include "mapsim/renderer/scene.hpp"
 
 namespace mapsim {
 
