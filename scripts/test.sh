@@ -3,6 +3,8 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/install_deps.sh
+# The C++ sources in .clang-format's style, checked first so that a difference fails in seconds.
+git ls-files -z '*.cpp' '*.hpp' | xargs -0 clang-format --dry-run -Werror
 ./scripts/build.sh
 build_dir=${MAPSIM_BUILD_DIR:-build}
 ctest --test-dir "$build_dir" --output-on-failure -j "$(nproc)" --timeout 900
