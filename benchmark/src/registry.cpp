@@ -1,29 +1,33 @@
 #include <fmt/format.h>
 
 #include "mapsim/benchmark/bench.hpp"
+#include "mapsim/benchmark/method.hpp"
 #include "mapsim/common/error.hpp"
-#include "methods/methods.hpp"
 
 namespace mapsim::bench {
 
-// The order is the results table's: references first, then fully connected, then the learned groups.
+// One line per method, in the results table's order: references first, then fully connected, then
+// the learned groups. Method `x` is src/methods/x.cpp, which defines `MethodInfo x_method()`.
+#define MAPSIM_METHODS(X) \
+  X(allnorm)              \
+  X(nocom)                \
+  X(catall)               \
+  X(auxattend)            \
+  X(commnet)              \
+  X(vain)                 \
+  X(tarmac)               \
+  X(mvcnn)                \
+  X(randcom)              \
+  X(who2com)              \
+  X(when2com_no_hcom)     \
+  X(when2com)
+
+#define MAPSIM_DECLARE_METHOD(name) MethodInfo name##_method();
+MAPSIM_METHODS(MAPSIM_DECLARE_METHOD)
+
 const std::vector<MethodInfo>& method_registry() {
-  static const std::vector<MethodInfo> methods = {
-      {"allnorm", "single agent on clean data (upper reference)", false, make_allnorm},
-      {"nocom", "single agent on degraded data, no communication (OccDeg, lower reference)", false,
-       make_nocom},
-      {"catall", "concatenates every agent's features (fully connected)", false, make_catall},
-      {"auxattend", "attention over the others from their keys only, no query", false, make_auxattend, true},
-      {"commnet", "mean of the others' features, two communication steps", false, make_commnet, true},
-      {"vain", "exponential-kernel attention over the others", false, make_vain},
-      {"tarmac", "signature/query scaled dot-product attention over the others", false, make_tarmac},
-      {"mvcnn", "element-wise max over every view (3D shapes only)", true, make_mvcnn},
-      {"randcom", "own features with one random other agent's", false, make_randcom, true},
-      {"who2com", "handshake, argmax of exactly one other agent", false, make_who2com, true},
-      {"when2com_no_hcom", "When2com with keys and queries from the own observation only", false,
-       make_when2com_no_hcom},
-      {"when2com", "handshake, general attention, activated pruning", false, make_when2com, true},
-  };
+#define MAPSIM_METHOD_INFO(name) name##_method(),
+  static const std::vector<MethodInfo> methods = {MAPSIM_METHODS(MAPSIM_METHOD_INFO)};
   return methods;
 }
 

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "mapsim/benchmark/bench.hpp"
+#include "mapsim/benchmark/method.hpp"
 #include "mapsim/common/error.hpp"
 #include "mapsim/common/io.hpp"
 #include "mapsim/common/labels.hpp"
@@ -143,7 +144,10 @@ void write_results(const fs::path& dir, const DatasetIndex& index, const BenchCo
   const BenchConfig config = for_case(run_config, index);
   const bool segmentation = index.task == Task::kSegmentation;
   json methods = json::object();
-  for (const MethodResult& r : results) methods[r.method] = to_json(r, segmentation);
+  for (const MethodResult& r : results) {
+    methods[r.method] = to_json(r, segmentation);
+    methods[r.method]["label"] = find_method(r.method).label;
+  }
   json all = {{"case", index.case_name},
               {"dataset", fs::absolute(index.root).lexically_normal().string()},
               {"input_size", {config.input_width, config.input_height}},

@@ -87,7 +87,7 @@ std::string paper_name(const std::string& method) {
 }
 
 std::string row_name(const MethodFigures& m) {
-  return paper_name(m.name) + (m.reference() ? " (reference code)" : "");
+  return (m.label.empty() ? paper_name(m.name) : m.label) + (m.reference() ? " (reference code)" : "");
 }
 
 int paper_rank(const std::string& case_name, const std::string& method) {

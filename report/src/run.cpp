@@ -130,6 +130,7 @@ MethodFigures read_method(const std::string& name, const json& j, const fs::path
   const Fields f(j, file, "methods." + name);
   MethodFigures m;
   m.name = name;
+  m.label = f.text("label", false);
   for (const auto& [key, field] : figure_fields()) m.*field = f.number(key);
   m.class_iou_noisy = f.numbers("class_iou_noisy");
   m.class_iou_normal = f.numbers("class_iou_normal");

@@ -136,7 +136,10 @@ Table segmentation_table(const BenchRun* mrms, const BenchRun* mrmps, const std:
     MethodFigures absent;
     absent.name = name;
     absent.variant = variant;
-    std::vector<std::string>& row = t.rows.emplace_back(std::vector<std::string>{row_name(absent)});
+    const MethodFigures* named = &absent;  // the row is named by the first run that has the method
+    for (const BenchRun* r : runs)
+      if (const MethodFigures* m = r->method(name, variant); m && named == &absent) named = m;
+    std::vector<std::string>& row = t.rows.emplace_back(std::vector<std::string>{row_name(*named)});
     for (size_t k = 0; k < runs.size(); ++k) {
       const MethodFigures* m = runs[k]->method(name, variant);
       if (!m) m = &absent;

@@ -297,6 +297,17 @@ TEST(MethodRegistry, UnknownNameListsTheKnownOnes) {
   }
 }
 
+TEST(MethodRegistry, EveryMethodHasItsOwnLabelAndSummary) {
+  std::set<std::string> labels;
+  for (const MethodInfo& m : method_registry()) {
+    EXPECT_FALSE(m.summary.empty()) << m.name;
+    EXPECT_TRUE(labels.insert(m.label).second) << m.name << " repeats the label '" << m.label << "'";
+    EXPECT_EQ(find_method(m.name).label, m.label);
+  }
+  EXPECT_EQ(find_method("nocom").label, "OccDeg");  // the paper's name for the case's lower reference
+  EXPECT_EQ(find_method("when2com_no_hcom").label, "When2com w/o H-Com");
+}
+
 TEST(MethodRegistry, HoldsTheTwelveMethods) {
   std::vector<std::string> names;
   for (const MethodInfo& m : method_registry()) names.push_back(m.name);

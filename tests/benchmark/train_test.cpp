@@ -296,6 +296,7 @@ TEST(BenchEndToEnd, GeneratedCiDatasetRunsEveryMethodAtTheSmokePreset) {
     // The ci dataset flies train edges only: nothing to validate on, so no convergence figure.
     EXPECT_TRUE(m["val_scores"].empty()) << name;
     EXPECT_TRUE(m["val_last_quarter_range"].is_null()) << name;
+    EXPECT_EQ(m["label"], find_method(name).label) << name;  // the report's row name
   }
   EXPECT_TRUE(results["methods"]["when2com"]["when2com_acc"].is_number());
   EXPECT_NE(bench.out.find("| when2com |"), std::string::npos) << bench.out;

@@ -32,6 +32,22 @@ TEST(ReportTables, MrmsRowsInThePaperOrderWithExactCells) {
   EXPECT_EQ(t.rows[3], (Row{"When2com", "0.385 / 0.77", "56.52", "58.04", "57.28", "90.00", "80.00"}));
 }
 
+// A method the paper does not have needs no edit of the report: its row is named by results.json's
+// label and follows the paper's rows; a label also overrides the paper's name.
+TEST(ReportTables, AMethodNamesItsOwnRowAndOneThePaperLacksComesLast) {
+  test::TempDir dir;
+  json results = fixtures::mrms_results();
+  results["methods"]["gossip"] = fixtures::segmentation_method(0.31, 0.52, 0.415, 2, 1.0);
+  results["methods"]["gossip"]["label"] = "Gossip";
+  results["methods"]["catall"]["label"] = "CatAll (ours)";
+  const BenchRun run = load(dir, "run", results);
+  const Table t = segmentation_table(&run, nullptr, "MRMS");
+  ASSERT_EQ(t.rows.size(), 5u);
+  EXPECT_EQ(t.rows[2][0], "CatAll (ours)");
+  EXPECT_EQ(t.rows[3][0], "When2com");
+  EXPECT_EQ(t.rows[4], (Row{"Gossip", "1 / 2.00", "31.00", "52.00", "41.50", "-", "-"}));
+}
+
 TEST(ReportTables, MrmsAndMrmpsSideBySideWithDashesWhereAMethodIsAbsent) {
   test::TempDir dir;
   const BenchRun mrms = load(dir, "mrms", fixtures::mrms_results());

@@ -1,5 +1,5 @@
 // AllNorm: one agent alone on clean data, the upper reference.
-#include "methods.hpp"
+#include "mapsim/benchmark/method.hpp"
 
 namespace mapsim::bench {
 
@@ -18,8 +18,11 @@ class AllNorm : public Method {
 
 }  // namespace
 
-std::shared_ptr<Method> make_allnorm(const NetworkOptions& options) {
-  return std::make_shared<AllNorm>(options);
+MethodInfo allnorm_method() {
+  return {.name = "allnorm",
+          .label = "AllNorm",
+          .summary = "single agent on clean data (upper reference)",
+          .make = construct<AllNorm>};
 }
 
 }  // namespace mapsim::bench

@@ -2,7 +2,7 @@
 // The paper's: a score from each agent's pooled features. The released code's (MIMOcomWho in
 // ptsemseg/models/agent.py, query = ones): Who2com's handshake network with every query ones, the soft
 // attention over the others kept at test.
-#include "methods.hpp"
+#include "mapsim/benchmark/method.hpp"
 #include "when2com.hpp"
 
 namespace mapsim::bench {
@@ -30,15 +30,23 @@ class AuxAttend : public Method {
   torch::nn::Linear key_{nullptr};
 };
 
-}  // namespace
-
-std::shared_ptr<Method> make_auxattend(const NetworkOptions& options) {
+std::shared_ptr<Method> make(const NetworkOptions& options) {
   if (options.variant == Variant::kReference)
     return std::make_shared<When2com>(
         options,
         HandshakeVariant{
             .exclude_self = true, .local_only = false, .query = false, .inference = Selection::kSoft});
   return std::make_shared<AuxAttend>(options);
+}
+
+}  // namespace
+
+MethodInfo auxattend_method() {
+  return {.name = "auxattend",
+          .label = "AuxAttend",
+          .summary = "attention over the others from their keys only, no query",
+          .make = make,
+          .has_reference = true};
 }
 
 }  // namespace mapsim::bench

@@ -1,6 +1,6 @@
 // CatAll: every agent's features stacked, the own first, then the others in ring order from it (so
 // agent i sees agent i+1 second whatever i is).
-#include "methods.hpp"
+#include "mapsim/benchmark/method.hpp"
 
 namespace mapsim::bench {
 
@@ -22,8 +22,11 @@ class CatAll : public Method {
 
 }  // namespace
 
-std::shared_ptr<Method> make_catall(const NetworkOptions& options) {
-  return std::make_shared<CatAll>(options);
+MethodInfo catall_method() {
+  return {.name = "catall",
+          .label = "CatAll",
+          .summary = "concatenates every agent's features (fully connected)",
+          .make = construct<CatAll>};
 }
 
 }  // namespace mapsim::bench

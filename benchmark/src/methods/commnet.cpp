@@ -1,7 +1,7 @@
 // CommNet (Sukhbaatar et al. 2016): h_i <- ReLU(H h_i + C mean_{j != i} h_j), two communication steps;
 // decoder input [f_i ; h_i]. The released code's (MIMO_All_agents, shuffle_flag 'ComNet', in
 // ptsemseg/models/agent.py) has no H or C and one step: [f_i ; mean_{j != i} f_j].
-#include "methods.hpp"
+#include "mapsim/benchmark/method.hpp"
 
 namespace mapsim::bench {
 
@@ -43,8 +43,12 @@ class CommNet : public Method {
 
 }  // namespace
 
-std::shared_ptr<Method> make_commnet(const NetworkOptions& options) {
-  return std::make_shared<CommNet>(options);
+MethodInfo commnet_method() {
+  return {.name = "commnet",
+          .label = "CommNet",
+          .summary = "mean of the others' features, two communication steps",
+          .make = construct<CommNet>,
+          .has_reference = true};
 }
 
 }  // namespace mapsim::bench

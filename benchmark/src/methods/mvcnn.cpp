@@ -1,6 +1,6 @@
 // MVCNN (Su et al. 2015) as the paper runs it: the element-wise max over every agent's view, so agents
 // that see different objects pool them together (why it falls below NoCom in the paper's table 3).
-#include "methods.hpp"
+#include "mapsim/benchmark/method.hpp"
 
 namespace mapsim::bench {
 
@@ -20,6 +20,12 @@ class Mvcnn : public Method {
 
 }  // namespace
 
-std::shared_ptr<Method> make_mvcnn(const NetworkOptions& options) { return std::make_shared<Mvcnn>(options); }
+MethodInfo mvcnn_method() {
+  return {.name = "mvcnn",
+          .label = "MVCNN",
+          .summary = "element-wise max over every view (3D shapes only)",
+          .make = construct<Mvcnn>,
+          .shapes_only = true};
+}
 
 }  // namespace mapsim::bench

@@ -1,5 +1,5 @@
 // NoCom (OccDeg in the paper's tables): one agent alone on the degraded data, the lower reference.
-#include "methods.hpp"
+#include "mapsim/benchmark/method.hpp"
 
 namespace mapsim::bench {
 
@@ -17,6 +17,11 @@ class NoCom : public Method {
 
 }  // namespace
 
-std::shared_ptr<Method> make_nocom(const NetworkOptions& options) { return std::make_shared<NoCom>(options); }
+MethodInfo nocom_method() {
+  return {.name = "nocom",
+          .label = "OccDeg",
+          .summary = "single agent on degraded data, no communication (OccDeg, lower reference)",
+          .make = construct<NoCom>};
+}
 
 }  // namespace mapsim::bench

@@ -1,7 +1,7 @@
 // RandCom: the own features with those of one other agent drawn at random, in training and at test.
 // The released code's draws among all N agents, the agent itself included (MIMO_All_agents, shuffle_flag
 // 'selection', random.randint(0, agent_num - 1), in ptsemseg/models/agent.py).
-#include "methods.hpp"
+#include "mapsim/benchmark/method.hpp"
 
 namespace mapsim::bench {
 
@@ -27,8 +27,12 @@ class RandCom : public Method {
 
 }  // namespace
 
-std::shared_ptr<Method> make_randcom(const NetworkOptions& options) {
-  return std::make_shared<RandCom>(options);
+MethodInfo randcom_method() {
+  return {.name = "randcom",
+          .label = "RandCom",
+          .summary = "own features with one random other agent's",
+          .make = construct<RandCom>,
+          .has_reference = true};
 }
 
 }  // namespace mapsim::bench

@@ -2,7 +2,7 @@
 // dot-product attention over the others, one round; decoder input [f_i ; sum_j a_ij f_j].
 #include <cmath>
 
-#include "methods.hpp"
+#include "mapsim/benchmark/method.hpp"
 
 namespace mapsim::bench {
 
@@ -37,8 +37,11 @@ class TarMac : public Method {
 
 }  // namespace
 
-std::shared_ptr<Method> make_tarmac(const NetworkOptions& options) {
-  return std::make_shared<TarMac>(options);
+MethodInfo tarmac_method() {
+  return {.name = "tarmac",
+          .label = "TarMac",
+          .summary = "signature/query scaled dot-product attention over the others",
+          .make = construct<TarMac>};
 }
 
 }  // namespace mapsim::bench

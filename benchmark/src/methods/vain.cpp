@@ -1,6 +1,6 @@
 // VAIN (Hoshen 2017): attention over the others with the exponential kernel w_ij ~ exp(-|a_i - a_j|^2)
 // of learned attention vectors; decoder input [f_i ; sum_j w_ij f_j].
-#include "methods.hpp"
+#include "mapsim/benchmark/method.hpp"
 
 namespace mapsim::bench {
 
@@ -34,6 +34,11 @@ class Vain : public Method {
 
 }  // namespace
 
-std::shared_ptr<Method> make_vain(const NetworkOptions& options) { return std::make_shared<Vain>(options); }
+MethodInfo vain_method() {
+  return {.name = "vain",
+          .label = "VAIN",
+          .summary = "exponential-kernel attention over the others",
+          .make = construct<Vain>};
+}
 
 }  // namespace mapsim::bench

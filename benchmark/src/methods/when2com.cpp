@@ -2,8 +2,8 @@
 
 #include <cmath>
 
+#include "mapsim/benchmark/method.hpp"
 #include "mapsim/common/error.hpp"
-#include "methods.hpp"
 
 namespace mapsim::bench {
 
@@ -20,6 +20,10 @@ bool reads_own(const NetworkOptions& o, const HandshakeVariant& variant) {
 // The released code adds 0.001 I to M before pruning at 0.2, so that a tie goes to the agent itself
 // (ptsemseg/models/agent.py, MIMOcom.forward and activated_select).
 constexpr double kReferenceDelta = 0.2, kReferenceSelfBias = 0.001;
+
+std::shared_ptr<Method> make(const NetworkOptions& options) {
+  return std::make_shared<When2com>(options, HandshakeVariant{});
+}
 
 }  // namespace
 
@@ -89,8 +93,12 @@ Method::Fusion When2com::fuse(const torch::Tensor& images, const torch::Tensor& 
           kept};
 }
 
-std::shared_ptr<Method> make_when2com(const NetworkOptions& options) {
-  return std::make_shared<When2com>(options, HandshakeVariant{});
+MethodInfo when2com_method() {
+  return {.name = "when2com",
+          .label = "When2com",
+          .summary = "handshake, general attention, activated pruning",
+          .make = make,
+          .has_reference = true};
 }
 
 }  // namespace mapsim::bench

@@ -1,7 +1,7 @@
 #pragma once
 // A benchmark method: the shared encoder and decoder (or classifier) around one way of fusing the
 // agents' features. Methods are chosen by name from the registry (src/registry.cpp, one line each);
-// each lives in its own file under src/methods/.
+// each lives in its own file under src/methods/, which defines its MethodInfo.
 #include <torch/torch.h>
 
 #include <memory>
@@ -106,14 +106,21 @@ torch::Tensor all_others(int64_t batch, int64_t agents, const torch::Device& dev
 torch::Tensor no_links(int64_t batch, int64_t agents, const torch::Device& device);
 
 struct MethodInfo {
-  std::string name;
-  std::string summary;
-  bool shapes_only = false;  // MVCNN: max over every view only makes sense for one object per agent
+  std::string name;     // as configs and results.json name it: "tarmac"
+  std::string label;    // as tables name it: "TarMac" (the paper's name where the paper has the method)
+  std::string summary;  // one line for the training log
   std::shared_ptr<Method> (*make)(const NetworkOptions&);
+  bool shapes_only = false;  // MVCNN: max over every view only makes sense for one object per agent
   // The released code has this method and it differs from the paper's formula: Variant::kReference
   // changes it. Every other method is the paper's in both variants.
   bool has_reference = false;
 };
+
+// MethodInfo::make for a method whose constructor takes the options alone.
+template <class M>
+std::shared_ptr<Method> construct(const NetworkOptions& options) {
+  return std::make_shared<M>(options);
+}
 
 const std::vector<MethodInfo>& method_registry();
 // Throws mapsim::Error listing the known names.

@@ -11,7 +11,8 @@ namespace mapsim::report {
 // The paper's row name of a benchmark method ("nocom" -> "OccDeg"); an unknown name is returned as is.
 std::string paper_name(const std::string& method);
 
-// A row's name: the paper's, with " (reference code)" for the released code's variant.
+// A row's name: the method's own label (results.json), else paper_name; with " (reference code)" for
+// the released code's variant.
 std::string row_name(const MethodFigures& m);
 
 // The method's row in the paper's tables of `case_name`: smaller first; unknown methods sort last.

@@ -17,6 +17,7 @@ inline constexpr double kUnknown = std::numeric_limits<double>::quiet_NaN();
 
 struct MethodFigures {
   std::string name;               // the benchmark's method name (when2com, nocom, ...)
+  std::string label;              // the method's own name for tables (results.json); empty: paper_name
   std::string variant = "paper";  // paper | reference: the paper's formulas or the released code's behaviour
   double miou_noisy = kUnknown, miou_normal = kUnknown, miou_avg = kUnknown;  // segmentation, 0..1
   double accuracy = kUnknown, accuracy_normal = kUnknown;                     // 3D shapes, 0..1
