@@ -1,11 +1,11 @@
 // mapsim city: builds the procedural city around a road graph and writes it as a labelled mesh.
 #include <sys/resource.h>
 
-#include <chrono>
 #include <cstdio>
 #include <memory>
 
 #include "commands.hpp"
+#include "mapsim/common/clock.hpp"
 #include "mapsim/common/io.hpp"
 #include "mapsim/renderer/mesh_writer.hpp"
 #include "mapsim/scenes/city.hpp"
@@ -33,14 +33,14 @@ void run_city(const CityFlags& f) {
   } else {
     graph = f.graph.empty() ? reference_road_graph() : load_road_graph(f.graph);
   }
-  const auto start = std::chrono::steady_clock::now();
+  const auto start = Clock::now();
   Scene scene;
   CityOptions options;
   options.seed = f.seed;
   const CityStats stats = add_city(scene, graph, options);
-  const double build_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double build_s = seconds_since(start);
   write_scene_mesh(f.out, scene);
-  const double total_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double total_s = seconds_since(start);
   if (f.stats) {
     rusage usage{};
     getrusage(RUSAGE_SELF, &usage);

@@ -1,10 +1,10 @@
 // mapsim render: one camera, one scene, the files of SPEC section 12.
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <memory>
 
 #include "commands.hpp"
+#include "mapsim/common/clock.hpp"
 #include "mapsim/common/io.hpp"
 #include "mapsim/renderer/render_folder.hpp"
 #include "mapsim/scenes/scene_file.hpp"
@@ -36,10 +36,6 @@ Vec3d to_vec3(const std::vector<double>& v, const char* flag) {
   return p;
 }
 
-double seconds_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
 void run_render(const RenderFlags& f) {
   // Check everything the user gave before the (possibly long) scene build, and write nothing on error.
   Camera camera;
@@ -57,10 +53,10 @@ void run_render(const RenderFlags& f) {
       look_at(to_vec3(f.eye, "--eye"), to_vec3(f.look_at, "--look-at"), to_vec3(f.up, "--up"));
   check_can_create_dir(f.out);
 
-  const auto t0 = std::chrono::steady_clock::now();
+  const auto t0 = Clock::now();
   const Scene scene = f.scene.empty() ? default_scene() : load_scene(f.scene);
   const double load_s = seconds_since(t0);
-  const auto t1 = std::chrono::steady_clock::now();
+  const auto t1 = Clock::now();
   const auto renderer = make_renderer(f.backend, scene);
   const double build_s = seconds_since(t1);
   RenderOptions options;
@@ -68,7 +64,7 @@ void run_render(const RenderFlags& f) {
   options.supersampling = f.supersampling;
   options.shadows = !f.no_shadows;
   options.normals = f.normals;
-  const auto t2 = std::chrono::steady_clock::now();
+  const auto t2 = Clock::now();
   const RenderOutput output = renderer->render(camera, options);
   const double render_s = seconds_since(t2);
   write_render_folder(f.out, camera, output);

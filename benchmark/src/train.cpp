@@ -4,7 +4,6 @@
 #include <torch/torch.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <csignal>
 #include <cstdio>
@@ -18,6 +17,7 @@
 #include "mapsim/benchmark/loader.hpp"
 #include "mapsim/benchmark/method.hpp"
 #include "mapsim/benchmark/metrics.hpp"
+#include "mapsim/common/clock.hpp"
 #include "mapsim/common/error.hpp"
 #include "mapsim/common/io.hpp"
 
@@ -29,12 +29,6 @@ void write_method_result(const fs::path& path, const MethodResult& result);
 namespace {
 
 constexpr const char* kLogFile = "log.txt";
-
-using Clock = std::chrono::steady_clock;
-
-double seconds_since(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
 
 torch::Device pick_device() {
   return torch::cuda::is_available() ? torch::Device(torch::kCUDA) : torch::Device(torch::kCPU);
@@ -230,12 +224,8 @@ void load_checkpoint(const fs::path& path, const std::string& method, const std:
 // Test-only fault injection (like the generator's): MAPSIM_TEST_KILL_AT=K kills the process with SIGKILL
 // right after training step K, counted over the whole process.
 void maybe_kill_for_test() {
-  static const long kill_at = [] {
-    const char* value = std::getenv("MAPSIM_TEST_KILL_AT");
-    return value ? std::atol(value) : 0L;
-  }();
-  static long steps = 0;
-  if (kill_at > 0 && ++steps >= kill_at) std::raise(SIGKILL);
+  static TestCountdown kill_at("MAPSIM_TEST_KILL_AT");
+  if (kill_at.reached()) std::raise(SIGKILL);
 }
 
 void append_log(const TrainControl& control, const std::string& line) {

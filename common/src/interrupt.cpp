@@ -31,13 +31,16 @@ StopRequest::~StopRequest() {
 bool StopRequest::requested() const { return g_stop != 0; }
 
 bool StopRequest::after_unit() const {
-  static const long sigint_after = [] {
-    const char* value = std::getenv("MAPSIM_TEST_SIGINT_AFTER");
-    return value ? std::atol(value) : 0L;
-  }();
-  static long units = 0;
-  if (sigint_after > 0 && ++units == sigint_after) ::raise(SIGINT);
+  static TestCountdown sigint_after("MAPSIM_TEST_SIGINT_AFTER");
+  if (sigint_after.reached()) ::raise(SIGINT);
   return requested();
 }
+
+TestCountdown::TestCountdown(const char* variable) {
+  const char* value = std::getenv(variable);
+  at_ = value ? std::atol(value) : 0L;
+}
+
+bool TestCountdown::reached() { return at_ > 0 && ++calls_ == at_; }
 
 }  // namespace mapsim

@@ -2,12 +2,12 @@
 #include <tbb/task_arena.h>
 
 #include <charconv>
-#include <chrono>
 #include <cmath>
 #include <functional>
 #include <set>
 
 #include "layout.hpp"
+#include "mapsim/common/clock.hpp"
 #include "mapsim/common/io.hpp"
 #include "mapsim/common/labels.hpp"
 #include "mapsim/generator/airsim_images.hpp"
@@ -27,11 +27,6 @@
 namespace mapsim {
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
-double seconds_since(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
 
 struct Unit {
   size_t edge = 0;  // into the selected edges

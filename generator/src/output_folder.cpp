@@ -4,7 +4,6 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <atomic>
 #include <cerrno>
 #include <charconv>
 #include <cstdlib>
@@ -88,12 +87,8 @@ OutputState check_output(const fs::path& out, const std::string& meta_text, bool
 }
 
 void write_or_die_for_test(const fs::path& path, std::span<const uint8_t> bytes) {
-  static const long kill_at = [] {
-    const char* value = std::getenv("MAPSIM_TEST_KILL_AT");
-    return value ? std::atol(value) : 0L;
-  }();
-  static std::atomic<long> writes{0};
-  if (kill_at > 0 && ++writes >= kill_at) {
+  static TestCountdown kill_at("MAPSIM_TEST_KILL_AT");
+  if (kill_at.reached()) {
     const auto half = bytes.first(bytes.size() / 2);
     write_file_atomic(path.parent_path() / fmt::format(".{}.{}.tmp", path.filename().string(), ::getpid()),
                       half);

@@ -22,12 +22,12 @@ Progress::Progress(size_t total_units, size_t agents_per_unit, bool quiet, std::
       quiet_(quiet),
       terminal_(::isatty(STDERR_FILENO) == 1),
       label_(std::move(label)),
-      start_(std::chrono::steady_clock::now()),
+      start_(Clock::now()),
       last_print_(start_) {}
 
 void Progress::advance() {
   ++done_;
-  const auto now = std::chrono::steady_clock::now();
+  const auto now = Clock::now();
   const auto interval = terminal_ ? std::chrono::milliseconds(200) : std::chrono::milliseconds(10000);
   if (now - last_print_ >= interval) {
     last_print_ = now;
@@ -41,7 +41,7 @@ void Progress::finish() {
 
 void Progress::print(bool final) {
   if (quiet_) return;
-  const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  const double elapsed = seconds_since(start_);
   const double fps = elapsed > 0 ? static_cast<double>(done_ * agents_) / elapsed : 0.0;
   const double left =
       done_ > 0 ? elapsed * static_cast<double>(total_ - done_) / static_cast<double>(done_) : 0.0;

@@ -1,9 +1,10 @@
 #pragma once
 // Progress of a run on stderr: a bar with agent-frames/s and time left on a terminal, a plain line every
 // few seconds otherwise, nothing when quiet.
-#include <chrono>
 #include <cstddef>
 #include <string>
+
+#include "mapsim/common/clock.hpp"
 
 namespace mapsim {
 
@@ -19,7 +20,7 @@ class Progress {
   size_t total_, done_ = 0, agents_;
   bool quiet_, terminal_;
   std::string label_;
-  std::chrono::steady_clock::time_point start_, last_print_;
+  Clock::time_point start_, last_print_;
 };
 
 }  // namespace mapsim

@@ -8,7 +8,6 @@
 
 #include <algorithm>
 #include <array>
-#include <chrono>
 #include <cmath>
 #include <functional>
 #include <map>
@@ -18,6 +17,7 @@
 #include <tuple>
 
 #include "layout.hpp"
+#include "mapsim/common/clock.hpp"
 #include "mapsim/common/io.hpp"
 #include "mapsim/generator/degradation.hpp"
 #include "mapsim/renderer/render.hpp"
@@ -41,11 +41,6 @@ constexpr std::array<const char*, 3> kSplits = {"train", "val", "test"};
 // its degradation.
 constexpr uint64_t kDrawStream = 0;
 uint64_t agent_stream(int agent) { return static_cast<uint64_t>(agent) + 1; }
-
-using Clock = std::chrono::steady_clock;
-double seconds_since(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
 
 struct ShapeModel {
   std::string name;   // "<class>_<nnnn>" (the CAD library, as `mapsim shapes` names it) or the file's stem

@@ -3,13 +3,13 @@
 
 #include <algorithm>
 #include <atomic>
-#include <chrono>
 #include <exception>
 #include <mutex>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <thread>
 
+#include "mapsim/common/clock.hpp"
 #include "mapsim/common/error.hpp"
 #include "mapsim/common/io.hpp"
 #include "mapsim/scenes/cad_library.hpp"
@@ -60,7 +60,7 @@ CadDatasetSummary write_cad_dataset(const fs::path& out, const CadDatasetOptions
     throw_error("{}: folder is not empty (mapsim shapes writes into a new or empty folder)", out.string());
   ensure_writable_dir(out);
 
-  const auto start = std::chrono::steady_clock::now();
+  const auto start = Clock::now();
   const int n_test = static_cast<int>(std::lround(options.test_fraction * options.per_class));
   const int n_train = options.per_class - n_test;
   const auto& names = modelnet40_classes();
@@ -121,8 +121,7 @@ CadDatasetSummary write_cad_dataset(const fs::path& out, const CadDatasetOptions
   };
   // Written last: a folder with meta.json holds every model it lists.
   write_text_atomic(out / "meta.json", meta.dump(2) + "\n");
-  return {total, triangles.load(),
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()};
+  return {total, triangles.load(), seconds_since(start)};
 }
 
 }  // namespace mapsim
