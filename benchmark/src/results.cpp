@@ -1,4 +1,6 @@
 // The run's result files: results.json (one entry per method), results.csv and results.md.
+#include "results.hpp"
+
 #include <fmt/format.h>
 
 #include <cmath>

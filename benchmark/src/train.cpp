@@ -20,11 +20,9 @@
 #include "mapsim/common/clock.hpp"
 #include "mapsim/common/error.hpp"
 #include "mapsim/common/io.hpp"
+#include "results.hpp"
 
 namespace mapsim::bench {
-
-MethodResult read_method_result(const fs::path& path);  // results.cpp
-void write_method_result(const fs::path& path, const MethodResult& result);
 
 namespace {
 
