@@ -69,13 +69,7 @@ class EmbreeRenderer final : public Renderer {
 
   RenderOutput render_checked(const Camera& camera, const RenderOptions& options) const override {
     const int width = camera.intrinsics.width, height = camera.intrinsics.height;
-    RenderOutput out;
-    out.depth_planar = Image<float>(width, height, kInf);
-    out.depth_range = Image<float>(width, height, kInf);
-    out.labels = Image<uint8_t>(width, height, class_id(SemanticClass::kSky));
-    out.instances = Image<uint16_t>(width, height, 0);
-    if (options.shading) out.rgb = Image<Rgb8>(width, height);
-    if (options.normals) out.normals = Image<Vec3f>(width, height, Vec3f::Zero());
+    RenderOutput out = RenderOutput::blank(camera.intrinsics, options);
 
     const int tiles_x = (width + kTileSide - 1) / kTileSide, tiles_y = (height + kTileSide - 1) / kTileSide;
     tbb::task_arena arena(options.threads > 0 ? options.threads : tbb::task_arena::automatic);

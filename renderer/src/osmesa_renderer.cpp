@@ -247,13 +247,7 @@ class OsmesaRenderer final : public Renderer {
                      const std::vector<uint32_t>& ids) const {
     const Intrinsics& k = camera.intrinsics;
     const int width = k.width, height = k.height;
-    RenderOutput out;
-    out.depth_planar = Image<float>(width, height, kInf);
-    out.depth_range = Image<float>(width, height, kInf);
-    out.labels = Image<uint8_t>(width, height, class_id(SemanticClass::kSky));
-    out.instances = Image<uint16_t>(width, height, 0);
-    if (options.shading) out.rgb = Image<Rgb8>(width, height);
-    if (options.normals) out.normals = Image<Vec3f>(width, height, Vec3f::Zero());
+    RenderOutput out = RenderOutput::blank(camera.intrinsics, options);
 
     const Mat3d world_from_camera_rotation = camera.world_from_camera.linear();
     const Vec3d eye = camera.world_from_camera.translation();

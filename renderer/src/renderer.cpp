@@ -1,7 +1,10 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include <limits>
+
 #include "mapsim/common/error.hpp"
+#include "mapsim/common/labels.hpp"
 #include "mapsim/renderer/render.hpp"
 #include "registry.hpp"
 
@@ -21,6 +24,19 @@ constexpr Backend kBackends[] = {
 };
 
 }  // namespace
+
+RenderOutput RenderOutput::blank(const Intrinsics& intrinsics, const RenderOptions& options) {
+  const int width = intrinsics.width, height = intrinsics.height;
+  const float inf = std::numeric_limits<float>::infinity();
+  RenderOutput out;
+  out.depth_planar = Image<float>(width, height, inf);
+  out.depth_range = Image<float>(width, height, inf);
+  out.labels = Image<uint8_t>(width, height, class_id(SemanticClass::kSky));
+  out.instances = Image<uint16_t>(width, height, 0);
+  if (options.shading) out.rgb = Image<Rgb8>(width, height);
+  if (options.normals) out.normals = Image<Vec3f>(width, height, Vec3f::Zero());
+  return out;
+}
 
 RenderOutput Renderer::render(const Camera& camera, const RenderOptions& options) const {
   camera.intrinsics.validate();

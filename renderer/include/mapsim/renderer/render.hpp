@@ -28,6 +28,10 @@ struct RenderOutput {
   Image<uint8_t> labels;      // semantic class id
   Image<uint16_t> instances;  // instance id
   Image<Vec3f> normals;       // world frame, unit, facing the camera; empty unless requested
+
+  // The images `options` asks for at the camera's size, every pixel as if nothing were hit (rgb black):
+  // where each backend starts.
+  static RenderOutput blank(const Intrinsics& intrinsics, const RenderOptions& options);
 };
 
 class Renderer {
