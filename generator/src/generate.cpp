@@ -331,22 +331,13 @@ GenerateSummary generate_dataset(GenerateConfig config, const GenerateOptions& o
       make_meta(config, swarm, intrinsics, edges, units.size(), layout).dump(2) + "\n";
 
   Ranks ranks;
-  if (options.shard && ranks.size() > 1)
-    throw_error("--shard: not under mpirun, whose ranks already split the frames");
-  const Shard shard = options.shard.value_or(Shard{ranks.rank(), ranks.size()});
-  const bool resume = check_output(options.out, meta_text, options.force) == OutputState::kResume;
-  // Every rank has checked the folder before any rank writes to it.
-  ranks.barrier();
-
+  const auto [shard, resume] = start_run(ranks, options, meta_text, "frames");
+  // The scene before meta.json, so that a scene that fails to build leaves the folder as it was.
   const auto scene_start = Clock::now();
   const Scene scene = build_scene(config, graph);
   const auto renderer = make_renderer("embree", scene);
   const double scene_s = seconds_since(scene_start);
-  if (ranks.rank() == 0 && !resume) {
-    fs::create_directories(options.out);
-    write_text_atomic(options.out / DatasetLayout::kMeta, meta_text);
-  }
-  ranks.barrier();
+  write_meta(ranks, options.out, meta_text, resume);
 
   const int threads = worker_threads(options.threads, ranks);
   tbb::task_arena arena(threads);
@@ -362,24 +353,25 @@ GenerateSummary generate_dataset(GenerateConfig config, const GenerateOptions& o
       shard.count > 1 ? fmt::format("generate {}/{}", shard.index, shard.count) : "generate";
   Progress progress(mine.size(), swarm.cameras.size(), options.quiet || (ranks.mpi() && ranks.rank() != 0),
                     label);
-  size_t rendered = 0, skipped = 0;
-  double render_s = 0;
+  const size_t agents = swarm.cameras.size();
+  RankWork work;
   const auto loop_start = Clock::now();
   const StopRequest stop;
   bool stopped = false;
   for (size_t u : mine) {
     if (fs::exists(options.out / DatasetLayout::unit_record(u))) {
-      ++skipped;
+      ++work.skipped;
     } else {
       const RoadEdge& edge = edges[units[u].edge];
-      render_s += write_unit(ctx, edge, capture_frame(edge, config, units[u].frame), u);
-      ++rendered;
+      work.render_s += write_unit(ctx, edge, capture_frame(edge, config, units[u].frame), u);
+      ++work.rendered;
+      work.agent_frames += agents;
     }
     progress.advance();
     if ((stopped = stop.after_unit())) break;
   }
   progress.finish();
-  const double loop_s = seconds_since(loop_start);
+  work.loop_s = seconds_since(loop_start);
   ranks.barrier();
   if (ranks.max(stopped ? 1.0 : 0.0) > 0) throw_interrupted(options.out, units.size());
 
@@ -389,16 +381,8 @@ GenerateSummary generate_dataset(GenerateConfig config, const GenerateOptions& o
     assemble_dataset(options.out, layout, swarm, units.size());
     summary.complete = true;
   }
-  const size_t agents = swarm.cameras.size();
-  summary.units_rendered = static_cast<size_t>(ranks.sum(static_cast<double>(rendered)));
-  summary.units_skipped = static_cast<size_t>(ranks.sum(static_cast<double>(skipped)));
-  summary.agent_frames = summary.units_rendered * agents;
-  summary.ranks = ranks.size();
   summary.scene_s = ranks.max(scene_s);
-  summary.render_fps = ranks.sum(render_s > 0 ? static_cast<double>(rendered * agents) / render_s : 0.0);
-  const double wall_s = ranks.max(loop_s);
-  summary.end_to_end_fps = wall_s > 0 ? static_cast<double>(summary.agent_frames) / wall_s : 0.0;
-  summary.reporter = ranks.rank() == 0;
+  add_rank_work(summary, ranks, work);
   return summary;
 }
 

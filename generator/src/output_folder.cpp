@@ -103,6 +103,37 @@ bool all_units_recorded(const fs::path& out, size_t units) {
   return true;
 }
 
+RunStart start_run(const Ranks& ranks, const GenerateOptions& options, const std::string& meta_text,
+                   const char* units) {
+  if (options.shard && ranks.size() > 1)
+    throw_error("--shard: not under mpirun, whose ranks already split the {}", units);
+  RunStart start;
+  start.shard = options.shard.value_or(Shard{ranks.rank(), ranks.size()});
+  start.resume = check_output(options.out, meta_text, options.force) == OutputState::kResume;
+  ranks.barrier();
+  return start;
+}
+
+void write_meta(const Ranks& ranks, const fs::path& out, const std::string& meta_text, bool resume) {
+  if (ranks.rank() == 0 && !resume) {
+    fs::create_directories(out);
+    write_text_atomic(out / DatasetLayout::kMeta, meta_text);
+  }
+  ranks.barrier();
+}
+
+void add_rank_work(GenerateSummary& summary, const Ranks& ranks, const RankWork& work) {
+  summary.units_rendered = static_cast<size_t>(ranks.sum(static_cast<double>(work.rendered)));
+  summary.units_skipped = static_cast<size_t>(ranks.sum(static_cast<double>(work.skipped)));
+  summary.agent_frames = static_cast<size_t>(ranks.sum(static_cast<double>(work.agent_frames)));
+  summary.ranks = ranks.size();
+  summary.render_fps =
+      ranks.sum(work.render_s > 0 ? static_cast<double>(work.agent_frames) / work.render_s : 0.0);
+  const double wall_s = ranks.max(work.loop_s);
+  summary.end_to_end_fps = wall_s > 0 ? static_cast<double>(summary.agent_frames) / wall_s : 0.0;
+  summary.reporter = ranks.rank() == 0;
+}
+
 int worker_threads(int requested, const Ranks& ranks) {
   if (requested > 0) return requested;
   const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));

@@ -10,6 +10,7 @@
 
 #include "mapsim/common/interrupt.hpp"
 #include "mapsim/common/io.hpp"
+#include "mapsim/generator/dataset.hpp"
 
 namespace mapsim {
 
@@ -37,6 +38,28 @@ bool all_units_recorded(const fs::path& out, size_t units);
 // After the ranks' barrier, when any rank stopped early: throws Interrupted saying what is on disk and
 // how to continue.
 [[noreturn]] void throw_interrupted(const fs::path& out, size_t units);
+
+// This process's share of a run's units and whether the folder holds this very dataset already; every
+// rank has checked the folder (check_output) when it returns, and nothing is written yet. `units` names
+// them in the error for a --shard under mpirun.
+struct RunStart {
+  Shard shard;
+  bool resume = false;
+};
+RunStart start_run(const Ranks& ranks, const GenerateOptions& options, const std::string& meta_text,
+                   const char* units);
+
+// Rank 0 writes a new folder's meta.json; every rank waits for it.
+void write_meta(const Ranks& ranks, const fs::path& out, const std::string& meta_text, bool resume);
+
+// What this process did in the unit loop, summed and maxed over the ranks into `summary` (whose units,
+// complete and scene_s are the caller's).
+struct RankWork {
+  size_t rendered = 0, skipped = 0;  // units
+  size_t agent_frames = 0;           // images rendered
+  double render_s = 0, loop_s = 0;   // rendering alone; the whole loop, files written
+};
+void add_rank_work(GenerateSummary& summary, const Ranks& ranks, const RankWork& work);
 
 // Threads per process: `requested`, or the cores shared by the ranks of this node.
 int worker_threads(int requested, const Ranks& ranks);

@@ -448,17 +448,8 @@ GenerateSummary generate_shapes_dataset(const GenerateConfig& config, const Gene
   const std::string meta_text = make_meta(config, models, intrinsics, rig, distance, trials).dump(2) + "\n";
 
   Ranks ranks;
-  if (options.shard && ranks.size() > 1)
-    throw_error("--shard: not under mpirun, whose ranks already split the units");
-  const Shard shard = options.shard.value_or(Shard{ranks.rank(), ranks.size()});
-  const bool resume = check_output(options.out, meta_text, options.force) == OutputState::kResume;
-  // Every rank has checked the folder before any rank writes to it.
-  ranks.barrier();
-  if (ranks.rank() == 0 && !resume) {
-    fs::create_directories(options.out);
-    write_text_atomic(options.out / DatasetLayout::kMeta, meta_text);
-  }
-  ranks.barrier();
+  const auto [shard, resume] = start_run(ranks, options, meta_text, "units");
+  write_meta(ranks, options.out, meta_text, resume);
 
   const int threads = worker_threads(options.threads, ranks);
   tbb::task_arena arena(threads);
@@ -473,8 +464,7 @@ GenerateSummary generate_shapes_dataset(const GenerateConfig& config, const Gene
     (u < models.size() ? mine_models : mine_trials).push_back(u);
   const std::string label = shard.count > 1 ? fmt::format(" {}/{}", shard.index, shard.count) : "";
   const bool quiet = options.quiet || (ranks.mpi() && ranks.rank() != 0);
-  size_t rendered = 0, skipped = 0, renders = 0;
-  double render_s = 0;
+  RankWork work;
   const auto loop_start = Clock::now();
   const StopRequest stop;
   bool stopped = false;
@@ -484,10 +474,10 @@ GenerateSummary generate_shapes_dataset(const GenerateConfig& config, const Gene
     for (size_t u : mine) {
       if (stopped) break;
       if (fs::exists(options.out / DatasetLayout::unit_record(u))) {
-        ++skipped;
+        ++work.skipped;
       } else {
-        render_s += write(u);
-        ++rendered;
+        work.render_s += write(u);
+        ++work.rendered;
       }
       progress.advance();
       stopped = stop.after_unit();
@@ -495,14 +485,14 @@ GenerateSummary generate_shapes_dataset(const GenerateConfig& config, const Gene
     progress.finish();
   };
   run(mine_models, static_cast<size_t>(s.views), "shapes views", [&](size_t u) {
-    renders += static_cast<size_t>(s.views);
+    work.agent_frames += static_cast<size_t>(s.views);
     return write_model_unit(ctx, u, u);
   });
   run(mine_trials, kAgents, "shapes trials", [&](size_t u) {
-    renders += kTriplets;
+    work.agent_frames += kTriplets;
     return write_trial_unit(ctx, trial_list[u - models.size()], u);
   });
-  const double loop_s = seconds_since(loop_start);
+  work.loop_s = seconds_since(loop_start);
   ranks.barrier();
   if (ranks.max(stopped ? 1.0 : 0.0) > 0) throw_interrupted(options.out, units);
 
@@ -512,14 +502,7 @@ GenerateSummary generate_shapes_dataset(const GenerateConfig& config, const Gene
     assemble_dataset(options.out, models.size(), units);
     summary.complete = true;
   }
-  summary.units_rendered = static_cast<size_t>(ranks.sum(static_cast<double>(rendered)));
-  summary.units_skipped = static_cast<size_t>(ranks.sum(static_cast<double>(skipped)));
-  summary.agent_frames = static_cast<size_t>(ranks.sum(static_cast<double>(renders)));
-  summary.ranks = ranks.size();
-  summary.render_fps = ranks.sum(render_s > 0 ? static_cast<double>(renders) / render_s : 0.0);
-  const double wall_s = ranks.max(loop_s);
-  summary.end_to_end_fps = wall_s > 0 ? static_cast<double>(summary.agent_frames) / wall_s : 0.0;
-  summary.reporter = ranks.rank() == 0;
+  add_rank_work(summary, ranks, work);
   return summary;
 }
 
