@@ -141,17 +141,9 @@ struct UnitContext {
 constexpr uint64_t kPlanStream = 0;
 uint64_t agent_stream(size_t agent) { return agent + 1; }
 
-// Renders every agent of one unit, draws who is degraded and who holds whose view, and writes both
-// roots' files, then its record (the unit's line of frames.jsonl and of both label files). Returns the
-// seconds spent rendering.
-double write_unit(const UnitContext& ctx, const RoadEdge& edge, const CapturedFrame& capture, size_t unit) {
-  using Root = DatasetLayout::Root;
-  const SwarmCase& swarm = *ctx.swarm;
-  const GenerateConfig& config = *ctx.config;
-  const std::string frame = DatasetLayout::frame_id(capture.frame);
-  const size_t n = capture.world_from_camera.size();
-  std::vector<Camera> cameras;
-  std::vector<RenderOutput> outputs;
+// Renders every agent's camera of the frame; returns the seconds spent rendering.
+double render_agents(const UnitContext& ctx, const CapturedFrame& capture, std::vector<Camera>& cameras,
+                     std::vector<RenderOutput>& outputs) {
   double render_s = 0;
   for (const Pose& world_from_camera : capture.world_from_camera) {
     const auto start = Clock::now();
@@ -159,87 +151,116 @@ double write_unit(const UnitContext& ctx, const RoadEdge& edge, const CapturedFr
     outputs.push_back(ctx.renderer->render(cameras.back(), ctx.render_options));
     render_s += seconds_since(start);
   }
+  return render_s;
+}
 
-  std::mt19937_64 plan_rng = seeded_rng(mix_seed(config.seed, unit, kPlanStream));
-  const CommunicationPlan plan = swarm.plan(n, config.degraded_fraction, plan_rng);
-  std::vector<Image<Rgb8>> degraded(n);
-  std::vector<const DegradationSpec*> specs(n, nullptr);
+// The degraded RGB of each agent the plan degrades, and the degradation drawn for it (null elsewhere).
+struct Degraded {
+  std::vector<Image<Rgb8>> rgb;
+  std::vector<const DegradationSpec*> specs;
+};
+
+Degraded degrade_agents(const GenerateConfig& config, const CommunicationPlan& plan,
+                        const std::vector<RenderOutput>& outputs, size_t unit) {
+  const size_t n = outputs.size();
+  Degraded d{std::vector<Image<Rgb8>>(n), std::vector<const DegradationSpec*>(n, nullptr)};
   for (size_t a = 0; a < n; ++a) {
     if (!plan.degraded[a]) continue;
     const uint64_t seed = mix_seed(config.seed, unit, agent_stream(a));
-    specs[a] = &config.degradation.pick(seed);
-    degraded[a] = degrade(outputs[a].rgb, outputs[a].depth_planar, *specs[a], seed);
+    d.specs[a] = &config.degradation.pick(seed);
+    d.rgb[a] = degrade(outputs[a].rgb, outputs[a].depth_planar, *d.specs[a], seed);
   }
-  std::vector<const Image<float>*> depths;
-  for (const RenderOutput& o : outputs) depths.push_back(&o.depth_planar);
-  const Eigen::MatrixXd overlap = view_overlap(cameras, depths);
-  const std::vector<int> best = best_supporters(overlap);
+  return d;
+}
 
-  // One encode per image, written to every path that holds it: an agent's own clean files, and the
-  // noise-root files of every agent that holds its view.
-  struct FileJob {
-    std::vector<std::string> paths;
-    std::function<std::vector<uint8_t>()> encode;
-  };
-  std::vector<FileJob> jobs;
-  nlohmann::json agents = nlohmann::json::array();
-  for (size_t a = 0; a < n; ++a) {
-    const RenderOutput& o = outputs[a];
-    const auto airsim = [&](size_t agent, const char* modality, const char* ext, Root root) {
-      return ctx.layout.airsim_file(modality, edge.folder, swarm.cameras[agent], frame, ext, root);
-    };
-    const auto native = [&](const char* name) {
-      return DatasetLayout::native_file(edge.folder, swarm.cameras[a], frame, name);
-    };
-    // The clean file of agent a at `modality`, and its copies in the noise root.
-    const auto holders = [&](const char* modality, const char* ext, bool rgb) {
-      std::vector<std::string> paths = {airsim(a, modality, ext, Root::kClean)};
-      for (size_t b = 0; b < n; ++b)
-        if (plan.holds[b] == static_cast<int>(a) && !(rgb && plan.degraded[b]))
-          paths.push_back(airsim(b, modality, ext, Root::kNoise));
-      return paths;
-    };
-    const Pose& world_from_camera = capture.world_from_camera[a];
-    const size_t held = static_cast<size_t>(plan.holds[a]);
-    nlohmann::json agent = {{"index", a},
-                            {"name", swarm.cameras[a]},
-                            {"rgb", airsim(a, "scene", "png", Root::kClean)},
-                            {"depth", native("depth.npy")},
-                            {"labels", native("labels.png")},
-                            {"instances", native("instances.png")},
-                            {"segmentation", airsim(a, "segmentation_decoded", "png", Root::kClean)},
-                            {"depth_encoded", airsim(a, "depth_encoded", "png", Root::kClean)},
-                            {"pose", airsim(a, "pose", "txt", Root::kClean)},
-                            {"noise",
-                             {{"rgb", airsim(a, "scene", "png", Root::kNoise)},
-                              {"segmentation", airsim(a, "segmentation_decoded", "png", Root::kNoise)},
-                              {"depth_encoded", airsim(a, "depth_encoded", "png", Root::kNoise)},
-                              {"pose", airsim(a, "pose", "txt", Root::kNoise)}}},
-                            {"world_from_camera", rows(world_from_camera.matrix())},
-                            {"world_from_body", rows(capture.world_from_body[a].matrix())},
-                            {"degraded", static_cast<bool>(plan.degraded[a])},
-                            {"link", plan.link[a]},
-                            {"holds", held},
-                            {"best_supporter", best[a]}};
-    if (plan.degraded[a]) {
-      agent["degradation"] = {{"name", specs[a]->name}, {"severity", specs[a]->severity}};
-      agent["rgb_degraded"] = native("rgb_degraded.png");
-      jobs.push_back({{airsim(a, "scene", "png", Root::kNoise), native("rgb_degraded.png")},
-                      [&degraded, a] { return encode_png(degraded[a]); }});
-    }
-    agents.push_back(agent);
-    jobs.push_back({holders("scene", "png", true), [&o] { return encode_png(o.rgb); }});
-    jobs.push_back(
-        {holders("segmentation_decoded", "png", false), [&o] { return encode_label_rgb_png(o.labels); }});
-    jobs.push_back(
-        {holders("depth_encoded", "png", false), [&o] { return encode_depth_rgba_png(o.depth_planar); }});
-    jobs.push_back({holders("pose", "txt", false), [&capture, world_from_camera] {
-                      return bytes_of(pose_text(capture, world_from_camera));
-                    }});
-    jobs.push_back({{native("depth.npy")}, [&o] { return encode_npy(o.depth_planar); }});
-    jobs.push_back({{native("labels.png")}, [&o] { return encode_png(o.labels); }});
-    jobs.push_back({{native("instances.png")}, [&o] { return encode_png(o.instances); }});
+// One encode per image, written to every path that holds it: an agent's own clean files, and the
+// noise-root files of every agent that holds its view.
+struct FileJob {
+  std::vector<std::string> paths;
+  std::function<std::vector<uint8_t>()> encode;
+};
+
+// What write_unit knows of the frame, for the per-agent steps.
+struct UnitFrame {
+  const UnitContext& ctx;
+  const RoadEdge& edge;
+  const CapturedFrame& capture;
+  std::string frame;
+  const CommunicationPlan& plan;
+  const std::vector<RenderOutput>& outputs;
+  const Degraded& degraded;
+  std::vector<int> best;
+
+  std::string airsim(size_t agent, const char* modality, const char* ext, DatasetLayout::Root root) const {
+    return ctx.layout.airsim_file(modality, edge.folder, ctx.swarm->cameras[agent], frame, ext, root);
   }
+  std::string native(size_t agent, const char* name) const {
+    return DatasetLayout::native_file(edge.folder, ctx.swarm->cameras[agent], frame, name);
+  }
+  // The clean file of agent a at `modality`, and its copies in the noise root (a degraded holder's RGB
+  // is its own degraded view instead).
+  std::vector<std::string> holders(size_t a, const char* modality, const char* ext, bool rgb) const {
+    std::vector<std::string> paths = {airsim(a, modality, ext, DatasetLayout::Root::kClean)};
+    for (size_t b = 0; b < outputs.size(); ++b)
+      if (plan.holds[b] == static_cast<int>(a) && !(rgb && plan.degraded[b]))
+        paths.push_back(airsim(b, modality, ext, DatasetLayout::Root::kNoise));
+    return paths;
+  }
+};
+
+// Agent a's entry in frames.jsonl.
+nlohmann::json agent_entry(const UnitFrame& u, size_t a) {
+  using Root = DatasetLayout::Root;
+  nlohmann::json agent = {{"index", a},
+                          {"name", u.ctx.swarm->cameras[a]},
+                          {"rgb", u.airsim(a, "scene", "png", Root::kClean)},
+                          {"depth", u.native(a, "depth.npy")},
+                          {"labels", u.native(a, "labels.png")},
+                          {"instances", u.native(a, "instances.png")},
+                          {"segmentation", u.airsim(a, "segmentation_decoded", "png", Root::kClean)},
+                          {"depth_encoded", u.airsim(a, "depth_encoded", "png", Root::kClean)},
+                          {"pose", u.airsim(a, "pose", "txt", Root::kClean)},
+                          {"noise",
+                           {{"rgb", u.airsim(a, "scene", "png", Root::kNoise)},
+                            {"segmentation", u.airsim(a, "segmentation_decoded", "png", Root::kNoise)},
+                            {"depth_encoded", u.airsim(a, "depth_encoded", "png", Root::kNoise)},
+                            {"pose", u.airsim(a, "pose", "txt", Root::kNoise)}}},
+                          {"world_from_camera", rows(u.capture.world_from_camera[a].matrix())},
+                          {"world_from_body", rows(u.capture.world_from_body[a].matrix())},
+                          {"degraded", static_cast<bool>(u.plan.degraded[a])},
+                          {"link", u.plan.link[a]},
+                          {"holds", static_cast<size_t>(u.plan.holds[a])},
+                          {"best_supporter", u.best[a]}};
+  if (u.plan.degraded[a]) {
+    agent["degradation"] = {{"name", u.degraded.specs[a]->name}, {"severity", u.degraded.specs[a]->severity}};
+    agent["rgb_degraded"] = u.native(a, "rgb_degraded.png");
+  }
+  return agent;
+}
+
+// Agent a's files, in the order write_unit has always listed them.
+void add_agent_jobs(const UnitFrame& u, size_t a, std::vector<FileJob>& jobs) {
+  const RenderOutput& o = u.outputs[a];
+  if (u.plan.degraded[a])
+    jobs.push_back(
+        {{u.airsim(a, "scene", "png", DatasetLayout::Root::kNoise), u.native(a, "rgb_degraded.png")},
+         [&rgb = u.degraded.rgb[a]] { return encode_png(rgb); }});
+  jobs.push_back({u.holders(a, "scene", "png", true), [&o] { return encode_png(o.rgb); }});
+  jobs.push_back(
+      {u.holders(a, "segmentation_decoded", "png", false), [&o] { return encode_label_rgb_png(o.labels); }});
+  jobs.push_back(
+      {u.holders(a, "depth_encoded", "png", false), [&o] { return encode_depth_rgba_png(o.depth_planar); }});
+  jobs.push_back({u.holders(a, "pose", "txt", false),
+                  [&capture = u.capture, world_from_camera = u.capture.world_from_camera[a]] {
+                    return bytes_of(pose_text(capture, world_from_camera));
+                  }});
+  jobs.push_back({{u.native(a, "depth.npy")}, [&o] { return encode_npy(o.depth_planar); }});
+  jobs.push_back({{u.native(a, "labels.png")}, [&o] { return encode_png(o.labels); }});
+  jobs.push_back({{u.native(a, "instances.png")}, [&o] { return encode_png(o.instances); }});
+}
+
+// Encodes the jobs in parallel and writes each to all its paths.
+void write_jobs(const UnitContext& ctx, const std::vector<FileJob>& jobs) {
   std::set<fs::path> folders;
   for (const FileJob& job : jobs)
     for (const std::string& path : job.paths) folders.insert((ctx.out / path).parent_path());
@@ -250,29 +271,63 @@ double write_unit(const UnitContext& ctx, const RoadEdge& edge, const CapturedFr
       for (const std::string& path : jobs[i].paths) write_or_die_for_test(ctx.out / path, bytes);
     });
   });
+}
 
+// The unit's record: its line of frames.jsonl and of both label files, written last.
+void write_record(const UnitFrame& u, size_t unit, const Eigen::MatrixXd& overlap, nlohmann::json agents) {
+  using Root = DatasetLayout::Root;
+  const SwarmCase& swarm = *u.ctx.swarm;
   nlohmann::json line = {{"index", unit},
-                         {"edge", edge.folder},
-                         {"edge_index", edge.index},
-                         {"split", edge.split},
-                         {"region", region_name(edge.region)},
-                         {"frame", frame},
-                         {"step", capture.step},
-                         {"time_s", capture.time_s},
-                         {"agents", agents},
+                         {"edge", u.edge.folder},
+                         {"edge_index", u.edge.index},
+                         {"split", u.edge.split},
+                         {"region", region_name(u.edge.region)},
+                         {"frame", u.frame},
+                         {"step", u.capture.step},
+                         {"time_s", u.capture.time_s},
+                         {"agents", std::move(agents)},
                          {"overlap", rows(overlap)},
-                         {"best_supporter", best}};
-  if (const nlohmann::json label = swarm.frame_label(plan); !label.is_null()) line.update(label);
+                         {"best_supporter", u.best}};
+  if (const nlohmann::json label = swarm.frame_label(u.plan); !label.is_null()) line.update(label);
   const auto label_path = [&](Root root) {
-    return fmt::format("{}/{}/{}/{}", ctx.layout.label_prefix(root), edge.folder, swarm.cameras[0], frame);
+    return fmt::format("{}/{}/{}/{}", u.ctx.layout.label_prefix(root), u.edge.folder, swarm.cameras[0],
+                       u.frame);
   };
+  const size_t n = u.outputs.size();
   const nlohmann::json record = {
       {"frame", line},
-      {"label_line", swarm.label_line(unit, CommunicationPlan::clean(n), best, label_path(Root::kClean))},
-      {"noise_label_line", swarm.label_line(unit, plan, best, label_path(Root::kNoise))}};
-  const fs::path record_path = ctx.out / DatasetLayout::unit_record(unit);
+      {"label_line", swarm.label_line(unit, CommunicationPlan::clean(n), u.best, label_path(Root::kClean))},
+      {"noise_label_line", swarm.label_line(unit, u.plan, u.best, label_path(Root::kNoise))}};
+  const fs::path record_path = u.ctx.out / DatasetLayout::unit_record(unit);
   fs::create_directories(record_path.parent_path());
   write_or_die_for_test(record_path, bytes_of(record.dump() + "\n"));
+}
+
+// Renders every agent of one unit, draws who is degraded and who holds whose view, and writes both
+// roots' files, then its record. Returns the seconds spent rendering.
+double write_unit(const UnitContext& ctx, const RoadEdge& edge, const CapturedFrame& capture, size_t unit) {
+  std::vector<Camera> cameras;
+  std::vector<RenderOutput> outputs;
+  const double render_s = render_agents(ctx, capture, cameras, outputs);
+  const size_t n = outputs.size();
+
+  std::mt19937_64 plan_rng = seeded_rng(mix_seed(ctx.config->seed, unit, kPlanStream));
+  const CommunicationPlan plan = ctx.swarm->plan(n, ctx.config->degraded_fraction, plan_rng);
+  const Degraded degraded = degrade_agents(*ctx.config, plan, outputs, unit);
+  std::vector<const Image<float>*> depths;
+  for (const RenderOutput& o : outputs) depths.push_back(&o.depth_planar);
+  const Eigen::MatrixXd overlap = view_overlap(cameras, depths);
+  const UnitFrame u{ctx,  edge,    capture,  DatasetLayout::frame_id(capture.frame),
+                    plan, outputs, degraded, best_supporters(overlap)};
+
+  std::vector<FileJob> jobs;
+  nlohmann::json agents = nlohmann::json::array();
+  for (size_t a = 0; a < n; ++a) {
+    agents.push_back(agent_entry(u, a));
+    add_agent_jobs(u, a, jobs);
+  }
+  write_jobs(ctx, jobs);
+  write_record(u, unit, overlap, std::move(agents));
   return render_s;
 }
 
