@@ -313,6 +313,141 @@ void keep_freed_tensors_in_the_heap() {
 #endif
 }
 
+// What one method's training and testing share.
+struct MethodRun {
+  const DatasetIndex& index;
+  const std::string& name;
+  const BenchConfig& c;
+  const TrainControl& control;
+  const std::string config;  // the checkpoints' record of the settings
+  const fs::path last, best;
+  const torch::Device device;
+  Method& model;
+  torch::optim::Adam& optimizer;
+};
+
+// Validates at an evaluation step, keeps best.pt and logs the step.
+void validate(const MethodRun& run, const std::vector<size_t>& val, Selection selection, TrainState& s,
+              double images_per_s) {
+  double score = s.best_score;
+  if (!val.empty()) {
+    score = evaluate(run.model, run.index, val, run.c, run.device, selection).score(run.index.task);
+    s.val_steps.push_back(s.step);
+    s.val_scores.push_back(score);
+  }
+  const bool better = val.empty() || score > s.best_score;
+  if (better) {
+    s.best_score = score;
+    s.best_step = s.step;
+    save_checkpoint(run.best, run.name, run.config, run.model, run.optimizer, s);
+  }
+  const std::string val_text = val.empty() ? "no val split, the last is kept"
+                                           : fmt::format("val {:.4f}{}", score, better ? " (best)" : "");
+  append_log(run.control, fmt::format("{} step {}/{} loss {:.4f} {} {:.1f} images/s", run.name, s.step,
+                                      run.c.iterations, s.losses.back(), val_text, images_per_s));
+}
+
+// After each step: last.pt when due or when a stop was asked for, which then throws Interrupted.
+void checkpoint_or_stop(const MethodRun& run, const TrainState& s) {
+  const bool stopping = run.control.stop && run.control.stop->after_unit();
+  if (stopping || s.step % run.c.checkpoint_every == 0 || s.step == run.c.iterations)
+    save_checkpoint(run.last, run.name, run.config, run.model, run.optimizer, s);
+  maybe_kill_for_test();
+  if (!stopping) return;
+  if (!run.control.quiet) std::fprintf(stderr, "\n");
+  append_log(run.control, fmt::format("{} interrupted at step {}", run.name, s.step));
+  throw Interrupted(fmt::format(
+      "interrupted: {} stopped after step {} of {} (saved in {}); run the same command with --resume to "
+      "continue",
+      run.name, s.step, run.c.iterations, run.last.string()));
+}
+
+// Trains from step s.step to the last, validating every eval_every steps.
+void train_steps(const MethodRun& run, const std::vector<size_t>& train, const std::vector<size_t>& val,
+                 TrainState& s) {
+  const BenchConfig& c = run.c;
+  const torch::Tensor agents = scored_agents_tensor(run.index, run.device);
+  // The released code picks its best checkpoint with the soft attention of training (ptsemseg/trainer.py);
+  // the paper variant with the pruning the test uses.
+  const Selection val_selection =
+      run.model.options().variant == Variant::kReference ? Selection::kSoft : run.model.inference_selection();
+  const int64_t images_per_step = static_cast<int64_t>(c.batch) * run.index.num_agents();
+  run.model.train();
+  Prefetcher batches(run.index, training_plan(train, c.batch, s.step, c.iterations, c.seed),
+                     LoadOptions{c.input_width, c.input_height, !run.model.clean_data()});
+  while (std::optional<Batch> b = batches.next()) {
+    const auto start = Clock::now();
+    const MethodOutput out = run.model.forward(
+        b->images.to(run.device),
+        {Selection::kSoft, step_seed(c, s.step), self_candidate_at(c, s.step), c.own_dropout});
+    const torch::Tensor loss = loss_of(out, b->labels.to(run.device), agents);
+    run.optimizer.zero_grad();
+    loss.backward();
+    set_learning_rate(run.optimizer, learning_rate_at(c, s.step));
+    run.optimizer.step();
+    s.losses.push_back(loss.item<double>());
+    ++s.step;
+    const double step_s = seconds_since(start);
+    const double images_per_s = static_cast<double>(images_per_step) / step_s;
+    if (s.step > 2) {  // the first steps allocate and tune
+      s.timed_seconds += step_s;
+      s.timed_images += images_per_step;
+    }
+    if (!run.control.quiet)
+      std::fprintf(stderr, "\r%-16s %7lld/%lld  loss %.4f  %.1f images/s   ", run.name.c_str(),
+                   static_cast<long long>(s.step), static_cast<long long>(c.iterations), s.losses.back(),
+                   images_per_s);
+    if (s.step % c.eval_every == 0 || s.step == c.iterations)
+      validate(run, val, val_selection, s, images_per_s);
+    checkpoint_or_stop(run, s);
+  }
+  if (!run.control.quiet) std::fprintf(stderr, "\n");
+}
+
+// The test figures of the evaluation `e` (mIoU for segmentation, accuracy for 3D shapes; nan for the
+// other task's), its selections, and the bandwidth they cost.
+void add_test_figures(MethodResult& r, const Evaluation& e, const MethodRun& run) {
+  const DatasetIndex& index = run.index;
+  r.miou_noisy = e.noisy.mean_iou();
+  r.miou_normal = e.normal.mean_iou();
+  r.miou_avg = (r.miou_noisy + r.miou_normal) / 2;
+  if (index.task == Task::kSegmentation) {
+    for (int k = 0; k < e.noisy.classes(); ++k) {
+      r.class_iou_noisy.push_back(e.noisy.iou(k));
+      r.class_iou_normal.push_back(e.normal.iou(k));
+    }
+  }
+  r.accuracy = e.noisy.accuracy();
+  r.accuracy_normal = e.normal.accuracy();
+  for (const auto& [kind, m] : e.by_degradation) r.noisy_by_degradation[kind] = figure(m, index.task);
+  if (index.task == Task::kSegmentation)
+    r.accuracy = r.accuracy_normal = std::nan("");
+  else
+    r.miou_noisy = r.miou_normal = r.miou_avg = std::nan("");
+  r.links = e.selection.links();
+  const int64_t feature_floats = run.model.feature_channels() *
+                                 feature_size(run.c.input_height, run.c.output_stride) *
+                                 feature_size(run.c.input_width, run.c.output_stride);
+  r.mbpf = megabytes_per_frame(r.links, feature_floats, run.model.message_cost(), index.num_agents());
+  r.when2com_acc = e.selection.when2com_acc();
+  r.grouping_acc = e.selection.grouping_acc();
+  r.grouping_chance = e.selection.grouping_chance();
+  r.row_spread = e.selection.row_spread();
+}
+
+// The training figures: validation scores, convergence, losses and speed.
+void add_training_figures(MethodResult& r, const TrainState& s, int64_t iterations) {
+  for (size_t k = 0; k < s.val_steps.size(); ++k) r.val_scores.emplace_back(s.val_steps[k], s.val_scores[k]);
+  r.val_last_quarter_range = last_quarter_range(s, iterations);
+  const size_t tenth = std::max<size_t>(1, s.losses.size() / 10);
+  r.first_loss = mean_of(s.losses, 0, tenth);
+  r.last_loss = mean_of(s.losses, s.losses.size() - tenth, s.losses.size());
+  r.train_images_per_s =
+      s.timed_seconds > 0 ? static_cast<double>(s.timed_images) / s.timed_seconds : std::nan("");
+  r.train_seconds = s.timed_seconds;
+  r.best_step = s.best_step;
+}
+
 }  // namespace
 
 MethodResult train_method(const DatasetIndex& index, const std::string& name, const BenchConfig& run_config,
@@ -336,125 +471,93 @@ MethodResult train_method(const DatasetIndex& index, const std::string& name, co
   const std::shared_ptr<Method> model = info.make(network_options(index, c, info));
   model->to(device);
   torch::optim::Adam optimizer(model->parameters(), torch::optim::AdamOptions(c.learning_rate));
-  const std::string config = to_yaml(c) + "case: " + index.case_name + "\n";
   fs::create_directories(dir);
-  const fs::path last = dir / "last.pt", best = dir / "best.pt";
+  const MethodRun run{index,
+                      name,
+                      c,
+                      control,
+                      to_yaml(c) + "case: " + index.case_name + "\n",
+                      dir / "last.pt",
+                      dir / "best.pt",
+                      device,
+                      *model,
+                      optimizer};
   TrainState s;
-  if (control.resume && fs::exists(last)) load_checkpoint(last, name, config, *model, device, &optimizer, &s);
+  if (control.resume && fs::exists(run.last))
+    load_checkpoint(run.last, name, run.config, *model, device, &optimizer, &s);
   append_log(control, fmt::format("{}: {}; from step {} of {}", name, info.summary, s.step, c.iterations));
+  if (s.step < c.iterations) train_steps(run, train, val, s);
 
-  const torch::Tensor agents = scored_agents_tensor(index, device);
-  // The released code picks its best checkpoint with the soft attention of training (ptsemseg/trainer.py);
-  // the paper variant with the pruning the test uses.
-  const Selection val_selection =
-      model->options().variant == Variant::kReference ? Selection::kSoft : model->inference_selection();
-  const int64_t images_per_step = static_cast<int64_t>(c.batch) * index.num_agents();
-  if (s.step < c.iterations) {
-    model->train();
-    Prefetcher batches(index, training_plan(train, c.batch, s.step, c.iterations, c.seed),
-                       LoadOptions{c.input_width, c.input_height, !model->clean_data()});
-    double recent_images_per_s = 0;
-    while (std::optional<Batch> b = batches.next()) {
-      const auto start = Clock::now();
-      const MethodOutput out = model->forward(
-          b->images.to(device),
-          {Selection::kSoft, step_seed(c, s.step), self_candidate_at(c, s.step), c.own_dropout});
-      const torch::Tensor loss = loss_of(out, b->labels.to(device), agents);
-      optimizer.zero_grad();
-      loss.backward();
-      set_learning_rate(optimizer, learning_rate_at(c, s.step));
-      optimizer.step();
-      s.losses.push_back(loss.item<double>());
-      ++s.step;
-      const double step_s = seconds_since(start);
-      recent_images_per_s = static_cast<double>(images_per_step) / step_s;
-      if (s.step > 2) {  // the first steps allocate and tune
-        s.timed_seconds += step_s;
-        s.timed_images += images_per_step;
-      }
-      if (!control.quiet)
-        std::fprintf(stderr, "\r%-16s %7lld/%lld  loss %.4f  %.1f images/s   ", name.c_str(),
-                     static_cast<long long>(s.step), static_cast<long long>(c.iterations), s.losses.back(),
-                     recent_images_per_s);
-      if (s.step % c.eval_every == 0 || s.step == c.iterations) {
-        double score = s.best_score;
-        if (!val.empty()) score = evaluate(*model, index, val, c, device, val_selection).score(index.task);
-        if (!val.empty()) {
-          s.val_steps.push_back(s.step);
-          s.val_scores.push_back(score);
-        }
-        const bool better = val.empty() || score > s.best_score;
-        if (better) {
-          s.best_score = score;
-          s.best_step = s.step;
-          save_checkpoint(best, name, config, *model, optimizer, s);
-        }
-        const std::string val_text = val.empty()
-                                         ? "no val split, the last is kept"
-                                         : fmt::format("val {:.4f}{}", score, better ? " (best)" : "");
-        append_log(control, fmt::format("{} step {}/{} loss {:.4f} {} {:.1f} images/s", name, s.step,
-                                        c.iterations, s.losses.back(), val_text, recent_images_per_s));
-      }
-      const bool stopping = control.stop && control.stop->after_unit();
-      if (stopping || s.step % c.checkpoint_every == 0 || s.step == c.iterations)
-        save_checkpoint(last, name, config, *model, optimizer, s);
-      maybe_kill_for_test();
-      if (stopping) {
-        if (!control.quiet) std::fprintf(stderr, "\n");
-        append_log(control, fmt::format("{} interrupted at step {}", name, s.step));
-        throw Interrupted(
-            fmt::format("interrupted: {} stopped after step {} of {} (saved in {}); run the same command "
-                        "with --resume to continue",
-                        name, s.step, c.iterations, last.string()));
-      }
-    }
-    if (!control.quiet) std::fprintf(stderr, "\n");
-  }
-
-  load_checkpoint(best, name, config, *model, device, nullptr, nullptr);
+  load_checkpoint(run.best, name, run.config, *model, device, nullptr, nullptr);
   const Evaluation e =
       evaluate(*model, index, test, c, device, model->inference_selection(), kSelectionSamples);
   write_selections(dir / "selections.json", index, name, e.samples);
   MethodResult r;
   r.method = name;
-  r.miou_noisy = e.noisy.mean_iou();
-  r.miou_normal = e.normal.mean_iou();
-  r.miou_avg = (r.miou_noisy + r.miou_normal) / 2;
-  if (index.task == Task::kSegmentation) {
-    for (int k = 0; k < e.noisy.classes(); ++k) {
-      r.class_iou_noisy.push_back(e.noisy.iou(k));
-      r.class_iou_normal.push_back(e.normal.iou(k));
-    }
-  }
-  r.accuracy = e.noisy.accuracy();
-  r.accuracy_normal = e.normal.accuracy();
-  for (const auto& [kind, m] : e.by_degradation) r.noisy_by_degradation[kind] = figure(m, index.task);
-  if (index.task == Task::kSegmentation)
-    r.accuracy = r.accuracy_normal = std::nan("");
-  else
-    r.miou_noisy = r.miou_normal = r.miou_avg = std::nan("");
-  r.links = e.selection.links();
-  const int64_t feature_floats = model->feature_channels() * feature_size(c.input_height, c.output_stride) *
-                                 feature_size(c.input_width, c.output_stride);
-  r.mbpf = megabytes_per_frame(r.links, feature_floats, model->message_cost(), index.num_agents());
-  r.when2com_acc = e.selection.when2com_acc();
-  r.grouping_acc = e.selection.grouping_acc();
-  r.grouping_chance = e.selection.grouping_chance();
-  r.row_spread = e.selection.row_spread();
-  for (size_t k = 0; k < s.val_steps.size(); ++k) r.val_scores.emplace_back(s.val_steps[k], s.val_scores[k]);
-  r.val_last_quarter_range = last_quarter_range(s, c.iterations);
-  const size_t tenth = std::max<size_t>(1, s.losses.size() / 10);
-  r.first_loss = mean_of(s.losses, 0, tenth);
-  r.last_loss = mean_of(s.losses, s.losses.size() - tenth, s.losses.size());
-  r.train_images_per_s =
-      s.timed_seconds > 0 ? static_cast<double>(s.timed_images) / s.timed_seconds : std::nan("");
-  r.train_seconds = s.timed_seconds;
-  r.best_step = s.best_step;
+  add_test_figures(r, e, run);
+  add_training_figures(r, s, c.iterations);
   append_log(control, fmt::format("{} test: best step {}, {:.1f} training images/s", name, r.best_step,
                                   r.train_images_per_s));
   write_method_result(dir / "result.json", r);
   return r;
 }
+
+namespace {
+
+// --methods as names, each checked against the registry and the case.
+std::vector<std::string> chosen_methods(const BenchOptions& o, const DatasetIndex& index) {
+  if (o.methods == "all") return all_methods(index.task);
+  std::vector<std::string> methods;
+  std::string name;
+  std::istringstream list(o.methods);
+  while (std::getline(list, name, ',')) {
+    try {
+      const MethodInfo& m = find_method(name);
+      if (m.shapes_only && index.task != Task::kClassification)
+        throw_error("'{}' is for the 3D-shape case only, not {}", name, index.case_name);
+    } catch (const Error& e) {
+      throw_error("--methods: {}", e.what());
+    }
+    methods.push_back(name);
+  }
+  if (methods.empty()) throw_error("--methods: no method named");
+  return methods;
+}
+
+// Whether --out holds this very run to continue (--resume), after refusing a folder this run may not
+// write into: another run, or files of another kind unless --force (and then none of the run's names).
+bool check_run_folder(const BenchOptions& o, const std::string& config_text,
+                      const std::vector<std::string>& methods) {
+  const fs::path config_path = o.out / "config.yaml";
+  // --resume on a run that had not started yet (killed before its config was written) starts it.
+  const bool fresh = !fs::exists(o.out) || (fs::is_directory(o.out) && fs::is_empty(o.out));
+  if (o.resume && !fresh) {
+    if (!fs::exists(config_path))
+      throw_error("--resume: {} has no config.yaml (not a run folder)", o.out.string());
+    if (read_text(config_path) != config_text)
+      throw_error("--resume: {} was written by another command or configuration", config_path.string());
+    return true;
+  }
+  if (fresh) return false;
+  if (fs::exists(config_path))
+    throw_error("--out: {} holds a run already (give --resume to continue it, or a new folder)",
+                o.out.string());
+  if (!o.force)
+    throw_error(
+        "--out: {}: not empty and not a MAPSim run (no config.yaml); give a new or empty folder, or "
+        "--force to write the run beside what is there",
+        o.out.string());
+  std::vector<std::string> ours(std::begin(kResultFiles), std::end(kResultFiles));
+  ours.push_back(kLogFile);
+  ours.insert(ours.end(), methods.begin(), methods.end());
+  for (const std::string& name : ours)
+    if (fs::exists(o.out / name))
+      throw_error("--out: {} exists (--force writes the run beside other files, never over one)",
+                  (o.out / name).string());
+  return false;
+}
+
+}  // namespace
 
 std::vector<MethodResult> run_benchmark(const BenchOptions& o) {
   // Everything that can be refused is checked before the run folder is touched.
@@ -463,61 +566,19 @@ std::vector<MethodResult> run_benchmark(const BenchOptions& o) {
   const DatasetIndex index = read_dataset(o.data);
   if (o.split != index.case_name)
     throw_error("--split {}: {} holds the '{}' case", o.split, o.data.string(), index.case_name);
-  std::vector<std::string> methods;
-  if (o.methods == "all") {
-    methods = all_methods(index.task);
-  } else {
-    std::string name;
-    std::istringstream list(o.methods);
-    while (std::getline(list, name, ',')) {
-      try {
-        const MethodInfo& m = find_method(name);
-        if (m.shapes_only && index.task != Task::kClassification)
-          throw_error("'{}' is for the 3D-shape case only, not {}", name, index.case_name);
-      } catch (const Error& e) {
-        throw_error("--methods: {}", e.what());
-      }
-      methods.push_back(name);
-    }
-    if (methods.empty()) throw_error("--methods: no method named");
-  }
+  const std::vector<std::string> methods = chosen_methods(o, index);
   const std::string header =
       fmt::format("# mapsim bench --data {} --split {} --methods {} --preset {}{}{}\n", o.data.string(),
                   o.split, o.methods, o.preset, o.config.empty() ? "" : " --config " + o.config.string(),
                   o.variant.empty() ? "" : " --variant " + o.variant);
   const std::string config_text = header + to_yaml(c);
-  const fs::path config_path = o.out / "config.yaml";
-  // --resume on a run that had not started yet (killed before its config was written) starts it.
-  const bool fresh = !fs::exists(o.out) || (fs::is_directory(o.out) && fs::is_empty(o.out));
-  const bool continuing = o.resume && !fresh;
-  if (continuing) {
-    if (!fs::exists(config_path))
-      throw_error("--resume: {} has no config.yaml (not a run folder)", o.out.string());
-    if (read_text(config_path) != config_text)
-      throw_error("--resume: {} was written by another command or configuration", config_path.string());
-  } else if (!fresh && fs::exists(config_path)) {
-    throw_error("--out: {} holds a run already (give --resume to continue it, or a new folder)",
-                o.out.string());
-  } else if (!fresh && !o.force) {
-    throw_error(
-        "--out: {}: not empty and not a MAPSim run (no config.yaml); give a new or empty folder, or "
-        "--force to write the run beside what is there",
-        o.out.string());
-  } else if (!fresh) {
-    std::vector<std::string> ours(std::begin(kResultFiles), std::end(kResultFiles));
-    ours.push_back(kLogFile);
-    ours.insert(ours.end(), methods.begin(), methods.end());
-    for (const std::string& name : ours)
-      if (fs::exists(o.out / name))
-        throw_error("--out: {} exists (--force writes the run beside other files, never over one)",
-                    (o.out / name).string());
-  }
+  const bool continuing = check_run_folder(o, config_text, methods);
 
   keep_freed_tensors_in_the_heap();
   at::set_num_threads(o.threads > 0 ? o.threads
                                     : static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
   ensure_writable_dir(o.out);
-  if (!continuing) write_text_atomic(config_path, config_text);
+  if (!continuing) write_text_atomic(o.out / "config.yaml", config_text);
   const StopRequest stop;
   const TrainControl control{o.resume, o.quiet, o.out / kLogFile, &stop};
   append_log(control, fmt::format("{} on {}, {} thread(s){}", pick_device().is_cuda() ? "CUDA" : "CPU",
