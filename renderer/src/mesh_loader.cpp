@@ -255,18 +255,15 @@ uint8_t class_of(const MeshLoadOptions& options, const std::string& node, const 
   return labelled_class >= 0 ? static_cast<uint8_t>(labelled_class) : options.default_class;
 }
 
-}  // namespace
-
-void load_mesh_file(const fs::path& path, const MeshLoadOptions& options, Scene& scene) {
-  const std::string file = path.string();
+// Reads `path` with assimp after MAPSim's own checks, and post-processes it once those of the raw data
+// passed; throws naming the file.
+const aiScene* import_checked(Assimp::Importer& importer, const fs::path& path, const std::string& file) {
   std::error_code error;
   if (!fs::exists(path, error)) throw_error("{}: mesh file does not exist", file);
   if (!fs::is_regular_file(path, error)) throw_error("{}: not a regular file", file);
   if (fs::file_size(path, error) == 0) throw_error("{}: mesh file is empty", file);
-
   reject_unterminated_ply_header(path, file);
 
-  Assimp::Importer importer;
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
   // Read and validate (face indices in range, no empty meshes, ...); post-processing waits for our checks.
   const aiScene* ai_scene = importer.ReadFile(file, aiProcess_ValidateDataStructure);
@@ -276,10 +273,104 @@ void load_mesh_file(const fs::path& path, const MeshLoadOptions& options, Scene&
     throw_error("{}: no triangle meshes (only points, lines, cameras or lights)", file);
   ai_scene = importer.ApplyPostProcessing(kPostProcessing);
   if (!ai_scene) throw_error("{}: assimp post-processing failed: {}", file, importer.GetErrorString());
+  return ai_scene;
+}
+
+// Instance ids of a file's meshes: labelled ones keep theirs, shifted past the objects already in the
+// scene; the others are numbered after every labelled id.
+class InstanceIds {
+ public:
+  InstanceIds(const Scene& scene, const std::string& file)
+      : first_free_(scene.next_instance_id()), offset_(first_free_ - 1), file_(file) {}
+
+  // Mesh `index` of the file, with the labelled instance of its name or nearest labelled ancestor (0:
+  // none).
+  void assign(TriangleMesh& mesh, uint32_t labelled, size_t index) {
+    if (!labelled) {
+      unlabelled_.push_back(index);
+      return;
+    }
+    if (labelled + offset_ > UINT16_MAX)
+      throw_error("{}: instance {} does not fit in 16 bits after the scene's {} objects", file_, labelled,
+                  offset_);
+    mesh.instance_id = static_cast<uint16_t>(labelled + offset_);
+    largest_labelled_ = std::max(largest_labelled_, labelled + offset_);
+  }
+
+  void number_unlabelled(std::vector<TriangleMesh>& meshes) const {
+    uint32_t next_id = std::max<uint32_t>(first_free_, largest_labelled_ + 1);
+    if (next_id + unlabelled_.size() - 1 > UINT16_MAX)
+      throw_error("{}: more than {} objects (instance ids are 16-bit)", file_, UINT16_MAX);
+    for (const size_t index : unlabelled_) meshes[index].instance_id = static_cast<uint16_t>(next_id++);
+  }
+
+ private:
+  uint32_t first_free_, offset_;
+  const std::string& file_;
+  uint32_t largest_labelled_ = 0;
+  std::vector<size_t> unlabelled_;
+};
+
+// A node of the hierarchy as its meshes need it.
+struct NodeView {
+  std::string name;
+  Labelled label;
+  uint32_t labelled_instance;  // its own, or its nearest labelled ancestor's (0: none)
+  Mat4d world_from_node;
+  bool mirrored;  // a mirroring transform turns counter-clockwise triangles clockwise
+};
+
+// The node's mesh `ai_index` in world coordinates, the file's mesh number `index` once kept, its class
+// by the label rules; no triangles: empty.
+TriangleMesh convert_mesh(const aiScene& ai_scene, unsigned ai_index, const NodeView& node,
+                          const MeshLoadOptions& options, MaterialTable& materials, InstanceIds& ids,
+                          size_t index) {
+  const aiMesh& ai_mesh = *ai_scene.mMeshes[ai_index];
+  TriangleMesh mesh;
+  for (unsigned f = 0; f < ai_mesh.mNumFaces; ++f) {
+    const aiFace& face = ai_mesh.mFaces[f];
+    // Triangulate and SortByPType leave only triangles here; anything else is skipped, not trusted.
+    if (face.mNumIndices != 3) continue;
+    // Swapping two corners undoes a mirroring transform.
+    mesh.triangles.emplace_back(face.mIndices[0], face.mIndices[node.mirrored ? 2 : 1],
+                                face.mIndices[node.mirrored ? 1 : 2]);
+  }
+  if (mesh.triangles.empty()) return mesh;
+
+  const std::string name = mesh_name(ai_scene, ai_index);
+  mesh.name = node.name + "/" + name;
+  const Labelled mesh_label = parse_labelled_name(name.c_str());
+  ids.assign(mesh, mesh_label.instance ? mesh_label.instance : node.labelled_instance, index);
+  mesh.material = materials.index(ai_mesh.mMaterialIndex);
+  const Material& material = materials[mesh.material];
+  mesh.triangle_classes.assign(
+      mesh.triangles.size(), class_of(options, node.name, name, material.name,
+                                      mesh_label.class_id >= 0 ? mesh_label.class_id : node.label.class_id));
+  mesh.positions.reserve(ai_mesh.mNumVertices);
+  for (unsigned v = 0; v < ai_mesh.mNumVertices; ++v) {
+    const aiVector3D& p = ai_mesh.mVertices[v];
+    mesh.positions.push_back(
+        (node.world_from_node * Eigen::Vector4d(p.x, p.y, p.z, 1.0)).head<3>().cast<float>());
+  }
+  if (material.texture && ai_mesh.HasTextureCoords(0)) {
+    mesh.uvs.reserve(ai_mesh.mNumVertices);
+    for (unsigned v = 0; v < ai_mesh.mNumVertices; ++v)
+      mesh.uvs.emplace_back(ai_mesh.mTextureCoords[0][v].x, ai_mesh.mTextureCoords[0][v].y);
+  }
+  return mesh;
+}
+
+}  // namespace
+
+void load_mesh_file(const fs::path& path, const MeshLoadOptions& options, Scene& scene) {
+  const std::string file = path.string();
+  Assimp::Importer importer;
+  const aiScene* ai_scene = import_checked(importer, path, file);
 
   // Built aside and appended at the end, so that a failure leaves `scene` as it was.
   MaterialTable materials(*ai_scene, path, static_cast<uint32_t>(scene.materials.size()));
   std::vector<TriangleMesh> meshes;
+  InstanceIds ids(scene, file);
   const Mat4d world_from_units = world_from_file_units(options);
 
   // Depth first, children in file order; an explicit stack so that a deep hierarchy cannot overflow ours.
@@ -290,74 +381,24 @@ void load_mesh_file(const fs::path& path, const MeshLoadOptions& options, Scene&
     uint32_t labelled_instance;
   };
   std::vector<Pending> stack{{ai_scene->mRootNode, to_eigen(ai_scene->mRootNode->mTransformation), 0}};
-  // Labelled instances keep their ids, shifted past the objects already in the scene.
-  const uint32_t labelled_offset = scene.next_instance_id() - 1;
-  uint32_t largest_labelled = 0;
-  std::vector<size_t> unlabelled;
   while (!stack.empty()) {
     const auto [node, file_from_node, inherited_instance] = stack.back();
     stack.pop_back();
-    const Labelled node_label = parse_labelled_name(node->mName.C_Str());
-    const uint32_t labelled_instance = node_label.instance ? node_label.instance : inherited_instance;
+    NodeView view{node->mName.C_Str(), parse_labelled_name(node->mName.C_Str()), 0,
+                  world_from_units * file_from_node, false};
+    view.labelled_instance = view.label.instance ? view.label.instance : inherited_instance;
+    view.mirrored = view.world_from_node.topLeftCorner<3, 3>().determinant() < 0;
     for (unsigned c = node->mNumChildren; c-- > 0;)
       stack.push_back({node->mChildren[c], file_from_node * to_eigen(node->mChildren[c]->mTransformation),
-                       labelled_instance});
-
-    const Mat4d world_from_node = world_from_units * file_from_node;
-    // A mirroring transform turns counter-clockwise triangles clockwise; swapping two corners undoes it.
-    const bool mirrored = world_from_node.topLeftCorner<3, 3>().determinant() < 0;
-    const std::string node_name = node->mName.C_Str();
+                       view.labelled_instance});
     for (unsigned k = 0; k < node->mNumMeshes; ++k) {
-      const unsigned ai_index = node->mMeshes[k];
-      const aiMesh& ai_mesh = *ai_scene->mMeshes[ai_index];
-      TriangleMesh mesh;
-      for (unsigned f = 0; f < ai_mesh.mNumFaces; ++f) {
-        const aiFace& face = ai_mesh.mFaces[f];
-        // Triangulate and SortByPType leave only triangles here; anything else is skipped, not trusted.
-        if (face.mNumIndices != 3) continue;
-        mesh.triangles.emplace_back(face.mIndices[0], face.mIndices[mirrored ? 2 : 1],
-                                    face.mIndices[mirrored ? 1 : 2]);
-      }
-      if (mesh.triangles.empty()) continue;
-
-      const std::string name = mesh_name(*ai_scene, ai_index);
-      mesh.name = node_name + "/" + name;
-      const Labelled mesh_label = parse_labelled_name(name.c_str());
-      const uint32_t labelled = mesh_label.instance ? mesh_label.instance : labelled_instance;
-      if (labelled) {
-        if (labelled + labelled_offset > UINT16_MAX)
-          throw_error("{}: instance {} does not fit in 16 bits after the scene's {} objects", file, labelled,
-                      labelled_offset);
-        mesh.instance_id = static_cast<uint16_t>(labelled + labelled_offset);
-        largest_labelled = std::max(largest_labelled, labelled + labelled_offset);
-      } else {
-        unlabelled.push_back(meshes.size());  // numbered after the loop, past every labelled id
-      }
-      mesh.material = materials.index(ai_mesh.mMaterialIndex);
-      const Material& material = materials[mesh.material];
-      mesh.triangle_classes.assign(
-          mesh.triangles.size(),
-          class_of(options, node_name, name, material.name,
-                   mesh_label.class_id >= 0 ? mesh_label.class_id : node_label.class_id));
-      mesh.positions.reserve(ai_mesh.mNumVertices);
-      for (unsigned v = 0; v < ai_mesh.mNumVertices; ++v) {
-        const aiVector3D& p = ai_mesh.mVertices[v];
-        mesh.positions.push_back(
-            (world_from_node * Eigen::Vector4d(p.x, p.y, p.z, 1.0)).head<3>().cast<float>());
-      }
-      if (material.texture && ai_mesh.HasTextureCoords(0)) {
-        mesh.uvs.reserve(ai_mesh.mNumVertices);
-        for (unsigned v = 0; v < ai_mesh.mNumVertices; ++v)
-          mesh.uvs.emplace_back(ai_mesh.mTextureCoords[0][v].x, ai_mesh.mTextureCoords[0][v].y);
-      }
-      meshes.push_back(std::move(mesh));
+      TriangleMesh mesh =
+          convert_mesh(*ai_scene, node->mMeshes[k], view, options, materials, ids, meshes.size());
+      if (!mesh.triangles.empty()) meshes.push_back(std::move(mesh));
     }
   }
   if (meshes.empty()) throw_error("{}: no triangle meshes in the node hierarchy", file);
-  uint32_t next_id = std::max<uint32_t>(scene.next_instance_id(), largest_labelled + 1);
-  if (next_id + unlabelled.size() - 1 > UINT16_MAX)
-    throw_error("{}: more than {} objects (instance ids are 16-bit)", file, UINT16_MAX);
-  for (const size_t index : unlabelled) meshes[index].instance_id = static_cast<uint16_t>(next_id++);
+  ids.number_unlabelled(meshes);
 
   scene.materials.insert(scene.materials.end(), std::make_move_iterator(materials.materials().begin()),
                          std::make_move_iterator(materials.materials().end()));
