@@ -37,38 +37,40 @@ void append_u32(std::vector<uint8_t>& out, uint32_t v) {
   for (int k = 0; k < 4; ++k) out.push_back(static_cast<uint8_t>(v >> (8 * k)));
 }
 
-}  // namespace
-
-void write_glb(const std::filesystem::path& path, const Scene& scene) {
-  nlohmann::json gltf = {{"asset", {{"version", "2.0"}, {"generator", "MAPSim"}}}, {"scene", 0}};
+// The glTF document's arrays as they fill, and the binary buffer their views point into.
+struct Gltf {
   nlohmann::json views = nlohmann::json::array(), accessors = nlohmann::json::array(),
                  meshes = nlohmann::json::array(), nodes = nlohmann::json::array(),
                  materials = nlohmann::json::array(), textures = nlohmann::json::array(),
                  images = nlohmann::json::array();
   BinaryBuffer bin;
+  std::map<uint16_t, std::vector<int>> children_of;  // the mesh nodes of each instance
 
-  std::map<const Image<Rgb8>*, int> texture_index;
-  for (const Material& material : scene.materials) {
-    nlohmann::json pbr = {
-        {"baseColorFactor", {material.albedo.x(), material.albedo.y(), material.albedo.z(), 1.0}},
-        {"metallicFactor", 0.0},
-        {"roughnessFactor", 1.0}};
-    if (material.texture) {
-      auto [it, added] = texture_index.try_emplace(material.texture.get(), static_cast<int>(textures.size()));
-      if (added) {
-        const auto png = encode_png(*material.texture);
-        images.push_back(
-            {{"bufferView", bin.add_view(png.data(), png.size(), 0, views)}, {"mimeType", "image/png"}});
-        textures.push_back({{"source", images.size() - 1}, {"sampler", 0}});
+  // A PBR material per scene material; each texture is embedded once as PNG.
+  void add_materials(const std::vector<Material>& scene_materials) {
+    std::map<const Image<Rgb8>*, int> texture_index;
+    for (const Material& material : scene_materials) {
+      nlohmann::json pbr = {
+          {"baseColorFactor", {material.albedo.x(), material.albedo.y(), material.albedo.z(), 1.0}},
+          {"metallicFactor", 0.0},
+          {"roughnessFactor", 1.0}};
+      if (material.texture) {
+        auto [it, added] =
+            texture_index.try_emplace(material.texture.get(), static_cast<int>(textures.size()));
+        if (added) {
+          const auto png = encode_png(*material.texture);
+          images.push_back(
+              {{"bufferView", bin.add_view(png.data(), png.size(), 0, views)}, {"mimeType", "image/png"}});
+          textures.push_back({{"source", images.size() - 1}, {"sampler", 0}});
+        }
+        pbr["baseColorTexture"] = {{"index", it->second}};
       }
-      pbr["baseColorTexture"] = {{"index", it->second}};
+      materials.push_back({{"name", material.name}, {"pbrMetallicRoughness", pbr}});
     }
-    materials.push_back({{"name", material.name}, {"pbrMetallicRoughness", pbr}});
   }
 
-  // Objects in instance order; each part's vertices once, one index list per class.
-  std::map<uint16_t, std::vector<int>> children_of;
-  for (const TriangleMesh& part : scene.meshes) {
+  // The part's vertex attributes once; returns their accessors.
+  nlohmann::json add_attributes(const TriangleMesh& part) {
     std::vector<float> positions;
     positions.reserve(3 * part.positions.size());
     Vec3f lo = Vec3f::Constant(INFINITY), hi = Vec3f::Constant(-INFINITY);
@@ -78,7 +80,6 @@ void write_glb(const std::filesystem::path& path, const Scene& scene) {
       lo = lo.cwiseMin(q);
       hi = hi.cwiseMax(q);
     }
-    if (part.positions.empty()) continue;
     accessors.push_back(
         {{"bufferView", bin.add_view(positions.data(), 4 * positions.size(), kArrayBuffer, views)},
          {"componentType", kFloat},
@@ -96,6 +97,13 @@ void write_glb(const std::filesystem::path& path, const Scene& scene) {
                            {"type", "VEC2"}});
       attributes["TEXCOORD_0"] = accessors.size() - 1;
     }
+    return attributes;
+  }
+
+  // One mesh and node per class of the part, sharing its vertices.
+  void add_part(const TriangleMesh& part) {
+    if (part.positions.empty()) return;
+    const nlohmann::json attributes = add_attributes(part);
     std::map<uint8_t, std::vector<uint32_t>> by_class;
     for (size_t t = 0; t < part.triangles.size(); ++t)
       for (int k = 0; k < 3; ++k) by_class[part.triangle_classes[t]].push_back(part.triangles[t][k]);
@@ -116,27 +124,35 @@ void write_glb(const std::filesystem::path& path, const Scene& scene) {
       children_of[part.instance_id].push_back(static_cast<int>(nodes.size() - 1));
     }
   }
-  nlohmann::json roots = nlohmann::json::array();
-  for (const auto& [instance, children] : children_of) {
-    nodes.push_back({{"name", labelled_node_name(instance)}, {"children", children}});
-    roots.push_back(nodes.size() - 1);
-  }
-  gltf["scenes"] = {{{"name", "mapsim"}, {"nodes", roots}}};
-  gltf["nodes"] = nodes;
-  gltf["meshes"] = meshes;
-  gltf["materials"] = materials;
-  gltf["accessors"] = accessors;
-  gltf["bufferViews"] = views;
-  if (!textures.empty()) {
-    gltf["textures"] = textures;
-    gltf["images"] = images;
-    gltf["samplers"] = {{{"magFilter", 9729}, {"minFilter", 9729}, {"wrapS", 10497}, {"wrapT", 10497}}};
-  }
-  auto& data = bin.bytes();
-  while (data.size() % 4) data.push_back(0);
-  gltf["buffers"] = {{{"byteLength", data.size()}}};
 
-  // GLB: header, JSON chunk (space-padded), BIN chunk.
+  // The document, with one root node per instance; pads the buffer to 4 bytes.
+  nlohmann::json document() {
+    nlohmann::json roots = nlohmann::json::array();
+    for (const auto& [instance, children] : children_of) {
+      nodes.push_back({{"name", labelled_node_name(instance)}, {"children", children}});
+      roots.push_back(nodes.size() - 1);
+    }
+    nlohmann::json gltf = {{"asset", {{"version", "2.0"}, {"generator", "MAPSim"}}}, {"scene", 0}};
+    gltf["scenes"] = {{{"name", "mapsim"}, {"nodes", roots}}};
+    gltf["nodes"] = nodes;
+    gltf["meshes"] = meshes;
+    gltf["materials"] = materials;
+    gltf["accessors"] = accessors;
+    gltf["bufferViews"] = views;
+    if (!textures.empty()) {
+      gltf["textures"] = textures;
+      gltf["images"] = images;
+      gltf["samplers"] = {{{"magFilter", 9729}, {"minFilter", 9729}, {"wrapS", 10497}, {"wrapT", 10497}}};
+    }
+    auto& data = bin.bytes();
+    while (data.size() % 4) data.push_back(0);
+    gltf["buffers"] = {{{"byteLength", data.size()}}};
+    return gltf;
+  }
+};
+
+// GLB: header, JSON chunk (space-padded), BIN chunk.
+std::vector<uint8_t> glb_container(const nlohmann::json& gltf, const std::vector<uint8_t>& data) {
   std::string json = gltf.dump();
   while (json.size() % 4) json.push_back(' ');
   std::vector<uint8_t> out;
@@ -150,7 +166,18 @@ void write_glb(const std::filesystem::path& path, const Scene& scene) {
   append_u32(out, static_cast<uint32_t>(data.size()));
   append_u32(out, 0x004E4942);  // "BIN\0"
   out.insert(out.end(), data.begin(), data.end());
-  write_file_atomic(path, out);
+  return out;
+}
+
+}  // namespace
+
+void write_glb(const std::filesystem::path& path, const Scene& scene) {
+  Gltf gltf;
+  gltf.add_materials(scene.materials);
+  // Objects in instance order; each part's vertices once, one index list per class.
+  for (const TriangleMesh& part : scene.meshes) gltf.add_part(part);
+  const nlohmann::json document = gltf.document();
+  write_file_atomic(path, glb_container(document, gltf.bin.bytes()));
 }
 
 }  // namespace mapsim
