@@ -90,12 +90,18 @@ GenerateConfig preset_config(const std::string& name) {
   return it->second();
 }
 
-void apply_config_file(GenerateConfig& c, const std::filesystem::path& path) {
-  ConfigMap root = ConfigMap::load_file(path);
-  root.get("seed", c.seed);
-  root.get("case", c.case_name);
+namespace {
 
-  ConfigMap world = root.map("world");
+// A file named in a config is found next to it, wherever the command runs.
+void beside_config(std::string& file, const std::filesystem::path& config) {
+  if (file.empty() || !std::filesystem::path(file).is_relative()) return;
+  // A name the system refuses (too long, ...) stays as written: opening it later names it in an Error.
+  std::error_code ec;
+  const auto full = std::filesystem::weakly_canonical(config.parent_path() / file, ec);
+  file = (ec ? (config.parent_path() / file).lexically_normal() : full).string();
+}
+
+void apply_world(GenerateConfig& c, ConfigMap world, const std::filesystem::path& path) {
   world.get("graph", c.graph);
   if (world.has("grid")) {
     std::vector<double> grid;
@@ -111,27 +117,20 @@ void apply_config_file(GenerateConfig& c, const std::filesystem::path& path) {
   world.get("scene", c.scene);
   world.get("city_detail", c.city_detail, 1, 8);
   world.finish();
-  // Files named in a config are found next to it, wherever the command runs.
-  const auto beside_config = [&](std::string& file) {
-    if (!file.empty() && std::filesystem::path(file).is_relative()) {
-      // A name the system refuses (too long, ...) stays as written: opening it later names it in an Error.
-      std::error_code ec;
-      const auto full = std::filesystem::weakly_canonical(path.parent_path() / file, ec);
-      file = (ec ? (path.parent_path() / file).lexically_normal() : full).string();
-    }
-  };
-  if (world.has("graph") && c.graph != "reference" && c.graph != "grid") beside_config(c.graph);
-  if (world.has("scene")) beside_config(c.scene);
+  if (world.has("graph") && c.graph != "reference" && c.graph != "grid") beside_config(c.graph, path);
+  if (world.has("scene")) beside_config(c.scene, path);
+}
 
-  ConfigMap edges = root.map("edges");
+void apply_edges(GenerateConfig& c, ConfigMap edges) {
   edges.get("split", c.edge_split);
   if (c.edge_split != "all" && c.edge_split != "train" && c.edge_split != "val" && c.edge_split != "test")
     edges.fail("split", fmt::format("'{}' is not all, train, val or test", c.edge_split));
   c.edge_indices = integers(edges, "indices", c.edge_indices);
   edges.get("max_count", c.max_edges, 0, 100000);
   edges.finish();
+}
 
-  ConfigMap swarm = root.map("swarm");
+void apply_swarm(GenerateConfig& c, ConfigMap swarm) {
   swarm.get("altitude_m", c.altitude_m, 0.5, 10000.0);
   swarm.get("speed_mps", c.speed_mps, 0.01, 1000.0);
   swarm.get("formation_spacing_m", c.formation_spacing_m, 0.0, 1000.0);
@@ -150,34 +149,28 @@ void apply_config_file(GenerateConfig& c, const std::filesystem::path& path) {
     }
   }
   swarm.finish();
+}
 
+// camera, sim and render: a few numbers each, read in that order.
+void apply_capture(GenerateConfig& c, ConfigMap& root) {
   ConfigMap camera = root.map("camera");
   camera.get("pitch_deg", c.pitch_deg, -90.0, 90.0);
   camera.get("hfov_deg", c.hfov_deg, 1.0, 170.0);
   camera.get("width", c.width, 1, 8192);
   camera.get("height", c.height, 1, 8192);
   camera.finish();
-
   ConfigMap sim = root.map("sim");
   sim.get("step_hz", c.step_hz, 0.01, 10000.0);
   sim.get("capture_every", c.capture_every, 1, 1000000);
   sim.get("max_frames_per_edge", c.max_frames_per_edge, 0, 999999);
   sim.finish();
-
   ConfigMap render = root.map("render");
   render.get("supersampling", c.supersampling, 1, 8);
   render.get("shadows", c.shadows);
   render.finish();
+}
 
-  if (root.has("degradation")) {
-    ConfigMap degradation = root.map("degradation");
-    degradation.get("fraction", c.degraded_fraction, 0.0, 1.0);
-    if (degradation.has("options")) c.degradation = parse_degradation_mix(degradation);
-    degradation.finish();
-  }
-
-  ConfigMap shapes = root.map("shapes");
-  ShapesConfig& s = c.shapes;
+void apply_shapes(ShapesConfig& s, ConfigMap shapes, const std::filesystem::path& path) {
   shapes.get("source", s.source);
   if (shapes.has("classes")) {
     s.classes.clear();
@@ -193,7 +186,26 @@ void apply_config_file(GenerateConfig& c, const std::filesystem::path& path) {
   shapes.get("val_trials", s.val_trials, 0, 10000000);
   shapes.get("test_trials", s.test_trials, 0, 10000000);
   shapes.finish();
-  if (shapes.has("source") && s.source != "cad") beside_config(s.source);
+  if (shapes.has("source") && s.source != "cad") beside_config(s.source, path);
+}
+
+}  // namespace
+
+void apply_config_file(GenerateConfig& c, const std::filesystem::path& path) {
+  ConfigMap root = ConfigMap::load_file(path);
+  root.get("seed", c.seed);
+  root.get("case", c.case_name);
+  apply_world(c, root.map("world"), path);
+  apply_edges(c, root.map("edges"));
+  apply_swarm(c, root.map("swarm"));
+  apply_capture(c, root);
+  if (root.has("degradation")) {
+    ConfigMap degradation = root.map("degradation");
+    degradation.get("fraction", c.degraded_fraction, 0.0, 1.0);
+    if (degradation.has("options")) c.degradation = parse_degradation_mix(degradation);
+    degradation.finish();
+  }
+  apply_shapes(c.shapes, root.map("shapes"), path);
   root.finish();
 }
 
