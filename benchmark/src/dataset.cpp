@@ -100,7 +100,8 @@ std::vector<int> supporters_of_link(int link, int agent) {
   return link == agent ? std::vector<int>{} : std::vector<int>{link};
 }
 
-DatasetIndex read_native(const fs::path& dir) {
+// meta.json: the case, its agents, classes and image size.
+DatasetIndex read_native_meta(const fs::path& dir) {
   DatasetIndex index;
   index.root = dir;
   const fs::path meta_path = dir / "meta.json";
@@ -110,7 +111,6 @@ DatasetIndex read_native(const fs::path& dir) {
   if (!task)
     throw_error("{}: case '{}' is not srms, mrms, mrmps or shapes", meta_path.string(), index.case_name);
   index.task = *task;
-  const bool shapes = index.task == Task::kClassification;
   for (const json& a : field<json>(meta, "agents", meta_path, 1))
     index.agent_names.push_back(field<std::string>(a, "name", meta_path, 1));
   // Class ids index the logits; a dataset may list only the classes it uses (a ci shapes set names 6 of
@@ -130,9 +130,67 @@ DatasetIndex read_native(const fs::path& dir) {
   index.height = field<int>(size, "height", meta_path, 1);
   if (index.agent_names.empty() || index.num_classes < 2)
     throw_error("{}: needs at least one agent and two classes", meta_path.string());
+  return index;
+}
 
+// Where a frames.jsonl line is, for its error messages and the files it names.
+struct FramesLine {
+  const DatasetIndex& index;
+  const fs::path& file;
+  size_t line;
+  int srms_label;                // the frame's SRMS label, -1 elsewhere
+  const std::vector<int>& best;  // the frame's best_supporter list (older MRMPS files), may be empty
+};
+
+// Agent a's files and communication truth from its entry `aj` of a frames.jsonl line.
+AgentFiles read_native_agent(const FramesLine& at, const json& aj, int a) {
+  const DatasetIndex& index = at.index;
+  const bool shapes = index.task == Task::kClassification;
   const std::string clean_root = "airsim-" + index.case_name + "-data";
   const std::string noise_root = "airsim-" + index.case_name + "-noise-data";
+  const auto path = [&](const json& holder, const char* key, const std::string& root) {
+    return existing(resolve(index.root, root, field<std::string>(holder, key, at.file, at.line)), at.file,
+                    at.line);
+  };
+  AgentFiles files;
+  files.clean_rgb = path(aj, "rgb", clean_root);
+  if (!shapes) files.clean_labels = path(aj, "segmentation", clean_root);
+  if (aj.contains("noise")) {
+    const json& noise = aj.at("noise");
+    files.noisy_rgb = path(noise, "rgb", noise_root);
+    if (!shapes) files.noisy_labels = path(noise, "segmentation", noise_root);
+  } else {  // a dataset without the degraded root: the noisy experiment sees the clean data
+    files.noisy_rgb = files.clean_rgb;
+    files.noisy_labels = files.clean_labels;
+  }
+  files.degraded = field_or(aj, "degraded", false, at.file, at.line);
+  if (files.degraded && aj.contains("degradation"))
+    files.degradation = field<std::string>(aj.at("degradation"), "name", at.file, at.line);
+  files.link = field_or(aj, "link", a, at.file, at.line);
+  if (index.case_name == "srms") files.link = a == 0 && at.srms_label >= 0 ? at.srms_label + 1 : a;
+  if (index.case_name == "mrmps" && files.degraded) {  // the geometric best overlap, per agent or per frame
+    if (aj.contains("best_supporter"))
+      files.link = field<int>(aj, "best_supporter", at.file, at.line);
+    else if (a < static_cast<int>(at.best.size()))
+      files.link = at.best[static_cast<size_t>(a)];
+  }
+  if (shapes) files.class_id = field<int>(aj, "class_id", at.file, at.line);
+  if (files.link < 0 || files.link >= index.num_agents())
+    throw_error("{}:{}: agent {} links to {}, outside 0..{}", at.file.string(), at.line, a, files.link,
+                index.num_agents() - 1);
+  files.supporters = field_or(aj, "supporters", supporters_of_link(files.link, a), at.file, at.line);
+  for (int s : files.supporters)
+    if (s < 0 || s >= index.num_agents() || s == a)
+      throw_error("{}:{}: agent {} lists supporter {}, not another agent of 0..{}", at.file.string(), at.line,
+                  a, s, index.num_agents() - 1);
+  if (shapes && (files.class_id < 0 || files.class_id >= index.num_classes))
+    throw_error("{}:{}: class_id {} outside 0..{}", at.file.string(), at.line, files.class_id,
+                index.num_classes - 1);
+  return files;
+}
+
+DatasetIndex read_native(const fs::path& dir) {
+  DatasetIndex index = read_native_meta(dir);
   const fs::path frames_path = dir / "frames.jsonl";
   std::istringstream lines(read_text(frames_path));
   std::string text;
@@ -152,49 +210,9 @@ DatasetIndex read_native(const fs::path& dir) {
     const int srms_label = field_or(j, "srms_label", -1, frames_path, line);
     if (index.case_name == "srms") check_srms_label(srms_label, index, "srms_label", frames_path, line);
     const std::vector<int> best = field_or(j, "best_supporter", std::vector<int>{}, frames_path, line);
-    for (int a = 0; a < index.num_agents(); ++a) {
-      const json& aj = agents[static_cast<size_t>(a)];
-      AgentFiles files;
-      const auto path = [&](const json& holder, const char* key, const std::string& root) {
-        return existing(resolve(dir, root, field<std::string>(holder, key, frames_path, line)), frames_path,
-                        line);
-      };
-      files.clean_rgb = path(aj, "rgb", clean_root);
-      if (!shapes) files.clean_labels = path(aj, "segmentation", clean_root);
-      if (aj.contains("noise")) {
-        const json& noise = aj.at("noise");
-        files.noisy_rgb = path(noise, "rgb", noise_root);
-        if (!shapes) files.noisy_labels = path(noise, "segmentation", noise_root);
-      } else {  // a dataset without the degraded root: the noisy experiment sees the clean data
-        files.noisy_rgb = files.clean_rgb;
-        files.noisy_labels = files.clean_labels;
-      }
-      files.degraded = field_or(aj, "degraded", false, frames_path, line);
-      if (files.degraded && aj.contains("degradation"))
-        files.degradation = field<std::string>(aj.at("degradation"), "name", frames_path, line);
-      files.link = field_or(aj, "link", a, frames_path, line);
-      if (index.case_name == "srms") files.link = a == 0 && srms_label >= 0 ? srms_label + 1 : a;
-      if (index.case_name == "mrmps" &&
-          files.degraded) {  // the geometric best overlap, per agent or per frame
-        if (aj.contains("best_supporter"))
-          files.link = field<int>(aj, "best_supporter", frames_path, line);
-        else if (a < static_cast<int>(best.size()))
-          files.link = best[static_cast<size_t>(a)];
-      }
-      if (shapes) files.class_id = field<int>(aj, "class_id", frames_path, line);
-      if (files.link < 0 || files.link >= index.num_agents())
-        throw_error("{}:{}: agent {} links to {}, outside 0..{}", frames_path.string(), line, a, files.link,
-                    index.num_agents() - 1);
-      files.supporters = field_or(aj, "supporters", supporters_of_link(files.link, a), frames_path, line);
-      for (int s : files.supporters)
-        if (s < 0 || s >= index.num_agents() || s == a)
-          throw_error("{}:{}: agent {} lists supporter {}, not another agent of 0..{}", frames_path.string(),
-                      line, a, s, index.num_agents() - 1);
-      if (shapes && (files.class_id < 0 || files.class_id >= index.num_classes))
-        throw_error("{}:{}: class_id {} outside 0..{}", frames_path.string(), line, files.class_id,
-                    index.num_classes - 1);
-      frame.agents.push_back(std::move(files));
-    }
+    const FramesLine at{index, frames_path, line, srms_label, best};
+    for (int a = 0; a < index.num_agents(); ++a)
+      frame.agents.push_back(read_native_agent(at, agents[static_cast<size_t>(a)], a));
     index.frames.push_back(std::move(frame));
   }
   if (index.frames.empty()) throw_error("{}: no frames", frames_path.string());
@@ -230,6 +248,52 @@ EdgeFrame edge_and_frame(const std::string& path, const fs::path& file, size_t l
   return {p.parent_path().parent_path().filename().string(), p.filename().replace_extension().string()};
 }
 
+// One line of a reference label file: who is degraded, who links to whom, and the frame's path.
+struct LabelLine {
+  std::vector<int> noisy, links;
+  std::string path;
+};
+
+LabelLine parse_label_line(const std::string& text, const DatasetIndex& index, const fs::path& gt,
+                           size_t line) {
+  LabelLine l{std::vector<int>(index.agent_names.size(), 0), std::vector<int>(index.agent_names.size())};
+  for (size_t a = 0; a < l.links.size(); ++a) l.links[a] = static_cast<int>(a);
+  if (index.case_name == "srms") {
+    std::istringstream in(text);
+    int unit = 0, label = 0;
+    if (!(in >> unit >> label >> l.path))
+      throw_error("{}:{}: expected '<index> <label> <path>'", gt.string(), line);
+    check_srms_label(label, index, "label", gt, line);
+    l.noisy[0] = label >= 0;
+    l.links[0] = label >= 0 ? label + 1 : 0;
+    return l;
+  }
+  const size_t close1 = text.find(')'), open2 = text.find('(', close1), close2 = text.find(')', open2);
+  if (close1 == std::string::npos || open2 == std::string::npos || close2 == std::string::npos)
+    throw_error("{}:{}: expected '(n_1, ...) (l_1, ...) <path>'", gt.string(), line);
+  l.noisy = parse_tuple(text.substr(0, close1 + 1), gt, line);
+  l.links = parse_tuple(text.substr(open2, close2 - open2 + 1), gt, line);
+  std::istringstream rest(text.substr(close2 + 1));
+  rest >> l.path;
+  if (l.noisy.size() != index.agent_names.size() || l.links.size() != index.agent_names.size())
+    throw_error("{}:{}: expected {} agents per tuple", gt.string(), line, index.agent_names.size());
+  return l;
+}
+
+// The roots carry no split: whole edges, in name order, go 70% / 15% / 15% to train / val / test.
+void split_by_edge(DatasetIndex& index, const std::vector<std::string>& frame_edges) {
+  const std::set<std::string> edges(frame_edges.begin(), frame_edges.end());
+  const std::vector<std::string> ordered(edges.begin(), edges.end());
+  const size_t e = ordered.size();
+  const size_t val_start = std::max<size_t>(1, e * 70 / 100),
+               test_start = std::max(val_start + (e > 2), e * 85 / 100);
+  for (size_t f = 0; f < index.frames.size(); ++f) {
+    const size_t k = static_cast<size_t>(std::lower_bound(ordered.begin(), ordered.end(), frame_edges[f]) -
+                                         ordered.begin());
+    index.frames[f].split = k < val_start ? "train" : k < test_start ? "val" : "test";
+  }
+}
+
 DatasetIndex read_airsim(const fs::path& dir) {
   DatasetIndex index;
   index.root = dir;
@@ -243,41 +307,19 @@ DatasetIndex read_airsim(const fs::path& dir) {
   const fs::path clean = dir / ("airsim-" + index.case_name + "-data");
   fs::path noise = dir / ("airsim-" + index.case_name + "-noise-data");
   if (!fs::is_directory(noise)) noise = clean;
-  const bool srms = index.case_name == "srms";
-  const fs::path gt = noise / (srms ? "gt_when_to_communicate.txt" : "gt_mimo_communicate.txt");
+  const fs::path gt =
+      noise / (index.case_name == "srms" ? "gt_when_to_communicate.txt" : "gt_mimo_communicate.txt");
   std::istringstream lines(read_text(gt));
   std::string text;
   size_t line = 0;
-  std::set<std::string> edges;
   std::vector<std::string> frame_edges;
   while (std::getline(lines, text)) {
     ++line;
     if (text.empty()) continue;
+    const LabelLine l = parse_label_line(text, index, gt, line);
+    const EdgeFrame at = edge_and_frame(l.path, gt, line);
     FrameFiles frame;
     frame.index = static_cast<int>(index.frames.size());
-    std::vector<int> noisy(index.agent_names.size(), 0), links(index.agent_names.size());
-    for (size_t a = 0; a < links.size(); ++a) links[a] = static_cast<int>(a);
-    std::string path;
-    if (srms) {
-      std::istringstream in(text);
-      int unit = 0, label = 0;
-      if (!(in >> unit >> label >> path))
-        throw_error("{}:{}: expected '<index> <label> <path>'", gt.string(), line);
-      check_srms_label(label, index, "label", gt, line);
-      noisy[0] = label >= 0;
-      links[0] = label >= 0 ? label + 1 : 0;
-    } else {
-      const size_t close1 = text.find(')'), open2 = text.find('(', close1), close2 = text.find(')', open2);
-      if (close1 == std::string::npos || open2 == std::string::npos || close2 == std::string::npos)
-        throw_error("{}:{}: expected '(n_1, ...) (l_1, ...) <path>'", gt.string(), line);
-      noisy = parse_tuple(text.substr(0, close1 + 1), gt, line);
-      links = parse_tuple(text.substr(open2, close2 - open2 + 1), gt, line);
-      std::istringstream rest(text.substr(close2 + 1));
-      rest >> path;
-      if (noisy.size() != index.agent_names.size() || links.size() != index.agent_names.size())
-        throw_error("{}:{}: expected {} agents per tuple", gt.string(), line, index.agent_names.size());
-    }
-    const EdgeFrame at = edge_and_frame(path, gt, line);
     for (size_t a = 0; a < index.agent_names.size(); ++a) {
       const auto file = [&](const fs::path& root, const char* modality) {
         return existing(root / modality / kWeather / at.edge / index.agent_names[a] / (at.frame + ".png"), gt,
@@ -288,28 +330,18 @@ DatasetIndex read_airsim(const fs::path& dir) {
       files.clean_labels = file(clean, "segmentation_decoded");
       files.noisy_rgb = file(noise, "scene");
       files.noisy_labels = file(noise, "segmentation_decoded");
-      files.degraded = noisy[a] != 0;
-      files.link = links[a];
+      files.degraded = l.noisy[a] != 0;
+      files.link = l.links[a];
       if (files.link < 0 || files.link >= index.num_agents())
         throw_error("{}:{}: link {} outside 0..{}", gt.string(), line, files.link, index.num_agents() - 1);
       files.supporters = supporters_of_link(files.link, static_cast<int>(a));
       frame.agents.push_back(std::move(files));
     }
-    edges.insert(at.edge);
     frame_edges.push_back(at.edge);
     index.frames.push_back(std::move(frame));
   }
   if (index.frames.empty()) throw_error("{}: no frames", gt.string());
-  // The roots carry no split: whole edges, in name order, go 70% / 15% / 15% to train / val / test.
-  const std::vector<std::string> ordered(edges.begin(), edges.end());
-  const size_t e = ordered.size();
-  const size_t val_start = std::max<size_t>(1, e * 70 / 100),
-               test_start = std::max(val_start + (e > 2), e * 85 / 100);
-  for (size_t f = 0; f < index.frames.size(); ++f) {
-    const size_t k = static_cast<size_t>(std::lower_bound(ordered.begin(), ordered.end(), frame_edges[f]) -
-                                         ordered.begin());
-    index.frames[f].split = k < val_start ? "train" : k < test_start ? "val" : "test";
-  }
+  split_by_edge(index, frame_edges);
   const Image<Rgb8> first = read_png_rgb(index.frames[0].agents[0].clean_rgb);
   index.width = first.width();
   index.height = first.height();
