@@ -89,10 +89,10 @@ Verdict near_tarmac(const F& f, std::initializer_list<double M::*> fields, doubl
   return v;
 }
 
-std::vector<Relation> make_relations() {
+// MRMS (the paper's table 1), docs/results/notes/2026-12-18-resnet18-cpu-grids.md's relation rows and
+// issue 22's targets.
+std::vector<Relation> mrms_relations() {
   return {
-      // MRMS (the paper's table 1), docs/results/notes/2026-12-18-resnet18-cpu-grids.md's relation rows and
-      // issue 22's targets.
       {"mrms",
        "AllNorm is the ceiling: its avg above every other method's",
        {{"allnorm", kAvg}},
@@ -146,7 +146,12 @@ std::vector<Relation> make_relations() {
          return all({below(at(f, "when2com_no_hcom", kWhen), at(f, "when2com", kWhen)),
                      below(at(f, "when2com_no_hcom", kGrouping), at(f, "when2com", kGrouping))});
        }},
-      // MRMPS (table 2).
+  };
+}
+
+// MRMPS (table 2).
+std::vector<Relation> mrmps_relations() {
+  return {
       {"mrmps",
        "When2com within 1 point of TarMac (noisy and normal) at a third of its bandwidth or less",
        {{"when2com", kNoisy},
@@ -189,7 +194,12 @@ std::vector<Relation> make_relations() {
          return all({above(at(f, "when2com", kWhen), at(f, "when2com_no_hcom", kWhen)),
                      above(at(f, "when2com", kGrouping), at(f, "when2com_no_hcom", kGrouping))});
        }},
-      // SRMS (the paper's figure).
+  };
+}
+
+// SRMS (the paper's figure).
+std::vector<Relation> srms_relations() {
+  return {
       {"srms",
        "most fully connected methods (CatAll, AuxAttend, CommNet, VAIN, TarMac) above OccDeg on noisy frames",
        {{"nocom", kNoisy}, {"tarmac", kNoisy}},
@@ -236,7 +246,12 @@ std::vector<Relation> make_relations() {
        "H-Com decides when: When2com's WhenToCom above w/o H-Com's",
        {{"when2com", kWhen}, {"when2com_no_hcom", kWhen}},
        [](const F& f) { return above(at(f, "when2com", kWhen), at(f, "when2com_no_hcom", kWhen)); }},
-      // 3D shapes (table 3 and the query- and key-size figure); accuracy on degraded views.
+  };
+}
+
+// 3D shapes (table 3); accuracy on degraded views.
+std::vector<Relation> shapes_relations() {
+  return {
       {"shapes",
        "AllNorm is the ceiling: above every other method",
        {{"allnorm", kAccuracy}},
@@ -269,6 +284,12 @@ std::vector<Relation> make_relations() {
        "When2com's grouping above chance",
        {{"when2com", kGrouping}, {"when2com", kChance}},
        [](const F& f) { return above(at(f, "when2com", kGrouping), at(f, "when2com", kChance)); }},
+  };
+}
+
+// 3D shapes: the query- and key-size figure.
+std::vector<Relation> shapes_sweep_relations() {
+  return {
       {"shapes",
        "When2com's grouping rises with Q up to 16 (K = 16 sweep; no step down by more than a point)",
        {},
@@ -296,6 +317,16 @@ std::vector<Relation> make_relations() {
        {},
        [](const F& f) { return rising(f.key_sweep, 1024, kGrouping); }},
   };
+}
+
+std::vector<Relation> make_relations() {
+  std::vector<Relation> relations;
+  for (auto* part :
+       {&mrms_relations, &mrmps_relations, &srms_relations, &shapes_relations, &shapes_sweep_relations}) {
+    std::vector<Relation> r = part();
+    relations.insert(relations.end(), r.begin(), r.end());
+  }
+  return relations;
 }
 
 }  // namespace
