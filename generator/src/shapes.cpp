@@ -317,15 +317,11 @@ double write_trial_unit(const Context& ctx, const Trial& trial, size_t unit) {
   return render_s;
 }
 
-nlohmann::json make_meta(const GenerateConfig& c, const std::vector<ShapeModel>& models,
-                         const Intrinsics& intrinsics, const std::vector<Pose>& rig, double distance,
-                         const std::array<int, 3>& trials) {
-  const ShapesConfig& s = c.shapes;
-  std::set<int> class_ids;
-  nlohmann::json model_list = nlohmann::json::array();
+// meta.json's model list, each by its CAD instance or its file under shapes.source.
+nlohmann::json model_list(const std::vector<ShapeModel>& models, const std::string& source) {
+  nlohmann::json list = nlohmann::json::array();
   for (size_t id = 0; id < models.size(); ++id) {
     const ShapeModel& m = models[id];
-    class_ids.insert(m.class_id);
     nlohmann::json entry = {{"id", id},
                             {"name", m.name},
                             {"class", class_name(m.class_id)},
@@ -334,10 +330,19 @@ nlohmann::json make_meta(const GenerateConfig& c, const std::vector<ShapeModel>&
     if (m.file.empty()) {
       entry["cad_instance"] = m.instance;
     } else {
-      entry["file"] = fs::relative(m.file, s.source).generic_string();
+      entry["file"] = fs::relative(m.file, source).generic_string();
     }
-    model_list.push_back(entry);
+    list.push_back(entry);
   }
+  return list;
+}
+
+nlohmann::json make_meta(const GenerateConfig& c, const std::vector<ShapeModel>& models,
+                         const Intrinsics& intrinsics, const std::vector<Pose>& rig, double distance,
+                         const std::array<int, 3>& trials) {
+  const ShapesConfig& s = c.shapes;
+  std::set<int> class_ids;
+  for (const ShapeModel& m : models) class_ids.insert(m.class_id);
   nlohmann::json classes = nlohmann::json::array(), agents = nlohmann::json::array(),
                  poses = nlohmann::json::array();
   for (int id : class_ids) classes.push_back({{"id", id}, {"name", class_name(id)}});
@@ -374,7 +379,7 @@ nlohmann::json make_meta(const GenerateConfig& c, const std::vector<ShapeModel>&
         {"camera", "OpenCV: x right, y down, z forward; pixel centres at integer + 0.5"},
         {"pose", "world_from_camera, 4 x 4, rows"},
         {"depth", "planar (camera z), float32 model units, +inf where nothing is hit"}}},
-      {"models", model_list},
+      {"models", model_list(models, s.source)},
       {"splits", splits},
       {"trials", trials[0] + trials[1] + trials[2]},
       {"seed", c.seed},
@@ -417,15 +422,13 @@ double rig_distance(double hfov_deg) {
   return 1 / std::sin(half_angle);
 }
 
-GenerateSummary generate_shapes_dataset(const GenerateConfig& config, const GenerateOptions& options) {
-  const ShapesConfig& s = config.shapes;
-  if (s.views < kViewsPerTriplet)
-    throw_error("shapes.views: {}, a triplet needs {} distinct views", s.views, kViewsPerTriplet);
-  const std::vector<int> classes = selected_classes(s);
-  const std::vector<ShapeModel> models =
-      s.source == "cad" ? cad_models(config, classes) : folder_models(s, classes);
-  const std::array<int, 3> trials = {s.train_trials, s.val_trials, s.test_trials};
-  std::array<std::vector<std::vector<size_t>>, kSplits.size()> pools;
+namespace {
+
+using Pools = std::array<std::vector<std::vector<size_t>>, kSplits.size()>;
+
+// The models each split's trials draw from; a split whose trials cannot fill a triplet is refused.
+Pools trial_pools(const std::vector<ShapeModel>& models, const std::array<int, 3>& trials) {
+  Pools pools;
   for (size_t i = 0; i < kSplits.size(); ++i) {
     pools[i] = split_pool(models, kSplits[i]);
     if (trials[i] > 0 && pools[i].size() < kTriplets)
@@ -435,6 +438,58 @@ GenerateSummary generate_shapes_dataset(const GenerateConfig& config, const Gene
           "classes, or give every split models: shapes.models_per_class, shapes.test_fraction)",
           kSplits[i], trials[i], i == 2 ? "test" : "train", pools[i].size(), kTriplets);
   }
+  return pools;
+}
+
+// This share's units: first the models' views, then the trials; those already recorded are skipped.
+// Returns false when a stop request ended it early.
+bool write_share(const Context& ctx, const std::vector<Trial>& trials, const Shard& shard, bool quiet,
+                 const StopRequest& stop, RankWork& work) {
+  const size_t models = ctx.models->size(), units = models + trials.size();
+  const int views = ctx.config->shapes.views;
+  std::vector<size_t> mine_models, mine_trials;
+  for (size_t u = static_cast<size_t>(shard.index); u < units; u += static_cast<size_t>(shard.count))
+    (u < models ? mine_models : mine_trials).push_back(u);
+  const std::string label = shard.count > 1 ? fmt::format(" {}/{}", shard.index, shard.count) : "";
+  bool stopped = false;
+  const auto run = [&](const std::vector<size_t>& mine, size_t agents, const std::string& what,
+                       const std::function<double(size_t)>& write) {
+    Progress progress(mine.size(), agents, quiet, what + label);
+    for (size_t u : mine) {
+      if (stopped) break;
+      if (fs::exists(ctx.out / DatasetLayout::unit_record(u))) {
+        ++work.skipped;
+      } else {
+        work.render_s += write(u);
+        ++work.rendered;
+      }
+      progress.advance();
+      stopped = stop.after_unit();
+    }
+    progress.finish();
+  };
+  run(mine_models, static_cast<size_t>(views), "shapes views", [&](size_t u) {
+    work.agent_frames += static_cast<size_t>(views);
+    return write_model_unit(ctx, u, u);
+  });
+  run(mine_trials, kAgents, "shapes trials", [&](size_t u) {
+    work.agent_frames += kTriplets;
+    return write_trial_unit(ctx, trials[u - models], u);
+  });
+  return !stopped;
+}
+
+}  // namespace
+
+GenerateSummary generate_shapes_dataset(const GenerateConfig& config, const GenerateOptions& options) {
+  const ShapesConfig& s = config.shapes;
+  if (s.views < kViewsPerTriplet)
+    throw_error("shapes.views: {}, a triplet needs {} distinct views", s.views, kViewsPerTriplet);
+  const std::vector<int> classes = selected_classes(s);
+  const std::vector<ShapeModel> models =
+      s.source == "cad" ? cad_models(config, classes) : folder_models(s, classes);
+  const std::array<int, 3> trials = {s.train_trials, s.val_trials, s.test_trials};
+  Pools pools = trial_pools(models, trials);
   Intrinsics intrinsics = Intrinsics::from_hfov(s.size, s.size, s.hfov_deg);
   intrinsics.validate();
   const double distance = rig_distance(s.hfov_deg);
@@ -459,39 +514,11 @@ GenerateSummary generate_shapes_dataset(const GenerateConfig& config, const Gene
   ctx.render_options.supersampling = config.supersampling;
   ctx.render_options.shadows = config.shadows;
 
-  std::vector<size_t> mine_models, mine_trials;
-  for (size_t u = static_cast<size_t>(shard.index); u < units; u += static_cast<size_t>(shard.count))
-    (u < models.size() ? mine_models : mine_trials).push_back(u);
-  const std::string label = shard.count > 1 ? fmt::format(" {}/{}", shard.index, shard.count) : "";
   const bool quiet = options.quiet || (ranks.mpi() && ranks.rank() != 0);
   RankWork work;
   const auto loop_start = Clock::now();
   const StopRequest stop;
-  bool stopped = false;
-  const auto run = [&](const std::vector<size_t>& mine, size_t agents, const std::string& what,
-                       const std::function<double(size_t)>& write) {
-    Progress progress(mine.size(), agents, quiet, what + label);
-    for (size_t u : mine) {
-      if (stopped) break;
-      if (fs::exists(options.out / DatasetLayout::unit_record(u))) {
-        ++work.skipped;
-      } else {
-        work.render_s += write(u);
-        ++work.rendered;
-      }
-      progress.advance();
-      stopped = stop.after_unit();
-    }
-    progress.finish();
-  };
-  run(mine_models, static_cast<size_t>(s.views), "shapes views", [&](size_t u) {
-    work.agent_frames += static_cast<size_t>(s.views);
-    return write_model_unit(ctx, u, u);
-  });
-  run(mine_trials, kAgents, "shapes trials", [&](size_t u) {
-    work.agent_frames += kTriplets;
-    return write_trial_unit(ctx, trial_list[u - models.size()], u);
-  });
+  const bool stopped = !write_share(ctx, trial_list, shard, quiet, stop, work);
   work.loop_s = seconds_since(loop_start);
   ranks.barrier();
   if (ranks.max(stopped ? 1.0 : 0.0) > 0) throw_interrupted(options.out, units);
