@@ -107,15 +107,9 @@ std::vector<uint8_t> png_of(const cv::Mat& bgr) {
   return encode_png(image);
 }
 
-}  // namespace
-
-GraphFigure draw_graph_figure(const SelectionFrame& frame, const std::vector<std::string>& agents,
-                              const fs::path& dataset, const std::string& title) {
-  MAPSIM_CHECK(!frame.attention.empty());
-  const int n = static_cast<int>(frame.attention.size());
-  GraphFigure figure;
-
-  // The agents' images, all or none.
+// The agents' images, all or none: empty, with figure.missing set, when one cannot be read.
+std::vector<cv::Mat> read_agent_images(const SelectionFrame& frame, const fs::path& dataset,
+                                       GraphFigure& figure) {
   std::vector<cv::Mat> images;
   for (const std::string& rel : frame.images) {
     const fs::path path = dataset / rel;
@@ -125,11 +119,65 @@ GraphFigure draw_graph_figure(const SelectionFrame& frame, const std::vector<std
                         : cv::Mat();
     if (image.empty()) {
       figure.missing = path.string();
-      images.clear();
-      break;
+      return {};
     }
     images.push_back(image);
   }
+  return images;
+}
+
+// The agents' tiles in a row from `top`, each captioned; returns each tile's centre x.
+std::vector<double> draw_tiles(cv::Mat& canvas, const SelectionFrame& frame,
+                               const std::vector<cv::Mat>& images, const std::vector<std::string>& agents,
+                               int tile_width, int top) {
+  const int n = static_cast<int>(images.size());
+  std::vector<double> centre(static_cast<size_t>(n));
+  for (int i = 0; i < n; ++i) {
+    const size_t k = static_cast<size_t>(i);
+    const int left = kMargin + i * (tile_width + kGap);
+    centre[k] = left + tile_width / 2.0;
+    cv::Mat tile;
+    cv::resize(images[k], tile, {tile_width, kTileHeight}, 0, 0, cv::INTER_AREA);
+    tile.copyTo(canvas(cv::Rect(left, top, tile_width, kTileHeight)));
+    const bool degraded = frame.degraded[k];
+    if (degraded)
+      cv::rectangle(canvas, cv::Rect(left - 3, top - 3, tile_width + 6, kTileHeight + 6), kRed, 4);
+    const std::string name = i < static_cast<int>(agents.size()) ? agents[k] : "";
+    const int link = frame.link[k];
+    const int y = top + kTileHeight + 16;
+    text(canvas, fits(fmt::format("{}: {}", i, name), tile_width), {left, y});
+    text(canvas, degraded ? (link != i ? fmt::format("degraded, needs {}", link) : "degraded") : "normal",
+         {left, y + kCaptionLine}, 0.45, degraded ? kRed : kGrey);
+    text(canvas, fmt::format("self m={:.2f}", frame.attention[k][k]), {left, y + 2 * kCaptionLine}, 0.45,
+         kGrey);
+  }
+  return centre;
+}
+
+// Arrow j -> i: agent i uses agent j's features. Outgoing ends sit left of a tile's centre, incoming
+// ends right of it, so the two directions between a pair never share a line.
+void draw_links(cv::Mat& canvas, const SelectionFrame& frame, const std::vector<double>& centre,
+                double arcs_top) {
+  const int n = static_cast<int>(centre.size());
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      const double kept = frame.kept[static_cast<size_t>(i)][static_cast<size_t>(j)];
+      if (i == j || kept == 0) continue;
+      const double depth = 20 + 26 * std::abs(i - j) + (j > i ? 14 : 0);
+      draw_arc(canvas, {centre[static_cast<size_t>(j)] - 12, arcs_top},
+               {centre[static_cast<size_t>(i)] + 12, arcs_top}, depth, kept,
+               fmt::format("{:.2f}", frame.attention[static_cast<size_t>(i)][static_cast<size_t>(j)]));
+    }
+}
+
+}  // namespace
+
+GraphFigure draw_graph_figure(const SelectionFrame& frame, const std::vector<std::string>& agents,
+                              const fs::path& dataset, const std::string& title) {
+  MAPSIM_CHECK(!frame.attention.empty());
+  const int n = static_cast<int>(frame.attention.size());
+  GraphFigure figure;
+  const std::vector<cv::Mat> images = read_agent_images(frame, dataset, figure);
   figure.images_read = !images.empty();
 
   int tile_width = 0, row_width = 0, row_height = 0;
@@ -148,38 +196,8 @@ GraphFigure draw_graph_figure(const SelectionFrame& frame, const std::vector<std
 
   if (figure.images_read) {
     const int top = kTitleHeight + 4;
-    std::vector<double> centre(static_cast<size_t>(n));
-    for (int i = 0; i < n; ++i) {
-      const int left = kMargin + i * (tile_width + kGap);
-      centre[static_cast<size_t>(i)] = left + tile_width / 2.0;
-      cv::Mat tile;
-      cv::resize(images[static_cast<size_t>(i)], tile, {tile_width, kTileHeight}, 0, 0, cv::INTER_AREA);
-      tile.copyTo(canvas(cv::Rect(left, top, tile_width, kTileHeight)));
-      const bool degraded = frame.degraded[static_cast<size_t>(i)];
-      if (degraded)
-        cv::rectangle(canvas, cv::Rect(left - 3, top - 3, tile_width + 6, kTileHeight + 6), kRed, 4);
-      const std::string name = i < static_cast<int>(agents.size()) ? agents[static_cast<size_t>(i)] : "";
-      const int link = frame.link[static_cast<size_t>(i)];
-      const int y = top + kTileHeight + 16;
-      text(canvas, fits(fmt::format("{}: {}", i, name), tile_width), {left, y});
-      text(canvas, degraded ? (link != i ? fmt::format("degraded, needs {}", link) : "degraded") : "normal",
-           {left, y + kCaptionLine}, 0.45, degraded ? kRed : kGrey);
-      text(canvas,
-           fmt::format("self m={:.2f}", frame.attention[static_cast<size_t>(i)][static_cast<size_t>(i)]),
-           {left, y + 2 * kCaptionLine}, 0.45, kGrey);
-    }
-    // Arrow j -> i: agent i uses agent j's features. Outgoing ends sit left of a tile's centre, incoming
-    // ends right of it, so the two directions between a pair never share a line.
-    const double arcs_top = top + kTileHeight + 3 * kCaptionLine + 8;
-    for (int i = 0; i < n; ++i)
-      for (int j = 0; j < n; ++j) {
-        const double kept = frame.kept[static_cast<size_t>(i)][static_cast<size_t>(j)];
-        if (i == j || kept == 0) continue;
-        const double depth = 20 + 26 * std::abs(i - j) + (j > i ? 14 : 0);
-        draw_arc(canvas, {centre[static_cast<size_t>(j)] - 12, arcs_top},
-                 {centre[static_cast<size_t>(i)] + 12, arcs_top}, depth, kept,
-                 fmt::format("{:.2f}", frame.attention[static_cast<size_t>(i)][static_cast<size_t>(j)]));
-      }
+    const std::vector<double> centre = draw_tiles(canvas, frame, images, agents, tile_width, top);
+    draw_links(canvas, frame, centre, top + kTileHeight + 3 * kCaptionLine + 8);
   }
   const int matrix_left = figure.images_read ? kMargin + row_width + 2 * kGap : kMargin;
   draw_matrix(canvas, {matrix_left, kTitleHeight + 4}, frame.attention, frame.kept);
