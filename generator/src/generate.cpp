@@ -351,6 +351,33 @@ void assemble_dataset(const fs::path& out, const DatasetLayout& layout, const Sw
   write_text_atomic(out / DatasetLayout::kFrames, frames);
 }
 
+// This share's frames, skipping those already recorded; returns false when a stop request ended it early.
+bool write_share(const UnitContext& ctx, const std::vector<RoadEdge>& edges, const std::vector<Unit>& units,
+                 const Shard& shard, bool quiet, const StopRequest& stop, RankWork& work) {
+  std::vector<size_t> mine;
+  for (size_t u = static_cast<size_t>(shard.index); u < units.size(); u += static_cast<size_t>(shard.count))
+    mine.push_back(u);
+  const std::string label =
+      shard.count > 1 ? fmt::format("generate {}/{}", shard.index, shard.count) : "generate";
+  const size_t agents = ctx.swarm->cameras.size();
+  Progress progress(mine.size(), agents, quiet, label);
+  bool stopped = false;
+  for (size_t u : mine) {
+    if (fs::exists(ctx.out / DatasetLayout::unit_record(u))) {
+      ++work.skipped;
+    } else {
+      const RoadEdge& edge = edges[units[u].edge];
+      work.render_s += write_unit(ctx, edge, capture_frame(edge, *ctx.config, units[u].frame), u);
+      ++work.rendered;
+      work.agent_frames += agents;
+    }
+    progress.advance();
+    if ((stopped = stop.after_unit())) break;
+  }
+  progress.finish();
+  return !stopped;
+}
+
 }  // namespace
 
 Shard parse_shard(const std::string& spec) {
@@ -401,31 +428,11 @@ GenerateSummary generate_dataset(GenerateConfig config, const GenerateOptions& o
   ctx.render_options.supersampling = config.supersampling;
   ctx.render_options.shadows = config.shadows;
 
-  std::vector<size_t> mine;
-  for (size_t u = static_cast<size_t>(shard.index); u < units.size(); u += static_cast<size_t>(shard.count))
-    mine.push_back(u);
-  const std::string label =
-      shard.count > 1 ? fmt::format("generate {}/{}", shard.index, shard.count) : "generate";
-  Progress progress(mine.size(), swarm.cameras.size(), options.quiet || (ranks.mpi() && ranks.rank() != 0),
-                    label);
-  const size_t agents = swarm.cameras.size();
   RankWork work;
   const auto loop_start = Clock::now();
   const StopRequest stop;
-  bool stopped = false;
-  for (size_t u : mine) {
-    if (fs::exists(options.out / DatasetLayout::unit_record(u))) {
-      ++work.skipped;
-    } else {
-      const RoadEdge& edge = edges[units[u].edge];
-      work.render_s += write_unit(ctx, edge, capture_frame(edge, config, units[u].frame), u);
-      ++work.rendered;
-      work.agent_frames += agents;
-    }
-    progress.advance();
-    if ((stopped = stop.after_unit())) break;
-  }
-  progress.finish();
+  const bool quiet = options.quiet || (ranks.mpi() && ranks.rank() != 0);
+  const bool stopped = !write_share(ctx, edges, units, shard, quiet, stop, work);
   work.loop_s = seconds_since(loop_start);
   ranks.barrier();
   if (ranks.max(stopped ? 1.0 : 0.0) > 0) throw_interrupted(options.out, units.size());
