@@ -322,18 +322,10 @@ std::string BenchRun::label() const {
   return fmt::format("{}{{{}}}", parent.empty() ? "" : parent.string() + "/", fmt::join(names, ", "));
 }
 
-BenchRun load_run(const fs::path& dir) {
-  std::error_code ec;
-  if (!fs::is_directory(dir, ec)) throw_error("{}: no such run folder", dir.string());
-  const fs::path results = dir / "results.json";
-  if (!fs::is_regular_file(results, ec))
-    throw_error("{}: no such file (not a finished mapsim bench run folder)", results.string());
-  const json j = parse_json(results);
-  const Fields f(j, results, "");
+namespace {
 
-  BenchRun run;
-  run.dir = dir;
-  run.parts = {dir};
+// results.json's run-level fields and its methods.
+void read_results_fields(BenchRun& run, const Fields& f, const fs::path& results) {
   run.case_name = f.text("case", true);
   if (std::find(std::begin(kCases), std::end(kCases), run.case_name) == std::end(kCases))
     f.fail("case", fmt::format("'{}' is not srms, mrms, mrmps or shapes", run.case_name));
@@ -359,8 +351,12 @@ BenchRun load_run(const fs::path& dir) {
     run.methods.push_back(read_method(name, m, results));
     run.methods.back().variant = run.variant;
   }
+}
 
-  // Settings: config.yaml's, else what results.json says of them.
+// The run's settings: config.yaml's, else what results.json says of them; and the figures an older
+// results.json lacks, from config.yaml.
+void read_run_settings(BenchRun& run, const fs::path& dir) {
+  std::error_code ec;
   const fs::path config = dir / "config.yaml";
   if (fs::is_regular_file(config, ec)) read_settings(config, run.settings);
   const auto fill = [&](const char* key, bool known, const std::string& value) {
@@ -393,7 +389,22 @@ BenchRun load_run(const fs::path& dir) {
     run.query_size = setting(run.case_name == "srms" ? "srms_query_size" : "query_size");
   if (run.key_size == 0) run.key_size = setting("key_size");
   if (run.output_stride == 0) run.output_stride = setting("output_stride");
+}
 
+}  // namespace
+
+BenchRun load_run(const fs::path& dir) {
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) throw_error("{}: no such run folder", dir.string());
+  const fs::path results = dir / "results.json";
+  if (!fs::is_regular_file(results, ec))
+    throw_error("{}: no such file (not a finished mapsim bench run folder)", results.string());
+  const json j = parse_json(results);
+  BenchRun run;
+  run.dir = dir;
+  run.parts = {dir};
+  read_results_fields(run, Fields(j, results, ""), results);
+  read_run_settings(run, dir);
   for (const MethodFigures& m : run.methods) {
     const fs::path path = dir / m.name / "selections.json";
     if (fs::is_regular_file(path, ec)) run.selections.emplace(method_key(m), read_selections(path));
