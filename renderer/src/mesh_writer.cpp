@@ -27,31 +27,31 @@ std::string labelled_mesh_name(uint16_t instance, uint8_t class_id) {
   return fmt::format("mapsim_i{:05d}_c{:02d}", instance, class_id);
 }
 
-void write_scene_mesh(const std::filesystem::path& path, const Scene& scene) {
-  if (path.extension() == ".glb") return write_glb(path, scene);
-  const char* format = assimp_format(path.extension().string());
-  if (!format)
-    throw_error("{}: unknown mesh format (use .glb or .obj; PLY and STL cannot carry labels)", path.string());
+namespace {
 
-  // Group the triangles: object -> (material, class) -> triangles of that part.
-  struct Key {
-    uint32_t mesh, material;
-    uint8_t cls;
-    bool operator<(const Key& o) const { return std::tie(mesh, cls) < std::tie(o.mesh, o.cls); }
-  };
-  std::map<uint16_t, std::map<Key, std::vector<uint32_t>>> objects;
+// The triangles grouped: object -> (mesh, class) -> triangles of that part.
+struct PartKey {
+  uint32_t mesh, material;
+  uint8_t cls;
+  bool operator<(const PartKey& o) const { return std::tie(mesh, cls) < std::tie(o.mesh, o.cls); }
+};
+using Parts = std::map<PartKey, std::vector<uint32_t>>;
+
+std::map<uint16_t, Parts> group_parts(const Scene& scene) {
+  std::map<uint16_t, Parts> objects;
   for (uint32_t m = 0; m < scene.meshes.size(); ++m) {
     const TriangleMesh& mesh = scene.meshes[m];
     for (uint32_t t = 0; t < mesh.triangles.size(); ++t)
-      objects[mesh.instance_id][Key{m, mesh.material, mesh.triangle_classes[t]}].push_back(t);
+      objects[mesh.instance_id][PartKey{m, mesh.material, mesh.triangle_classes[t]}].push_back(t);
   }
+  return objects;
+}
 
-  aiScene out;  // owns everything below and frees it
-  out.mRootNode = new aiNode("mapsim_scene");
-  out.mNumMaterials = static_cast<unsigned>(scene.materials.size());
+void add_materials(aiScene& out, const std::vector<Material>& materials) {
+  out.mNumMaterials = static_cast<unsigned>(materials.size());
   out.mMaterials = new aiMaterial*[out.mNumMaterials];
   for (unsigned i = 0; i < out.mNumMaterials; ++i) {
-    const Material& material = scene.materials[i];
+    const Material& material = materials[i];
     auto* m = new aiMaterial;
     const aiString name(material.name.empty() ? fmt::format("material_{}", i) : material.name);
     const aiColor4D colour(material.albedo.x(), material.albedo.y(), material.albedo.z(), 1.0f);
@@ -60,13 +60,41 @@ void write_scene_mesh(const std::filesystem::path& path, const Scene& scene) {
     m->AddProperty(&colour, 1, AI_MATKEY_BASE_COLOR);
     out.mMaterials[i] = m;
   }
+}
+
+// One part as an assimp mesh, with unshared vertices: simple, and every exporter keeps them as they are.
+aiMesh* part_mesh(const TriangleMesh& source, uint16_t instance, const PartKey& key,
+                  const std::vector<uint32_t>& triangles) {
+  auto* mesh = new aiMesh;
+  mesh->mName = labelled_mesh_name(instance, key.cls);
+  mesh->mMaterialIndex = key.material;
+  mesh->mPrimitiveTypes = aiPrimitiveType_TRIANGLE;
+  mesh->mNumVertices = static_cast<unsigned>(3 * triangles.size());
+  mesh->mVertices = new aiVector3D[mesh->mNumVertices];
+  mesh->mNumFaces = static_cast<unsigned>(triangles.size());
+  mesh->mFaces = new aiFace[mesh->mNumFaces];
+  for (size_t f = 0; f < triangles.size(); ++f) {
+    aiFace& face = mesh->mFaces[f];
+    face.mNumIndices = 3;
+    face.mIndices = new unsigned[3];
+    for (int c = 0; c < 3; ++c) {
+      const Vec3f& p = source.positions[source.triangles[triangles[f]][c]];
+      const unsigned v = static_cast<unsigned>(3 * f + c);
+      mesh->mVertices[v] = aiVector3D(p.x(), p.y(), p.z());
+      face.mIndices[c] = v;
+    }
+  }
+  return mesh;
+}
+
+// One node per object under the root, holding its parts' meshes.
+void add_objects(aiScene& out, const Scene& scene, const std::map<uint16_t, Parts>& objects) {
   size_t part_count = 0;
   for (const auto& [instance, parts] : objects) part_count += parts.size();
   out.mNumMeshes = static_cast<unsigned>(part_count);
   out.mMeshes = new aiMesh*[part_count];
   out.mRootNode->mNumChildren = static_cast<unsigned>(objects.size());
   out.mRootNode->mChildren = new aiNode*[objects.size()];
-
   unsigned mesh_index = 0, node_index = 0;
   for (const auto& [instance, parts] : objects) {
     auto* node = new aiNode(labelled_node_name(instance));
@@ -76,33 +104,14 @@ void write_scene_mesh(const std::filesystem::path& path, const Scene& scene) {
     node->mMeshes = new unsigned[parts.size()];
     unsigned k = 0;
     for (const auto& [key, triangles] : parts) {
-      const TriangleMesh& source = scene.meshes[key.mesh];
-      auto* mesh = new aiMesh;
-      mesh->mName = labelled_mesh_name(instance, key.cls);
-      mesh->mMaterialIndex = key.material;
-      mesh->mPrimitiveTypes = aiPrimitiveType_TRIANGLE;
-      // Unshared vertices per part: simple, and every exporter keeps them as they are.
-      mesh->mNumVertices = static_cast<unsigned>(3 * triangles.size());
-      mesh->mVertices = new aiVector3D[mesh->mNumVertices];
-      mesh->mNumFaces = static_cast<unsigned>(triangles.size());
-      mesh->mFaces = new aiFace[mesh->mNumFaces];
-      for (size_t f = 0; f < triangles.size(); ++f) {
-        aiFace& face = mesh->mFaces[f];
-        face.mNumIndices = 3;
-        face.mIndices = new unsigned[3];
-        for (int c = 0; c < 3; ++c) {
-          const Vec3f& p = source.positions[source.triangles[triangles[f]][c]];
-          const unsigned v = static_cast<unsigned>(3 * f + c);
-          mesh->mVertices[v] = aiVector3D(p.x(), p.y(), p.z());
-          face.mIndices[c] = v;
-        }
-      }
-      out.mMeshes[mesh_index] = mesh;
+      out.mMeshes[mesh_index] = part_mesh(scene.meshes[key.mesh], instance, key, triangles);
       node->mMeshes[k++] = mesh_index++;
     }
   }
+}
 
-  // Export to memory, then write every file atomically (OBJ comes with its .mtl beside it).
+// Exports to memory, then writes every file atomically (OBJ comes with its .mtl beside it).
+void export_files(const aiScene& out, const char* format, const std::filesystem::path& path) {
   Assimp::Exporter exporter;
   const aiExportDataBlob* blob = exporter.ExportToBlob(&out, format);
   if (!blob) throw_error("{}: export failed: {}", path.string(), exporter.GetErrorString());
@@ -116,6 +125,20 @@ void write_scene_mesh(const std::filesystem::path& path, const Scene& scene) {
       bytes.replace(at, std::string_view(AI_BLOBIO_MAGIC).size(), path.stem().string());
     write_text_atomic(target, bytes);
   }
+}
+
+}  // namespace
+
+void write_scene_mesh(const std::filesystem::path& path, const Scene& scene) {
+  if (path.extension() == ".glb") return write_glb(path, scene);
+  const char* format = assimp_format(path.extension().string());
+  if (!format)
+    throw_error("{}: unknown mesh format (use .glb or .obj; PLY and STL cannot carry labels)", path.string());
+  aiScene out;  // owns everything below and frees it
+  out.mRootNode = new aiNode("mapsim_scene");
+  add_materials(out, scene.materials);
+  add_objects(out, scene, group_parts(scene));
+  export_files(out, format, path);
 }
 
 }  // namespace mapsim
