@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <atomic>
 #include <exception>
+#include <functional>
 #include <mutex>
 #include <nlohmann/json.hpp>
 #include <set>
@@ -46,6 +47,55 @@ std::vector<int> selected_classes(const std::vector<std::string>& names) {
   return ids;
 }
 
+// Runs job(0..total-1) on `threads` workers taking indices from a shared counter; the first exception
+// stops the others and is rethrown.
+void run_jobs(int total, int threads, const std::function<void(int)>& job) {
+  std::atomic<int> next{0};
+  std::exception_ptr failure;
+  std::mutex failure_mutex;
+  const auto work = [&] {
+    for (int j = next++; j < total; j = next++) {
+      try {
+        job(j);
+      } catch (...) {
+        const std::lock_guard lock(failure_mutex);
+        if (!failure) failure = std::current_exception();
+        next = total;
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < threads; ++t) pool.emplace_back(work);
+  work();
+  for (auto& t : pool) t.join();
+  if (failure) std::rethrow_exception(failure);
+}
+
+nlohmann::json cad_meta(const CadDatasetOptions& options, const std::vector<int>& classes, int n_train,
+                        int n_test) {
+  const auto& names = modelnet40_classes();
+  nlohmann::json class_names = nlohmann::json::array(), class_ids = nlohmann::json::array();
+  for (int id : classes) {
+    class_names.push_back(names[id]);
+    class_ids.push_back(id);
+  }
+  return {
+      {"format", "modelnet"},
+      {"layout", "<class>/<train|test>/<class>_<nnnn>.off"},
+      {"generator", "mapsim shapes"},
+      {"version", MAPSIM_VERSION},
+      {"cad_library_version", kCadLibraryVersion},
+      {"classes", class_names},
+      {"modelnet40_ids", class_ids},
+      {"per_class", options.per_class},
+      {"train_per_class", n_train},
+      {"test_per_class", n_test},
+      {"test_fraction", options.test_fraction},
+      {"seed", options.seed},
+      {"normalization", "bounding-box centre at the origin, largest vertex distance 1, +z up"},
+  };
+}
+
 }  // namespace
 
 CadDatasetSummary write_cad_dataset(const fs::path& out, const CadDatasetOptions& options) {
@@ -69,58 +119,21 @@ CadDatasetSummary write_cad_dataset(const fs::path& out, const CadDatasetOptions
     if (n_test > 0) ensure_writable_dir(out / names[id] / "test");
   }
 
-  // Workers take model indices from a shared counter; each model depends only on its own index.
+  // Each model depends only on its own index.
   const int total = static_cast<int>(classes.size()) * options.per_class;
-  std::atomic<int> next{0};
   std::atomic<size_t> triangles{0};
-  std::exception_ptr failure;
-  std::mutex failure_mutex;
-  const auto work = [&] {
-    for (int job = next++; job < total; job = next++) {
-      try {
-        const int id = classes[job / options.per_class], index = job % options.per_class;
-        const CadModel model = make_cad_model(id, index, options.seed);
-        const std::string name = fmt::format("{}_{:04d}.off", names[id], index + 1);
-        write_off(out / names[id] / (index < n_train ? "train" : "test") / name, model.positions,
-                  model.triangles);
-        triangles += model.triangles.size();
-      } catch (...) {
-        const std::lock_guard lock(failure_mutex);
-        if (!failure) failure = std::current_exception();
-        next = total;
-      }
-    }
-  };
   const int threads = std::min(
       total, options.threads > 0 ? options.threads : std::max(1, int(std::thread::hardware_concurrency())));
-  std::vector<std::thread> pool;
-  for (int t = 1; t < threads; ++t) pool.emplace_back(work);
-  work();
-  for (auto& t : pool) t.join();
-  if (failure) std::rethrow_exception(failure);
-
-  nlohmann::json class_names = nlohmann::json::array(), class_ids = nlohmann::json::array();
-  for (int id : classes) {
-    class_names.push_back(names[id]);
-    class_ids.push_back(id);
-  }
-  const nlohmann::json meta = {
-      {"format", "modelnet"},
-      {"layout", "<class>/<train|test>/<class>_<nnnn>.off"},
-      {"generator", "mapsim shapes"},
-      {"version", MAPSIM_VERSION},
-      {"cad_library_version", kCadLibraryVersion},
-      {"classes", class_names},
-      {"modelnet40_ids", class_ids},
-      {"per_class", options.per_class},
-      {"train_per_class", n_train},
-      {"test_per_class", n_test},
-      {"test_fraction", options.test_fraction},
-      {"seed", options.seed},
-      {"normalization", "bounding-box centre at the origin, largest vertex distance 1, +z up"},
-  };
+  run_jobs(total, threads, [&](int job) {
+    const int id = classes[job / options.per_class], index = job % options.per_class;
+    const CadModel model = make_cad_model(id, index, options.seed);
+    const std::string name = fmt::format("{}_{:04d}.off", names[id], index + 1);
+    write_off(out / names[id] / (index < n_train ? "train" : "test") / name, model.positions,
+              model.triangles);
+    triangles += model.triangles.size();
+  });
   // Written last: a folder with meta.json holds every model it lists.
-  write_text_atomic(out / "meta.json", meta.dump(2) + "\n");
+  write_text_atomic(out / "meta.json", cad_meta(options, classes, n_train, n_test).dump(2) + "\n");
   return {total, triangles.load(), seconds_since(start)};
 }
 
