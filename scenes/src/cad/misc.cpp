@@ -47,6 +47,94 @@ Vec3f limb(CadBuilder& b, const Vec3f& root, const Vec3f& upper, float l1, const
   return end;
 }
 
+// The neck, then the headstock tilted back with its tuning pegs.
+void guitar_neck(CadBuilder& b, float body, const Vec3f& front, bool electric) {
+  const float neck = b.uniform(0.75f, 0.95f) * body, nw = b.uniform(0.045f, 0.056f);
+  const float neck_y = front.y() + (electric ? -0.01f : 0.012f);
+  b.box({-0.5f * nw, neck_y - 0.012f, body - 0.03f}, {0.5f * nw, neck_y + 0.012f, body + neck});
+  const float tilt = b.uniform(0.05f, 0.25f), head_l = b.uniform(0.14f, 0.2f),
+              head_w = b.uniform(0.065f, 0.09f);
+  const Vec3f up(0, std::sin(tilt), std::cos(tilt));
+  const Vec3f head_base(0, neck_y, body + neck);
+  b.box(head_base + 0.5f * head_l * up, {head_w, 0.016f, head_l}, rot_x(-tilt));
+  const bool one_side = electric && b.chance(0.6f);
+  for (int i = 0; i < (one_side ? 6 : 3); ++i) {
+    const Vec3f at =
+        head_base + (0.25f + 0.22f * float(one_side ? i / 2 : i) + (one_side ? 0.11f * float(i % 2) : 0.0f)) *
+                        head_l * up;
+    for (float s : {-1.0f, 1.0f}) {
+      if (one_side && s < 0) continue;
+      b.rod(at + Vec3f(s * 0.5f * head_w, 0, 0), at + Vec3f(s * (0.5f * head_w + 0.025f), 0, 0), 0.006f, 6);
+    }
+  }
+}
+
+// A ridge tent: a gable extruded along its length, poles at both ends.
+void ridge_tent(CadBuilder& b) {
+  const float len = b.uniform(1.8f, 3.0f), w = b.uniform(1.4f, 2.2f), h = b.uniform(1.0f, 1.6f);
+  const float wall = b.chance(0.4f) ? b.uniform(0.15f, 0.4f) : 0.0f;
+  std::vector<Vec2f> gable{{-0.5f * w, 0}, {0.5f * w, 0}};
+  if (wall > 0) gable.emplace_back(0.5f * w, wall);
+  gable.emplace_back(0, h);
+  if (wall > 0) gable.emplace_back(-0.5f * w, wall);
+  b.extrude(gable, len, frame({0, 0.5f * len, 0}, Vec3f::UnitX(), Vec3f::UnitZ(), -Vec3f::UnitY()));
+  for (float s : {-1.0f, 1.0f})
+    b.rod({0, s * (0.5f * len + 0.02f), 0}, {0, s * (0.5f * len + 0.02f), h + 0.15f}, 0.015f, 6);
+  if (b.chance(0.5f)) {
+    // The door flap folded open to one side of the front gable.
+    const Vec2f flap[] = {{0, 0}, {0.3f * w, 0}, {0, 0.85f * h}};
+    Affine3f open = Affine3f(rot_z(b.uniform(0.5f, 1.3f))) *
+                    frame(Vec3f::Zero(), Vec3f::UnitX(), Vec3f::UnitZ(), -Vec3f::UnitY());
+    open.translation() = Vec3f(0, -0.5f * len - 0.01f, 0);
+    b.extrude(flap, 0.01f, open);
+  }
+  if (b.chance(0.4f))
+    for (float s : {-1.0f, 1.0f})
+      b.rod({0, s * (0.5f * len + 0.02f), h + 0.1f}, {0, s * (0.5f * len + 0.8f), 0}, 0.005f, 4);
+}
+
+// A pyramid tent: a lathed cone of a few sides round a centre pole.
+void pyramid_tent(CadBuilder& b, float r, float h) {
+  const float wall = b.chance(0.4f) ? b.uniform(0.2f, 0.5f) : 0.0f;
+  const int sides = b.integer(4, 8);
+  std::vector<Vec2f> profile{{0, 0}, {r, 0}};
+  if (wall > 0) profile.emplace_back(r, wall);
+  profile.emplace_back(0.03f, h);
+  profile.emplace_back(0, h);
+  b.lathe(profile, sides);
+  b.rod({0, 0, 0}, {0, 0, h + 0.25f}, 0.02f, 6);
+}
+
+// A dome: a faceted half-ellipsoid with its poles crossing over it.
+void dome_tent(CadBuilder& b, float r, float h) {
+  const int facets = b.integer(6, 10);
+  std::vector<Vec2f> profile{{0, 0}};
+  for (int k = 0; k <= 6; ++k) {
+    const float a = 0.5f * float(kPi) * float(k) / 6.0f;
+    profile.emplace_back(k == 6 ? 0.0f : r * std::cos(a), h * std::sin(a));
+  }
+  b.lathe(profile, facets);
+  const int poles = b.integer(2, 3);
+  for (int p = 0; p < poles; ++p) {
+    std::vector<Vec3f> arc;
+    for (int k = 0; k <= 12; ++k) {
+      const float a = float(kPi) * float(k) / 12.0f;
+      arc.push_back(rot_z(float(kPi) * float(p) / float(poles)) *
+                    Vec3f(1.02f * r * std::cos(a), 0, 1.02f * h * std::sin(a)));
+    }
+    b.tube(arc, 0.015f, 6);
+  }
+  if (b.chance(0.5f)) {
+    // A vestibule: a lower half dome over the front door.
+    std::vector<Vec2f> porch{{0, 0}};
+    for (int k = 0; k <= 4; ++k) {
+      const float a = 0.5f * float(kPi) * float(k) / 4.0f;
+      porch.emplace_back(k == 4 ? 0.0f : 0.45f * r * std::cos(a), 0.6f * h * std::sin(a));
+    }
+    b.lathe(porch, facets, scaled({0, -0.85f * r, 0}, Vec3f(1.2f, 1, 1)));
+  }
+}
+
 }  // namespace
 
 void make_person(CadBuilder& b) {
@@ -128,25 +216,7 @@ void make_guitar(CadBuilder& b) {
     b.lathe(rosette, 24, facing_front * Eigen::Translation3f(0, c2 - 0.2f * r2, 0));
   }
   b.box(front + Vec3f(0, -0.006f, c1 - 0.35f * r1), {0.14f, 0.012f, 0.025f}, Mat3f::Identity());
-  // Neck, then the headstock tilted back with its tuning pegs.
-  const float neck = b.uniform(0.75f, 0.95f) * body, nw = b.uniform(0.045f, 0.056f);
-  const float neck_y = front.y() + (electric ? -0.01f : 0.012f);
-  b.box({-0.5f * nw, neck_y - 0.012f, body - 0.03f}, {0.5f * nw, neck_y + 0.012f, body + neck});
-  const float tilt = b.uniform(0.05f, 0.25f), head_l = b.uniform(0.14f, 0.2f),
-              head_w = b.uniform(0.065f, 0.09f);
-  const Vec3f up(0, std::sin(tilt), std::cos(tilt));
-  const Vec3f head_base(0, neck_y, body + neck);
-  b.box(head_base + 0.5f * head_l * up, {head_w, 0.016f, head_l}, rot_x(-tilt));
-  const bool one_side = electric && b.chance(0.6f);
-  for (int i = 0; i < (one_side ? 6 : 3); ++i) {
-    const Vec3f at =
-        head_base + (0.25f + 0.22f * float(one_side ? i / 2 : i) + (one_side ? 0.11f * float(i % 2) : 0.0f)) *
-                        head_l * up;
-    for (float s : {-1.0f, 1.0f}) {
-      if (one_side && s < 0) continue;
-      b.rod(at + Vec3f(s * 0.5f * head_w, 0, 0), at + Vec3f(s * (0.5f * head_w + 0.025f), 0, 0), 0.006f, 6);
-    }
-  }
+  guitar_neck(b, body, front, electric);
 }
 
 void make_piano(CadBuilder& b) {
@@ -326,68 +396,10 @@ void make_stairs(CadBuilder& b) {
 
 void make_tent(CadBuilder& b) {
   const int kind = b.integer(0, 2);  // ridge tent, pyramid, dome
-  if (kind == 0) {
-    const float len = b.uniform(1.8f, 3.0f), w = b.uniform(1.4f, 2.2f), h = b.uniform(1.0f, 1.6f);
-    const float wall = b.chance(0.4f) ? b.uniform(0.15f, 0.4f) : 0.0f;
-    std::vector<Vec2f> gable{{-0.5f * w, 0}, {0.5f * w, 0}};
-    if (wall > 0) gable.emplace_back(0.5f * w, wall);
-    gable.emplace_back(0, h);
-    if (wall > 0) gable.emplace_back(-0.5f * w, wall);
-    b.extrude(gable, len, frame({0, 0.5f * len, 0}, Vec3f::UnitX(), Vec3f::UnitZ(), -Vec3f::UnitY()));
-    for (float s : {-1.0f, 1.0f})
-      b.rod({0, s * (0.5f * len + 0.02f), 0}, {0, s * (0.5f * len + 0.02f), h + 0.15f}, 0.015f, 6);
-    if (b.chance(0.5f)) {
-      // The door flap folded open to one side of the front gable.
-      const Vec2f flap[] = {{0, 0}, {0.3f * w, 0}, {0, 0.85f * h}};
-      Affine3f open = Affine3f(rot_z(b.uniform(0.5f, 1.3f))) *
-                      frame(Vec3f::Zero(), Vec3f::UnitX(), Vec3f::UnitZ(), -Vec3f::UnitY());
-      open.translation() = Vec3f(0, -0.5f * len - 0.01f, 0);
-      b.extrude(flap, 0.01f, open);
-    }
-    if (b.chance(0.4f))
-      for (float s : {-1.0f, 1.0f})
-        b.rod({0, s * (0.5f * len + 0.02f), h + 0.1f}, {0, s * (0.5f * len + 0.8f), 0}, 0.005f, 4);
-    return;
-  }
+  if (kind == 0) return ridge_tent(b);
   const float r = b.uniform(0.9f, 1.6f), h = b.uniform(0.9f, 1.8f);
-  if (kind == 1) {
-    const float wall = b.chance(0.4f) ? b.uniform(0.2f, 0.5f) : 0.0f;
-    const int sides = b.integer(4, 8);
-    std::vector<Vec2f> profile{{0, 0}, {r, 0}};
-    if (wall > 0) profile.emplace_back(r, wall);
-    profile.emplace_back(0.03f, h);
-    profile.emplace_back(0, h);
-    b.lathe(profile, sides);
-    b.rod({0, 0, 0}, {0, 0, h + 0.25f}, 0.02f, 6);
-    return;
-  }
-  // Dome: a faceted half-ellipsoid with its poles crossing over it.
-  const int facets = b.integer(6, 10);
-  std::vector<Vec2f> profile{{0, 0}};
-  for (int k = 0; k <= 6; ++k) {
-    const float a = 0.5f * float(kPi) * float(k) / 6.0f;
-    profile.emplace_back(k == 6 ? 0.0f : r * std::cos(a), h * std::sin(a));
-  }
-  b.lathe(profile, facets);
-  const int poles = b.integer(2, 3);
-  for (int p = 0; p < poles; ++p) {
-    std::vector<Vec3f> arc;
-    for (int k = 0; k <= 12; ++k) {
-      const float a = float(kPi) * float(k) / 12.0f;
-      arc.push_back(rot_z(float(kPi) * float(p) / float(poles)) *
-                    Vec3f(1.02f * r * std::cos(a), 0, 1.02f * h * std::sin(a)));
-    }
-    b.tube(arc, 0.015f, 6);
-  }
-  if (b.chance(0.5f)) {
-    // A vestibule: a lower half dome over the front door.
-    std::vector<Vec2f> porch{{0, 0}};
-    for (int k = 0; k <= 4; ++k) {
-      const float a = 0.5f * float(kPi) * float(k) / 4.0f;
-      porch.emplace_back(k == 4 ? 0.0f : 0.45f * r * std::cos(a), 0.6f * h * std::sin(a));
-    }
-    b.lathe(porch, facets, scaled({0, -0.85f * r, 0}, Vec3f(1.2f, 1, 1)));
-  }
+  if (kind == 1) return pyramid_tent(b, r, h);
+  dome_tent(b, r, h);
 }
 
 void make_mantel(CadBuilder& b) {

@@ -32,6 +32,38 @@ void nacelle(CadBuilder& b, const Vec3f& front, float r, float len) {
   b.lathe(profile, 16, along_x(front - Vec3f(len, 0, 0)));
 }
 
+// What the engines of an airplane are placed by.
+struct AirplaneShape {
+  float len, r, tail, span, sweep, wing_x, wing_z, dihedral;
+  bool delta;
+};
+
+// Engines: under the wings, on the rear fuselage, or a propeller at the nose.
+void airplane_engines(CadBuilder& b, const AirplaneShape& a) {
+  const auto [len, r, tail, span, sweep, wing_x, wing_z, dihedral, delta] = a;
+  const int engines = delta ? 0 : 2 * b.integer(0, 2);
+  const float er = b.uniform(0.5f, 0.8f) * r, el = b.uniform(3.0f, 5.0f) * er;
+  if (engines > 0 && b.chance(0.25f)) {
+    for (float s : {-1.0f, 1.0f}) nacelle(b, {tail + 0.02f, s * (r + er), 0.6f * r}, er, el);
+  } else {
+    for (int i = 0; i < engines; ++i) {
+      const float f = engines == 2 ? 0.35f : (i < 2 ? 0.3f : 0.6f);
+      const float s = i % 2 == 0 ? 1.0f : -1.0f;
+      const float y = s * f * span, x = wing_x - sweep * f + 0.35f * el;
+      const float z = wing_z + f * span * std::sin(dihedral) - 1.4f * er;
+      nacelle(b, {x, y, z}, er, el);
+      b.box({x - 0.4f * el, y, z + 0.5f * er + 0.25f * er}, {0.3f * el, 0.01f, 0.9f * er}, Mat3f::Identity());
+    }
+  }
+  if (engines == 0 && !delta && b.chance(0.7f)) {
+    const int blades = b.integer(2, 4);
+    const float prop = b.uniform(2.0f, 3.0f) * r;
+    for (int k = 0; k < blades; ++k)
+      b.box({len + 0.01f, 0, 0}, {0.01f, 0.15f * prop, 2.0f * prop},
+            rot_x(float(kPi) * float(k) / float(blades)));
+  }
+}
+
 }  // namespace
 
 void make_airplane(CadBuilder& b) {
@@ -78,28 +110,7 @@ void make_airplane(CadBuilder& b) {
               0.01f, 0);
   }
 
-  // Engines: under the wings, on the rear fuselage, or a propeller at the nose.
-  const int engines = delta ? 0 : 2 * b.integer(0, 2);
-  const float er = b.uniform(0.5f, 0.8f) * r, el = b.uniform(3.0f, 5.0f) * er;
-  if (engines > 0 && b.chance(0.25f)) {
-    for (float s : {-1.0f, 1.0f}) nacelle(b, {tail + 0.02f, s * (r + er), 0.6f * r}, er, el);
-  } else {
-    for (int i = 0; i < engines; ++i) {
-      const float f = engines == 2 ? 0.35f : (i < 2 ? 0.3f : 0.6f);
-      const float s = i % 2 == 0 ? 1.0f : -1.0f;
-      const float y = s * f * span, x = wing_x - sweep * f + 0.35f * el;
-      const float z = wing_z + f * span * std::sin(dihedral) - 1.4f * er;
-      nacelle(b, {x, y, z}, er, el);
-      b.box({x - 0.4f * el, y, z + 0.5f * er + 0.25f * er}, {0.3f * el, 0.01f, 0.9f * er}, Mat3f::Identity());
-    }
-  }
-  if (engines == 0 && !delta && b.chance(0.7f)) {
-    const int blades = b.integer(2, 4);
-    const float prop = b.uniform(2.0f, 3.0f) * r;
-    for (int k = 0; k < blades; ++k)
-      b.box({len + 0.01f, 0, 0}, {0.01f, 0.15f * prop, 2.0f * prop},
-            rot_x(float(kPi) * float(k) / float(blades)));
-  }
+  airplane_engines(b, {len, r, tail, span, sweep, wing_x, wing_z, dihedral, delta});
 }
 
 void make_car(CadBuilder& b) {
