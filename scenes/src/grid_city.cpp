@@ -66,6 +66,62 @@ void add_vehicle(CityBuilder& city, const Vec3f& centre, float yaw, SemanticClas
           id, yaw);
 }
 
+// Running numbers of the objects of each kind, for their names.
+struct Counters {
+  int vehicle = 0, person = 0, tree = 0, pole = 0, building = 0;
+};
+
+// Buildings on a 2 x 2 grid of lots of the block at `lo`, set back from the sidewalk edge.
+void add_buildings(CityBuilder& city, const Vec3f& lo, const GridCityOptions& o, Counters& n) {
+  const float lot = 0.5f * (o.block_size - 8.0f);
+  for (int lx = 0; lx < 2; ++lx)
+    for (int ly = 0; ly < 2; ++ly) {
+      const Vec3f lot_lo = lo + Vec3f(4.0f + lx * lot, 4.0f + ly * lot, 0.15f);
+      const float inset = city.uniform(1.0f, 4.0f);
+      const float height = city.uniform(8.0f, 60.0f);
+      TriangleMesh& mesh = city.object("building_" + std::to_string(n.building++),
+                                       city.jitter(Vec3f(0.55f, 0.5f, 0.45f), 0.25f));
+      add_box(mesh, lot_lo + Vec3f(inset, inset, 0), lot_lo + Vec3f(lot - inset, lot - inset, height),
+              kBuilding);
+      if (height > 30.0f)  // a setback storey
+        add_box(mesh, lot_lo + Vec3f(2 * inset, 2 * inset, height),
+                lot_lo + Vec3f(lot - 2 * inset, lot - 2 * inset, height + 0.3f * height), kBuilding);
+    }
+}
+
+// Trees, street lights and people along the block's sidewalk edge facing -y.
+void add_street_life(CityBuilder& city, const Vec3f& lo, const GridCityOptions& o, Counters& n) {
+  for (int k = 0; k < 4; ++k) {
+    const float x = lo.x() + (k + 0.5f) * o.block_size / 4.0f;
+    const Vec3f base(x, lo.y() + 1.5f, 0.15f);
+    TriangleMesh& t =
+        city.object("tree_" + std::to_string(n.tree++), city.jitter(Vec3f(0.15f, 0.35f, 0.1f), 0.08f));
+    add_cylinder(t, base, 0.2f, 3.0f, kVegetation, 8 * o.detail);
+    add_sphere(t, base + Vec3f(0, 0, 4.0f), city.uniform(1.5f, 2.5f), kVegetation, 12 * o.detail,
+               24 * o.detail);
+    TriangleMesh& p = city.object("pole_" + std::to_string(n.pole++), Vec3f(0.3f, 0.3f, 0.32f));
+    add_cylinder(p, base + Vec3f(2.5f, -0.8f, 0), 0.12f, 7.0f, kPole, 8 * o.detail);
+    TriangleMesh& h =
+        city.object("person_" + std::to_string(n.person++), city.jitter(Vec3f(0.4f, 0.3f, 0.3f), 0.3f));
+    const Vec3f feet = base + Vec3f(city.uniform(-4.0f, -1.0f), city.uniform(-0.5f, 0.5f), 0);
+    add_cylinder(h, feet, 0.22f, 1.45f, kPerson, 8 * o.detail);
+    add_sphere(h, feet + Vec3f(0, 0, 1.6f), 0.14f, kPerson, 6 * o.detail, 12 * o.detail);
+  }
+}
+
+// Vehicles in the lane south of the block.
+void add_lane_vehicles(CityBuilder& city, const Vec3f& lo, const GridCityOptions& o, Counters& n) {
+  const float lane_y = lo.y() - 0.3f * o.road_width;
+  for (int k = 0; k < 3; ++k) {
+    const int pick = city.integer(0, 5);
+    const SemanticClass kind = pick < 4    ? SemanticClass::kCar
+                               : pick == 4 ? SemanticClass::kBus
+                                           : SemanticClass::kTruck;
+    add_vehicle(city, Vec3f(lo.x() + (k + 0.5f) * o.block_size / 3.0f, lane_y, 0.0f),
+                city.uniform(-0.1f, 0.1f), kind, n.vehicle++);
+  }
+}
+
 }  // namespace
 
 void add_grid_city(Scene& scene, const GridCityOptions& o) {
@@ -81,8 +137,7 @@ void add_grid_city(Scene& scene, const GridCityOptions& o) {
   // Road surface under the whole grid; blocks sit on top of it as raised sidewalks.
   add_quad(city.object("road", Vec3f(0.08f, 0.08f, 0.09f)), origin, origin + Vec3f(extent_x, 0, 0),
            origin + Vec3f(extent_x, extent_y, 0), origin + Vec3f(0, extent_y, 0), kRoad);
-
-  int vehicle = 0, person = 0, tree = 0, pole = 0, building = 0;
+  Counters n;
   for (int bx = 0; bx < o.blocks_x; ++bx)
     for (int by = 0; by < o.blocks_y; ++by) {
       const Vec3f lo = origin + Vec3f(o.road_width + bx * pitch, o.road_width + by * pitch, 0.0f);
@@ -90,51 +145,9 @@ void add_grid_city(Scene& scene, const GridCityOptions& o) {
       add_box(
           city.object("sidewalk_" + std::to_string(bx) + "_" + std::to_string(by), Vec3f(0.45f, 0.43f, 0.4f)),
           lo, hi, kSidewalk);
-
-      // Buildings on a 2 x 2 grid of lots, set back from the sidewalk edge.
-      const float lot = 0.5f * (o.block_size - 8.0f);
-      for (int lx = 0; lx < 2; ++lx)
-        for (int ly = 0; ly < 2; ++ly) {
-          const Vec3f lot_lo = lo + Vec3f(4.0f + lx * lot, 4.0f + ly * lot, 0.15f);
-          const float inset = city.uniform(1.0f, 4.0f);
-          const float height = city.uniform(8.0f, 60.0f);
-          TriangleMesh& mesh = city.object("building_" + std::to_string(building++),
-                                           city.jitter(Vec3f(0.55f, 0.5f, 0.45f), 0.25f));
-          add_box(mesh, lot_lo + Vec3f(inset, inset, 0), lot_lo + Vec3f(lot - inset, lot - inset, height),
-                  kBuilding);
-          if (height > 30.0f)  // a setback storey
-            add_box(mesh, lot_lo + Vec3f(2 * inset, 2 * inset, height),
-                    lot_lo + Vec3f(lot - 2 * inset, lot - 2 * inset, height + 0.3f * height), kBuilding);
-        }
-
-      // Trees, street lights and people along the sidewalk edge facing -y.
-      for (int k = 0; k < 4; ++k) {
-        const float x = lo.x() + (k + 0.5f) * o.block_size / 4.0f;
-        const Vec3f base(x, lo.y() + 1.5f, 0.15f);
-        TriangleMesh& t =
-            city.object("tree_" + std::to_string(tree++), city.jitter(Vec3f(0.15f, 0.35f, 0.1f), 0.08f));
-        add_cylinder(t, base, 0.2f, 3.0f, kVegetation, 8 * o.detail);
-        add_sphere(t, base + Vec3f(0, 0, 4.0f), city.uniform(1.5f, 2.5f), kVegetation, 12 * o.detail,
-                   24 * o.detail);
-        TriangleMesh& p = city.object("pole_" + std::to_string(pole++), Vec3f(0.3f, 0.3f, 0.32f));
-        add_cylinder(p, base + Vec3f(2.5f, -0.8f, 0), 0.12f, 7.0f, kPole, 8 * o.detail);
-        TriangleMesh& h =
-            city.object("person_" + std::to_string(person++), city.jitter(Vec3f(0.4f, 0.3f, 0.3f), 0.3f));
-        const Vec3f feet = base + Vec3f(city.uniform(-4.0f, -1.0f), city.uniform(-0.5f, 0.5f), 0);
-        add_cylinder(h, feet, 0.22f, 1.45f, kPerson, 8 * o.detail);
-        add_sphere(h, feet + Vec3f(0, 0, 1.6f), 0.14f, kPerson, 6 * o.detail, 12 * o.detail);
-      }
-
-      // Vehicles in the lane south of the block.
-      const float lane_y = lo.y() - 0.3f * o.road_width;
-      for (int k = 0; k < 3; ++k) {
-        const int pick = city.integer(0, 5);
-        const SemanticClass kind = pick < 4    ? SemanticClass::kCar
-                                   : pick == 4 ? SemanticClass::kBus
-                                               : SemanticClass::kTruck;
-        add_vehicle(city, Vec3f(lo.x() + (k + 0.5f) * o.block_size / 3.0f, lane_y, 0.0f),
-                    city.uniform(-0.1f, 0.1f), kind, vehicle++);
-      }
+      add_buildings(city, lo, o, n);
+      add_street_life(city, lo, o, n);
+      add_lane_vehicles(city, lo, o, n);
     }
 }
 
