@@ -87,6 +87,54 @@ std::vector<int> RoadGraph::edges_at(const Vec2d& p) const {
   return out;
 }
 
+namespace {
+
+using EdgeSet = std::set<std::pair<std::pair<double, double>, std::pair<double, double>>>;
+
+// Edge i of a graph file (`where` names it in errors); endpoints are points or indices into `nodes`;
+// one that repeats an edge of `seen` is refused, else added to it.
+RoadEdge parse_edge(const nlohmann::json& j, size_t i, const std::vector<Vec2d>& nodes,
+                    const std::string& where, EdgeSet& seen) {
+  static const std::set<std::string> kKnown = {"index",  "from",   "to",   "length_m",
+                                               "region", "folder", "split"};
+  if (!j.is_object()) throw_error("{}: expected an object", where);
+  for (const auto& [key, value] : j.items())
+    if (!kKnown.contains(key)) throw_error("{}.{}: unknown key", where, key);
+  const auto endpoint = [&](const char* key) {
+    if (!j.contains(key)) throw_error("{}.{}: is required", where, key);
+    if (j[key].is_number_integer()) {
+      const auto id = j[key].get<long long>();
+      if (id < 0 || id >= static_cast<long long>(nodes.size()))
+        throw_error("{}.{}: node {} does not exist (dangling edge; {} nodes)", where, key, id, nodes.size());
+      return nodes[static_cast<size_t>(id)];
+    }
+    return parse_point(j[key], where + "." + key);
+  };
+  RoadEdge e;
+  e.index = static_cast<int>(i);
+  e.from = endpoint("from");
+  e.to = endpoint("to");
+  e.length_m = (e.to - e.from).norm();
+  if (e.length_m < 0.5) throw_error("{}: zero-length edge ({} m)", where, e.length_m);
+  if (!seen.insert({{e.from.x(), e.from.y()}, {e.to.x(), e.to.y()}}).second)
+    throw_error("{}: duplicates an earlier edge", where);
+  try {
+    e.region = j.contains("region") ? parse_region(j["region"].get<std::string>(), where + ".region")
+                                    : reference_region(e.from, e.to);
+    e.folder = j.contains("folder") ? j["folder"].get<std::string>() : reference_folder(e.from, e.to);
+    e.split = j.contains("split") ? j["split"].get<std::string>() : derived_split(e.index);
+  } catch (const nlohmann::json::exception& ex) {
+    throw_error("{}: {}", where, ex.what());
+  }
+  if (e.split != "train" && e.split != "val" && e.split != "test")
+    throw_error("{}.split: '{}' is not train, val or test", where, e.split);
+  if (e.folder.empty() || e.folder.find('/') != std::string::npos)
+    throw_error("{}.folder: '{}' is not a folder name", where, e.folder);
+  return e;
+}
+
+}  // namespace
+
 RoadGraph parse_road_graph(const std::string& text, const std::string& source) {
   nlohmann::json root;
   try {
@@ -102,51 +150,12 @@ RoadGraph parse_road_graph(const std::string& text, const std::string& source) {
     for (size_t i = 0; i < root["nodes"].size(); ++i)
       nodes.push_back(parse_point(root["nodes"][i], fmt::format("{}: nodes[{}]", source, i)));
   }
-  static const std::set<std::string> kKnown = {"index",  "from",   "to",   "length_m",
-                                               "region", "folder", "split"};
   RoadGraph graph;
-  std::set<std::pair<std::pair<double, double>, std::pair<double, double>>> seen;
+  EdgeSet seen;
   const auto& edges = root["edges"];
   if (edges.empty()) throw_error("{}: edges: the graph has no edges", source);
-  for (size_t i = 0; i < edges.size(); ++i) {
-    const std::string where = fmt::format("{}: edges[{}]", source, i);
-    const auto& j = edges[i];
-    if (!j.is_object()) throw_error("{}: expected an object", where);
-    for (const auto& [key, value] : j.items())
-      if (!kKnown.contains(key)) throw_error("{}.{}: unknown key", where, key);
-    const auto endpoint = [&](const char* key) {
-      if (!j.contains(key)) throw_error("{}.{}: is required", where, key);
-      if (j[key].is_number_integer()) {
-        const auto id = j[key].get<long long>();
-        if (id < 0 || id >= static_cast<long long>(nodes.size()))
-          throw_error("{}.{}: node {} does not exist (dangling edge; {} nodes)", where, key, id,
-                      nodes.size());
-        return nodes[static_cast<size_t>(id)];
-      }
-      return parse_point(j[key], where + "." + key);
-    };
-    RoadEdge e;
-    e.index = static_cast<int>(i);
-    e.from = endpoint("from");
-    e.to = endpoint("to");
-    e.length_m = (e.to - e.from).norm();
-    if (e.length_m < 0.5) throw_error("{}: zero-length edge ({} m)", where, e.length_m);
-    if (!seen.insert({{e.from.x(), e.from.y()}, {e.to.x(), e.to.y()}}).second)
-      throw_error("{}: duplicates an earlier edge", where);
-    try {
-      e.region = j.contains("region") ? parse_region(j["region"].get<std::string>(), where + ".region")
-                                      : reference_region(e.from, e.to);
-      e.folder = j.contains("folder") ? j["folder"].get<std::string>() : reference_folder(e.from, e.to);
-      e.split = j.contains("split") ? j["split"].get<std::string>() : derived_split(e.index);
-    } catch (const nlohmann::json::exception& ex) {
-      throw_error("{}: {}", where, ex.what());
-    }
-    if (e.split != "train" && e.split != "val" && e.split != "test")
-      throw_error("{}.split: '{}' is not train, val or test", where, e.split);
-    if (e.folder.empty() || e.folder.find('/') != std::string::npos)
-      throw_error("{}.folder: '{}' is not a folder name", where, e.folder);
-    graph.edges.push_back(e);
-  }
+  for (size_t i = 0; i < edges.size(); ++i)
+    graph.edges.push_back(parse_edge(edges[i], i, nodes, fmt::format("{}: edges[{}]", source, i), seen));
   return graph;
 }
 
