@@ -189,6 +189,68 @@ SvgPlot::SvgPlot(std::string title, Axis x, Axis y, int width, int height)
 void SvgPlot::add(PlotSeries series) { series_.push_back(std::move(series)); }
 void SvgPlot::add(ReferenceLine line) { references_.push_back(std::move(line)); }
 
+namespace {
+
+// Reference lines, their labels pushed apart (upwards from the lowest) so that close levels stay legible.
+std::string reference_lines(const std::vector<ReferenceLine>& references, const Axis& y, const Range& yr,
+                            const Frame& f) {
+  std::vector<std::pair<double, const ReferenceLine*>> levels;
+  for (const ReferenceLine& r : references)
+    if (drawable(y.scale, r.y)) levels.emplace_back(to_pixel(y.scale, yr, r.y, f.bottom, f.top), &r);
+  std::sort(levels.begin(), levels.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+  std::string s;
+  double label_y = INFINITY;
+  for (const auto& [py, r] : levels) {
+    label_y = std::min(py - 4, label_y - 13);
+    const char* c = colour(static_cast<size_t>(r->series));
+    s += fmt::format(
+        "<g class=\"reference\"><line x1=\"{:.1f}\" y1=\"{:.1f}\" x2=\"{:.1f}\" y2=\"{:.1f}\" stroke=\"{}\" "
+        "stroke-dasharray=\"{}\"/><text x=\"{:.1f}\" y=\"{:.1f}\" text-anchor=\"end\" "
+        "fill=\"{}\">{}</text></g>\n",
+        f.left, py, f.right, py, c, r->series == 0 ? "6 4" : "2 3", f.right - 4, label_y, c,
+        xml_escape(r->label));
+  }
+  return s;
+}
+
+// Series i: its line (when connected), error bars, points and point labels.
+std::string series_group(const PlotSeries& series, size_t i, const Axis& x, const Axis& y, const Range& xr,
+                         const Range& yr, const Frame& f) {
+  std::string s = fmt::format("<g class=\"series\" fill=\"{}\">\n", colour(i));
+  std::string line;
+  std::string marks;
+  for (const PlotPoint& p : series.points) {
+    if (!drawable(x.scale, p.x) || !drawable(y.scale, p.y)) continue;
+    const double px = to_pixel(x.scale, xr, p.x, f.left, f.right),
+                 py = to_pixel(y.scale, yr, p.y, f.bottom, f.top);
+    line += fmt::format("{}{:.1f},{:.1f}", line.empty() ? "" : " ", px, py);
+    if (p.error > 0 && drawable(y.scale, p.y - p.error)) {  // ± the spread, capped at both ends
+      const double lo = to_pixel(y.scale, yr, p.y - p.error, f.bottom, f.top),
+                   hi = to_pixel(y.scale, yr, p.y + p.error, f.bottom, f.top);
+      marks += fmt::format(
+          "<path class=\"error-bar\" "
+          "d=\"M{0:.1f},{1:.1f}V{2:.1f}M{3:.1f},{1:.1f}H{4:.1f}M{3:.1f},{2:.1f}H{4:.1f}\" "
+          "stroke=\"{5}\" fill=\"none\"/>\n",
+          px, lo, hi, px - 4, px + 4, colour(i));
+    }
+    marks += fmt::format(
+        "<circle class=\"point\" cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"4.5\"><title>{}</title></circle>\n", px, py,
+        xml_escape(
+            fmt::format("{} ({}, {})", p.label.empty() ? series.name : p.label, number(p.x), number(p.y))));
+    if (!p.label.empty())
+      marks += fmt::format(
+          "<text class=\"point-label\" x=\"{:.1f}\" y=\"{:.1f}\" font-size=\"11\"{}>{}</text>\n",
+          px > f.right - 90 ? px - 6 : px + 6, py - 6, px > f.right - 90 ? " text-anchor=\"end\"" : "",
+          xml_escape(p.label));  // inside the frame
+  }
+  if (series.connect && !line.empty())
+    s += fmt::format("<polyline points=\"{}\" fill=\"none\" stroke=\"{}\" stroke-width=\"1.5\"/>\n", line,
+                     colour(i));
+  return s + marks + "</g>\n";
+}
+
+}  // namespace
+
 std::string SvgPlot::render() const {
   std::vector<double> xs, ys;
   for (const PlotSeries& s : series_)
@@ -205,56 +267,8 @@ std::string SvgPlot::render() const {
 
   std::string s = header(width_, height_, title_);
   s += axes(f, x_, xr, &y_, yr);
-  // Reference lines, their labels pushed apart (upwards from the lowest) so that close levels stay legible.
-  std::vector<std::pair<double, const ReferenceLine*>> levels;
-  for (const ReferenceLine& r : references_)
-    if (drawable(y_.scale, r.y)) levels.emplace_back(to_pixel(y_.scale, yr, r.y, f.bottom, f.top), &r);
-  std::sort(levels.begin(), levels.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
-  double label_y = INFINITY;
-  for (const auto& [py, r] : levels) {
-    label_y = std::min(py - 4, label_y - 13);
-    const char* c = colour(static_cast<size_t>(r->series));
-    s += fmt::format(
-        "<g class=\"reference\"><line x1=\"{:.1f}\" y1=\"{:.1f}\" x2=\"{:.1f}\" y2=\"{:.1f}\" stroke=\"{}\" "
-        "stroke-dasharray=\"{}\"/><text x=\"{:.1f}\" y=\"{:.1f}\" text-anchor=\"end\" "
-        "fill=\"{}\">{}</text></g>\n",
-        f.left, py, f.right, py, c, r->series == 0 ? "6 4" : "2 3", f.right - 4, label_y, c,
-        xml_escape(r->label));
-  }
-  for (size_t i = 0; i < series_.size(); ++i) {
-    s += fmt::format("<g class=\"series\" fill=\"{}\">\n", colour(i));
-    std::string line;
-    std::string marks;
-    for (const PlotPoint& p : series_[i].points) {
-      if (!drawable(x_.scale, p.x) || !drawable(y_.scale, p.y)) continue;
-      const double px = to_pixel(x_.scale, xr, p.x, f.left, f.right),
-                   py = to_pixel(y_.scale, yr, p.y, f.bottom, f.top);
-      line += fmt::format("{}{:.1f},{:.1f}", line.empty() ? "" : " ", px, py);
-      if (p.error > 0 && drawable(y_.scale, p.y - p.error)) {  // ± the spread, capped at both ends
-        const double lo = to_pixel(y_.scale, yr, p.y - p.error, f.bottom, f.top),
-                     hi = to_pixel(y_.scale, yr, p.y + p.error, f.bottom, f.top);
-        marks += fmt::format(
-            "<path class=\"error-bar\" "
-            "d=\"M{0:.1f},{1:.1f}V{2:.1f}M{3:.1f},{1:.1f}H{4:.1f}M{3:.1f},{2:.1f}H{4:.1f}\" "
-            "stroke=\"{5}\" fill=\"none\"/>\n",
-            px, lo, hi, px - 4, px + 4, colour(i));
-      }
-      marks += fmt::format(
-          "<circle class=\"point\" cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"4.5\"><title>{}</title></circle>\n", px,
-          py,
-          xml_escape(fmt::format("{} ({}, {})", p.label.empty() ? series_[i].name : p.label, number(p.x),
-                                 number(p.y))));
-      if (!p.label.empty())
-        marks += fmt::format(
-            "<text class=\"point-label\" x=\"{:.1f}\" y=\"{:.1f}\" font-size=\"11\"{}>{}</text>\n",
-            px > f.right - 90 ? px - 6 : px + 6, py - 6, px > f.right - 90 ? " text-anchor=\"end\"" : "",
-            xml_escape(p.label));  // inside the frame
-    }
-    if (series_[i].connect && !line.empty())
-      s += fmt::format("<polyline points=\"{}\" fill=\"none\" stroke=\"{}\" stroke-width=\"1.5\"/>\n", line,
-                       colour(i));
-    s += marks + "</g>\n";
-  }
+  s += reference_lines(references_, y_, yr, f);
+  for (size_t i = 0; i < series_.size(); ++i) s += series_group(series_[i], i, x_, y_, xr, yr, f);
   std::vector<std::string> names;
   for (const PlotSeries& series : series_) names.push_back(series.name);
   s += legend(names, f.left, 46, false);
