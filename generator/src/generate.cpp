@@ -361,21 +361,12 @@ bool write_share(const UnitContext& ctx, const std::vector<RoadEdge>& edges, con
       shard.count > 1 ? fmt::format("generate {}/{}", shard.index, shard.count) : "generate";
   const size_t agents = ctx.swarm->cameras.size();
   Progress progress(mine.size(), agents, quiet, label);
-  bool stopped = false;
-  for (size_t u : mine) {
-    if (fs::exists(ctx.out / DatasetLayout::unit_record(u))) {
-      ++work.skipped;
-    } else {
-      const RoadEdge& edge = edges[units[u].edge];
-      work.render_s += write_unit(ctx, edge, capture_frame(edge, *ctx.config, units[u].frame), u);
-      ++work.rendered;
-      work.agent_frames += agents;
-    }
-    progress.advance();
-    if ((stopped = stop.after_unit())) break;
-  }
+  const bool complete = write_units(mine, agents, ctx.out, stop, progress, work, [&](size_t u) {
+    const RoadEdge& edge = edges[units[u].edge];
+    return write_unit(ctx, edge, capture_frame(edge, *ctx.config, units[u].frame), u);
+  });
   progress.finish();
-  return !stopped;
+  return complete;
 }
 
 }  // namespace

@@ -134,6 +134,22 @@ void add_rank_work(GenerateSummary& summary, const Ranks& ranks, const RankWork&
   summary.reporter = ranks.rank() == 0;
 }
 
+bool write_units(const std::vector<size_t>& mine, size_t images, const fs::path& out, const StopRequest& stop,
+                 Progress& progress, RankWork& work, const std::function<double(size_t)>& write) {
+  for (size_t u : mine) {
+    if (fs::exists(out / DatasetLayout::unit_record(u))) {
+      ++work.skipped;
+    } else {
+      work.render_s += write(u);
+      ++work.rendered;
+      work.agent_frames += images;
+    }
+    progress.advance();
+    if (stop.after_unit()) return false;
+  }
+  return true;
+}
+
 int worker_threads(int requested, const Ranks& ranks) {
   if (requested > 0) return requested;
   const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));

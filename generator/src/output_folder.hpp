@@ -3,6 +3,7 @@
 // else, resuming this very dataset, unit records, atomic writes with the resume tests' fault injection.
 #include <Eigen/Core>
 #include <cstddef>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <span>
 #include <string>
@@ -11,6 +12,7 @@
 #include "mapsim/common/interrupt.hpp"
 #include "mapsim/common/io.hpp"
 #include "mapsim/generator/dataset.hpp"
+#include "progress.hpp"
 
 namespace mapsim {
 
@@ -60,6 +62,12 @@ struct RankWork {
   double render_s = 0, loop_s = 0;   // rendering alone; the whole loop, files written
 };
 void add_rank_work(GenerateSummary& summary, const Ranks& ranks, const RankWork& work);
+
+// Writes the units of `mine` that have no record yet: `write(u)` renders and writes one, `images`
+// agent-frames, and returns its render seconds. Advances `progress` per unit; returns false when `stop`
+// asked to stop after one.
+bool write_units(const std::vector<size_t>& mine, size_t images, const fs::path& out, const StopRequest& stop,
+                 Progress& progress, RankWork& work, const std::function<double(size_t)>& write);
 
 // Threads per process: `requested`, or the cores shared by the ranks of this node.
 int worker_threads(int requested, const Ranks& ranks);

@@ -452,30 +452,16 @@ bool write_share(const Context& ctx, const std::vector<Trial>& trials, const Sha
     (u < models ? mine_models : mine_trials).push_back(u);
   const std::string label = shard.count > 1 ? fmt::format(" {}/{}", shard.index, shard.count) : "";
   bool stopped = false;
-  const auto run = [&](const std::vector<size_t>& mine, size_t agents, const std::string& what,
+  const auto run = [&](const std::vector<size_t>& mine, size_t agents, size_t images, const std::string& what,
                        const std::function<double(size_t)>& write) {
     Progress progress(mine.size(), agents, quiet, what + label);
-    for (size_t u : mine) {
-      if (stopped) break;
-      if (fs::exists(ctx.out / DatasetLayout::unit_record(u))) {
-        ++work.skipped;
-      } else {
-        work.render_s += write(u);
-        ++work.rendered;
-      }
-      progress.advance();
-      stopped = stop.after_unit();
-    }
+    if (!stopped) stopped = !write_units(mine, images, ctx.out, stop, progress, work, write);
     progress.finish();
   };
-  run(mine_models, static_cast<size_t>(views), "shapes views", [&](size_t u) {
-    work.agent_frames += static_cast<size_t>(views);
-    return write_model_unit(ctx, u, u);
-  });
-  run(mine_trials, kAgents, "shapes trials", [&](size_t u) {
-    work.agent_frames += kTriplets;
-    return write_trial_unit(ctx, trials[u - models], u);
-  });
+  run(mine_models, static_cast<size_t>(views), static_cast<size_t>(views), "shapes views",
+      [&](size_t u) { return write_model_unit(ctx, u, u); });
+  run(mine_trials, kAgents, kTriplets, "shapes trials",
+      [&](size_t u) { return write_trial_unit(ctx, trials[u - models], u); });
   return !stopped;
 }
 
