@@ -183,7 +183,9 @@ sweep_keys=
 sweep_weight=190  # the shapes table's When2com's: the same steps
 if [ "$preset" = cpu ]; then
   sweep_weight=80
-  sweep_keys="shapes_iterations: $(($(sed -n 's/^shapes_iterations: //p' <<< "$resolved") / 2))\n"
+  shapes_steps=$(awk '/^  shapes:/ { in_shapes = 1; next } /^  [a-z]/ { in_shapes = 0 }
+    in_shapes && $1 == "iterations:" { print $2 }' <<< "$resolved")
+  sweep_keys="cases:\n  shapes:\n    iterations: $((shapes_steps / 2))\n"
   preset_point=
 fi
 sweep=(q1-k16 q128-k16 q32-k16 q32-k1024 q8-k16 q32-k64 q2-k16 q32-k256 q64-k16 q4-k16 q16-k16)

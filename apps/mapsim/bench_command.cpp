@@ -29,11 +29,10 @@ void run_bench(BenchFlags& f) {
     return;
   }
   if (f.print_methods) {  // what --methods all runs on the case, for scripts that split a run by method
-    const std::optional<bench::Task> task = bench::task_of_case(f.options.split);
-    if (!task)
-      throw_error("bench: --print-methods needs --split srms, mrms, mrmps or shapes (got '{}')",
-                  f.options.split);
-    for (const std::string& name : bench::all_methods(*task, f.options.variant == "reference"))
+    const CaseInfo* info = find_case(f.options.split);
+    if (!info)
+      throw_error("bench: --print-methods needs --split {} (got '{}')", case_names(), f.options.split);
+    for (const std::string& name : bench::all_methods(info->task, f.options.variant == "reference"))
       std::printf("%s\n", name.c_str());
     return;
   }

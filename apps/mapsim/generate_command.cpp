@@ -27,10 +27,7 @@ void run_generate(const GenerateFlags& f) {
   GenerateConfig config = preset_config(f.preset.empty() ? "paper" : f.preset);
   if (!f.config.empty()) apply_config_file(config, f.config);
   if (!f.case_name.empty()) {
-    std::vector<std::string> known = swarm_case_names();
-    known.push_back("shapes");
-    if (std::find(known.begin(), known.end(), f.case_name) == known.end())
-      throw_error("--case {}: unknown (known: {})", f.case_name, fmt::join(known, ", "));
+    if (!find_case(f.case_name)) throw_error("--case {}: unknown (known: {})", f.case_name, case_names());
     if (f.case_name != config.case_name) config.agents.clear();  // the new case's own formation
     config.case_name = f.case_name;
   }

@@ -3,15 +3,11 @@
 backbone: convnet        # the trunk: resnet18 (the paper's) or convnet (six conv-BN-ReLU layers with the squeezer)
 input_width: 64          # network input, pixels; the dataset is resized at load (area for RGB, nearest for labels)
 input_height: 64
-shapes_input_size: 64    # the 3D-shape case's square input instead: its images' own size (64 at cpu, 224 at paper)
 width: 0.125             # channel multiplier of every layer (1 = the paper's ResNet18, 512 channels out)
 output_stride: 4         # the encoder's: resnet18 32 (the paper's), 16 or 8 (last stages dilated); convnet 4 to 32
-shapes_output_stride: 16 # the 3D-shape case's instead; 0 = output_stride
 key_query_stride: 16     # When2com's key/query trunk's, as output_stride; 0 = output_stride
 batch: 2                 # frames per step, each with all N agents
 iterations: 3000         # training steps per method
-shapes_iterations: 6000  # the 3D-shape case's
-mrms_iterations: 0       # MRMS's (0 = iterations)
 learning_rate: 0.001     # Adam
 lr_schedule: cosine      # constant, or cosine from learning_rate down to 0 at the last step
 seed: 1337
@@ -22,9 +18,16 @@ test_frames: 0           # test frames used (0 = the whole split)
 eval_batch: 4
 query_size: 32           # When2com's Q
 key_size: 256            # When2com's K (the paper's is 1024)
-srms_query_size: 8       # Q in SRMS (the paper's)
 delta: 0                 # activation threshold; 0 = the variant's: 1/N (the paper), 0.2 (the released code)
 self_warmup: 0           # fraction of the steps in which an agent is no candidate of its own row of M (0 = the paper's)
-srms_self_warmup: 0.5    # SRMS's instead
 own_dropout: 0.5         # per agent and training step, the chance that the decoder's copy of its own features is zeroed (0 = the paper's)
 variant: paper           # paper: the paper's formulas; reference: the released code's, for the methods it has
+# A case's own settings in place of the ones above, by case (srms, mrms, mrmps, shapes); a key left out
+# is the run's. Keys: input_size (a square input), iterations, output_stride, query_size, self_warmup.
+cases:
+  shapes:
+    iterations: 6000     # its steps at its stride cost a third of a segmentation step
+    output_stride: 16    # a 4 x 4 grid: at 16 x 16 the degraded views lost their object
+  srms:
+    query_size: 8        # the paper's Q in SRMS (every preset's)
+    self_warmup: 0.5     # its one scored agent's row took itself without it

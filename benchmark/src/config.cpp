@@ -12,37 +12,43 @@
 
 namespace mapsim::bench {
 
+std::map<std::string, CaseSettings> default_case_settings() {
+  std::map<std::string, CaseSettings> cases;
+  for (const CaseInfo& info : all_cases())
+    if (info.query_size > 0) cases[info.name].query_size = info.query_size;
+  return cases;
+}
+
 BenchConfig for_case(const BenchConfig& config, const DatasetIndex& index) {
   BenchConfig c = config;
-  if (index.task == Task::kClassification) {
-    c.input_width = c.input_height = c.shapes_input_size;
-    c.iterations = c.shapes_iterations;
-    if (c.shapes_output_stride > 0) c.output_stride = c.shapes_output_stride;
-  } else if (index.case_name == "mrms" && c.mrms_iterations > 0) {
-    c.iterations = c.mrms_iterations;
-  } else if (index.case_name == "srms") {
-    c.self_warmup = c.srms_self_warmup;
-  }
+  const auto it = config.cases.find(index.case_name);
+  if (it == config.cases.end()) return c;
+  const CaseSettings& s = it->second;
+  if (s.input_size) c.input_width = c.input_height = *s.input_size;
+  if (s.iterations) c.iterations = *s.iterations;
+  if (s.output_stride) c.output_stride = *s.output_stride;
+  if (s.query_size) c.query_size = *s.query_size;
+  if (s.self_warmup) c.self_warmup = *s.self_warmup;
   return c;
 }
 
 BenchConfig preset_config(const std::string& name) {
   BenchConfig c;
   if (name == "smoke") {  // seconds per method: only that every part runs
-    c.input_width = c.input_height = c.shapes_input_size = 32;
+    c.input_width = c.input_height = 32;
     c.width = 0.125;
-    c.iterations = c.shapes_iterations = 4;
+    c.iterations = 4;
     c.eval_every = 2;
     c.checkpoint_every = 2;
     c.val_frames = 4;
     c.test_frames = 8;
-    c.query_size = c.srms_query_size = 8;
+    c.query_size = 8;
     c.key_size = 16;  // a point of the query-size sweep (K = 16), as cpu's and paper's (Q, K) are of theirs
   } else if (name == "cpu") {  // one seed of the whole grid (scripts/reproduce.sh) on 2 cores in an hour
     // A six-layer ConvNet at 64 x 64 instead of ResNet18 (docs/benchmark.md, "Presets"): its 16 x 16
     // grid is the paper's, and a method trains in about a minute and a half on one core.
     c.backbone = "convnet";
-    c.input_width = c.input_height = c.shapes_input_size = 64;
+    c.input_width = c.input_height = 64;
     c.width = 0.125;          // 32 channels
     c.output_stride = 4;      // a 16 x 16 feature grid, the paper's at 512 x 512
     c.key_query_stride = 16;  // 4 x 4 before the key/query convs, one descriptor (1 x 1) after them
@@ -57,15 +63,15 @@ BenchConfig preset_config(const std::string& name) {
     // Measured on the grid's data (docs/results/notes/2026-12-18-own-dropout.md): without the own-feature
     // dropout no handshake matches; with it MRMS matches best with no warm-up and SRMS only with one.
     c.own_dropout = 0.5;
-    c.srms_self_warmup = 0.5;
-    c.shapes_output_stride = 16;  // a 4 x 4 grid: at 16 x 16 the degraded views lost their object
-    c.shapes_iterations = 6000;   // steps at that stride cost a third of a segmentation step
-  } else if (name == "paper") {   // SPEC section 9
+    c.cases["srms"].self_warmup = 0.5;
+    c.cases["shapes"].output_stride = 16;  // a 4 x 4 grid: at 16 x 16 the degraded views lost their object
+    c.cases["shapes"].iterations = 6000;   // steps at that stride cost a third of a segmentation step
+  } else if (name == "paper") {            // SPEC section 9
     c.input_width = c.input_height = 512;
-    c.shapes_input_size = 224;  // the paper dataset's own
+    c.cases["shapes"].input_size = 224;  // the paper dataset's own
     c.width = 1.0;
     c.batch = 2;
-    c.iterations = c.shapes_iterations = 200000;
+    c.iterations = 200000;
     c.learning_rate = 1e-5;
     c.eval_every = 5000;
     c.checkpoint_every = 1000;
@@ -76,8 +82,57 @@ BenchConfig preset_config(const std::string& name) {
   return c;
 }
 
+namespace {
+
+// A key that is absent keeps `value` unset.
+template <typename T>
+void get_optional(ConfigMap& m, const char* key, std::optional<T>& value, T lo, T hi) {
+  T v = value.value_or(lo);
+  m.get(key, v, lo, hi);
+  if (m.has(key)) value = v;
+}
+
+// Throws unless `value` is an output stride that the backbone offers, or 0 where `zero_allowed`.
+void check_stride(const fs::path& path, const std::string& key, int value, bool zero_allowed,
+                  const std::string& backbone) {
+  // ResNet18 dilates its last two stages at most; the ConvNet strides as many of its layers as asked.
+  const std::vector<int> strides =
+      backbone == "resnet18" ? std::vector<int>{8, 16, 32} : std::vector<int>{4, 8, 16, 32};
+  if ((zero_allowed && value == 0) || std::find(strides.begin(), strides.end(), value) != strides.end())
+    return;
+  throw_error("{}: {}: {} is not {}{} (backbone {})", path.string(), key, value, zero_allowed ? "0, " : "",
+              fmt::join(strides, ", "), backbone);
+}
+
+// The file's `cases` section: per known case, its own settings over the preset's.
+void apply_cases(BenchConfig& c, ConfigMap cases, const fs::path& path) {
+  for (const CaseInfo& info : all_cases()) {
+    if (!cases.has(info.name)) {
+      cases.raw(info.name);  // a known key of the section, for the message of an unknown one
+      continue;
+    }
+    ConfigMap e = cases.map(info.name);
+    CaseSettings& s = c.cases[info.name];
+    get_optional(e, "input_size", s.input_size, 32, 4096);
+    get_optional(e, "iterations", s.iterations, int64_t{1}, int64_t{100000000});
+    get_optional(e, "output_stride", s.output_stride, 4, 32);
+    if (s.output_stride)
+      check_stride(path, "cases." + info.name + ".output_stride", *s.output_stride, false, c.backbone);
+    get_optional(e, "query_size", s.query_size, int64_t{1}, int64_t{65536});
+    get_optional(e, "self_warmup", s.self_warmup, 0.0, 0.99);
+    e.finish();
+  }
+  cases.finish();
+}
+
+}  // namespace
+
 void apply_config_file(BenchConfig& c, const fs::path& path) {
   ConfigMap m = ConfigMap::load_file(path);
+  for (const MovedCaseKey& moved : kMovedCaseKeys)
+    if (m.has(moved.old_key))
+      m.fail(moved.old_key, fmt::format("now cases.{}.{} (a case's own settings are in the cases section)",
+                                        moved.case_name, moved.key));
   // A key whose value is one of two names.
   const auto get_either = [&](const char* key, std::string& value, const char* a, const char* b) {
     m.get(key, value);
@@ -86,28 +141,14 @@ void apply_config_file(BenchConfig& c, const fs::path& path) {
   };
   m.get("input_width", c.input_width, 32, 4096);
   m.get("input_height", c.input_height, 32, 4096);
-  m.get("shapes_input_size", c.shapes_input_size, 32, 4096);
   get_either("backbone", c.backbone, "resnet18", "convnet");
   m.get("width", c.width, 0.01, 4.0);
-  // ResNet18 dilates its last two stages at most; the ConvNet strides as many of its layers as asked.
-  const std::vector<int> strides =
-      c.backbone == "resnet18" ? std::vector<int>{8, 16, 32} : std::vector<int>{4, 8, 16, 32};
-  const auto check_stride = [&](const char* key, int value, bool zero_allowed) {
-    if ((zero_allowed && value == 0) || std::find(strides.begin(), strides.end(), value) != strides.end())
-      return;
-    throw_error("{}: {}: {} is not {}{} (backbone {})", path.string(), key, value, zero_allowed ? "0, " : "",
-                fmt::join(strides, ", "), c.backbone);
-  };
   m.get("output_stride", c.output_stride, 4, 32);
-  check_stride("output_stride", c.output_stride, false);
-  m.get("shapes_output_stride", c.shapes_output_stride, 0, 32);
-  check_stride("shapes_output_stride", c.shapes_output_stride, true);
+  check_stride(path, "output_stride", c.output_stride, false, c.backbone);
   m.get("key_query_stride", c.key_query_stride, 0, 32);
-  check_stride("key_query_stride", c.key_query_stride, true);
+  check_stride(path, "key_query_stride", c.key_query_stride, true, c.backbone);
   m.get("batch", c.batch, 1, 1024);
   m.get("iterations", c.iterations, int64_t{1}, int64_t{100000000});
-  m.get("shapes_iterations", c.shapes_iterations, int64_t{1}, int64_t{100000000});
-  m.get("mrms_iterations", c.mrms_iterations, int64_t{0}, int64_t{100000000});
   m.get("learning_rate", c.learning_rate, 1e-9, 1.0);
   get_either("lr_schedule", c.lr_schedule, "constant", "cosine");
   m.get("seed", c.seed);
@@ -118,12 +159,11 @@ void apply_config_file(BenchConfig& c, const fs::path& path) {
   m.get("eval_batch", c.eval_batch, 1, 1024);
   m.get("query_size", c.query_size, int64_t{1}, int64_t{65536});
   m.get("key_size", c.key_size, int64_t{1}, int64_t{65536});
-  m.get("srms_query_size", c.srms_query_size, int64_t{1}, int64_t{65536});
   m.get("delta", c.delta, 0.0, 1.0);
   m.get("self_warmup", c.self_warmup, 0.0, 0.99);
-  m.get("srms_self_warmup", c.srms_self_warmup, 0.0, 0.99);
   m.get("own_dropout", c.own_dropout, 0.0, 0.99);
   get_either("variant", c.variant, "paper", "reference");
+  apply_cases(c, m.map("cases"), path);
   m.finish();
 }
 
@@ -152,16 +192,12 @@ std::string to_yaml(const BenchConfig& c) {
   out << YAML::BeginMap;
   out << YAML::Key << "input_width" << YAML::Value << c.input_width;
   out << YAML::Key << "input_height" << YAML::Value << c.input_height;
-  out << YAML::Key << "shapes_input_size" << YAML::Value << c.shapes_input_size;
   out << YAML::Key << "backbone" << YAML::Value << c.backbone;
   out << YAML::Key << "width" << YAML::Value << c.width;
   out << YAML::Key << "output_stride" << YAML::Value << c.output_stride;
-  out << YAML::Key << "shapes_output_stride" << YAML::Value << c.shapes_output_stride;
   out << YAML::Key << "key_query_stride" << YAML::Value << c.key_query_stride;
   out << YAML::Key << "batch" << YAML::Value << c.batch;
   out << YAML::Key << "iterations" << YAML::Value << c.iterations;
-  out << YAML::Key << "shapes_iterations" << YAML::Value << c.shapes_iterations;
-  out << YAML::Key << "mrms_iterations" << YAML::Value << c.mrms_iterations;
   out << YAML::Key << "learning_rate" << YAML::Value << c.learning_rate;
   out << YAML::Key << "lr_schedule" << YAML::Value << c.lr_schedule;
   out << YAML::Key << "seed" << YAML::Value << c.seed;
@@ -172,12 +208,21 @@ std::string to_yaml(const BenchConfig& c) {
   out << YAML::Key << "eval_batch" << YAML::Value << c.eval_batch;
   out << YAML::Key << "query_size" << YAML::Value << c.query_size;
   out << YAML::Key << "key_size" << YAML::Value << c.key_size;
-  out << YAML::Key << "srms_query_size" << YAML::Value << c.srms_query_size;
   out << YAML::Key << "delta" << YAML::Value << c.delta;
   out << YAML::Key << "self_warmup" << YAML::Value << c.self_warmup;
-  out << YAML::Key << "srms_self_warmup" << YAML::Value << c.srms_self_warmup;
   out << YAML::Key << "own_dropout" << YAML::Value << c.own_dropout;
   out << YAML::Key << "variant" << YAML::Value << c.variant;
+  out << YAML::Key << "cases" << YAML::Value << YAML::BeginMap;
+  for (const auto& [name, s] : c.cases) {
+    out << YAML::Key << name << YAML::Value << YAML::BeginMap;
+    if (s.input_size) out << YAML::Key << "input_size" << YAML::Value << *s.input_size;
+    if (s.iterations) out << YAML::Key << "iterations" << YAML::Value << *s.iterations;
+    if (s.output_stride) out << YAML::Key << "output_stride" << YAML::Value << *s.output_stride;
+    if (s.query_size) out << YAML::Key << "query_size" << YAML::Value << *s.query_size;
+    if (s.self_warmup) out << YAML::Key << "self_warmup" << YAML::Value << *s.self_warmup;
+    out << YAML::EndMap;
+  }
+  out << YAML::EndMap;
   out << YAML::EndMap;
   return std::string(out.c_str()) + "\n";
 }

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <fstream>
-#include <map>
 #include <set>
 #include <sstream>
 
@@ -17,16 +16,6 @@ namespace {
 using nlohmann::json;
 
 constexpr const char* kWeather = "async_rotate_fog_000_clear";
-
-// The swarm cases' cameras in agent order (SPEC section 6): the AirSim-MAP roots do not list them.
-const std::map<std::string, std::vector<std::string>>& case_cameras() {
-  static const std::map<std::string, std::vector<std::string>> cameras = {
-      {"srms", {"target", "normal1", "normal2", "normal3", "normal4"}},
-      {"mrms", {"agent1", "agent2", "agent3", "agent4", "agent5", "agent6"}},
-      {"mrmps", {"DroneNN_main", "DroneNP_main", "DronePN_main", "DronePP_main", "DroneZZ_main"}},
-  };
-  return cameras;
-}
 
 // An SRMS frame's label: -1 (the target needs no help) or which normal agent, 0-based, holds its view.
 void check_srms_label(int label, const DatasetIndex& index, const char* key, const fs::path& file,
@@ -85,16 +74,6 @@ fs::path resolve(const fs::path& dataset, const std::string& default_root, const
   return is_file(in_root) ? in_root : direct;
 }
 
-}  // namespace
-
-std::optional<Task> task_of_case(const std::string& case_name) {
-  if (case_name == "shapes") return Task::kClassification;
-  if (case_cameras().count(case_name)) return Task::kSegmentation;
-  return std::nullopt;
-}
-
-namespace {
-
 // The supporters a single link names: the linked agent, unless the agent links to itself.
 std::vector<int> supporters_of_link(int link, int agent) {
   return link == agent ? std::vector<int>{} : std::vector<int>{link};
@@ -107,10 +86,9 @@ DatasetIndex read_native_meta(const fs::path& dir) {
   const fs::path meta_path = dir / "meta.json";
   const json meta = parse_json(read_text(meta_path), meta_path, 0);
   index.case_name = field<std::string>(meta, "case", meta_path, 1);
-  const std::optional<Task> task = task_of_case(index.case_name);
-  if (!task)
-    throw_error("{}: case '{}' is not srms, mrms, mrmps or shapes", meta_path.string(), index.case_name);
-  index.task = *task;
+  const CaseInfo* info = find_case(index.case_name);
+  if (!info) throw_error("{}: case '{}' is not {}", meta_path.string(), index.case_name, case_names());
+  index.task = info->task;
   for (const json& a : field<json>(meta, "agents", meta_path, 1))
     index.agent_names.push_back(field<std::string>(a, "name", meta_path, 1));
   // Class ids index the logits; a dataset may list only the classes it uses (a ci shapes set names 6 of
@@ -167,8 +145,9 @@ AgentFiles read_native_agent(const FramesLine& at, const json& aj, int a) {
   if (files.degraded && aj.contains("degradation"))
     files.degradation = field<std::string>(aj.at("degradation"), "name", at.file, at.line);
   files.link = field_or(aj, "link", a, at.file, at.line);
-  if (index.case_name == "srms") files.link = a == 0 && at.srms_label >= 0 ? at.srms_label + 1 : a;
-  if (index.case_name == "mrmps" && files.degraded) {  // the geometric best overlap, per agent or per frame
+  const LinkRule rule = index.info().link;
+  if (rule == LinkRule::kTargetLabel) files.link = a == 0 && at.srms_label >= 0 ? at.srms_label + 1 : a;
+  if (rule == LinkRule::kBestOverlap && files.degraded) {  // per agent, or per frame in older files
     if (aj.contains("best_supporter"))
       files.link = field<int>(aj, "best_supporter", at.file, at.line);
     else if (a < static_cast<int>(at.best.size()))
@@ -208,7 +187,8 @@ DatasetIndex read_native(const fs::path& dir) {
       throw_error("{}:{}: {} agents, meta.json lists {}", frames_path.string(), line, agents.size(),
                   index.num_agents());
     const int srms_label = field_or(j, "srms_label", -1, frames_path, line);
-    if (index.case_name == "srms") check_srms_label(srms_label, index, "srms_label", frames_path, line);
+    if (index.info().link == LinkRule::kTargetLabel)
+      check_srms_label(srms_label, index, "srms_label", frames_path, line);
     const std::vector<int> best = field_or(j, "best_supporter", std::vector<int>{}, frames_path, line);
     const FramesLine at{index, frames_path, line, srms_label, best};
     for (int a = 0; a < index.num_agents(); ++a)
@@ -258,7 +238,7 @@ LabelLine parse_label_line(const std::string& text, const DatasetIndex& index, c
                            size_t line) {
   LabelLine l{std::vector<int>(index.agent_names.size(), 0), std::vector<int>(index.agent_names.size())};
   for (size_t a = 0; a < l.links.size(); ++a) l.links[a] = static_cast<int>(a);
-  if (index.case_name == "srms") {
+  if (index.info().link == LinkRule::kTargetLabel) {
     std::istringstream in(text);
     int unit = 0, label = 0;
     if (!(in >> unit >> label >> l.path))
@@ -297,18 +277,18 @@ void split_by_edge(DatasetIndex& index, const std::vector<std::string>& frame_ed
 DatasetIndex read_airsim(const fs::path& dir) {
   DatasetIndex index;
   index.root = dir;
-  for (const auto& [name, cameras] : case_cameras())
-    if (fs::is_directory(dir / ("airsim-" + name + "-data"))) {
-      index.case_name = name;
-      index.agent_names = cameras;
+  for (const CaseInfo& c : all_cases())
+    if (!c.cameras.empty() && fs::is_directory(dir / ("airsim-" + c.name + "-data"))) {
+      index.case_name = c.name;
+      index.agent_names = c.cameras;
+      break;
     }
   if (index.case_name.empty())
     throw_error("{}: neither meta.json nor an airsim-<srms|mrms|mrmps>-data folder", dir.string());
   const fs::path clean = dir / ("airsim-" + index.case_name + "-data");
   fs::path noise = dir / ("airsim-" + index.case_name + "-noise-data");
   if (!fs::is_directory(noise)) noise = clean;
-  const fs::path gt =
-      noise / (index.case_name == "srms" ? "gt_when_to_communicate.txt" : "gt_mimo_communicate.txt");
+  const fs::path gt = noise / index.info().label_file;
   std::istringstream lines(read_text(gt));
   std::string text;
   size_t line = 0;
@@ -358,7 +338,7 @@ std::vector<size_t> DatasetIndex::split_frames(const std::string& split) const {
 }
 
 std::vector<bool> DatasetIndex::scored_agents() const {
-  std::vector<bool> scored(agent_names.size(), case_name != "srms");
+  std::vector<bool> scored(agent_names.size(), !info().target_only);
   scored[0] = true;
   return scored;
 }

@@ -159,7 +159,7 @@ void write_results(const fs::path& dir, const DatasetIndex& index, const BenchCo
               {"output_stride", config.output_stride},
               {"key_query_stride", resolved_key_query_stride(config)},
               {"variant", config.variant},
-              {"query_size", index.case_name == "srms" ? config.srms_query_size : config.query_size},
+              {"query_size", config.query_size},
               {"key_size", config.key_size},
               {"seed", config.seed},
               {"methods", methods}};

@@ -210,8 +210,8 @@ void apply_config_file(GenerateConfig& c, const std::filesystem::path& path) {
 }
 
 void resolve_config(GenerateConfig& c) {
-  // The shapes case flies no swarm; generate_shapes_dataset checks its own section.
-  if (c.case_name == "shapes") return;
+  // The 3D-shape case flies no swarm; generate_shapes_dataset checks its own section.
+  if (case_info(c.case_name).task == Task::kClassification) return;
   const SwarmCase& swarm = swarm_case(c.case_name);
   if (c.agents.empty()) {
     for (AgentConfig a : swarm.formation) {
@@ -220,9 +220,9 @@ void resolve_config(GenerateConfig& c) {
       c.agents.push_back(a);
     }
   }
-  if (c.agents.size() != swarm.cameras.size())
+  if (c.agents.size() != swarm.info().cameras.size())
     throw_error("swarm.agents: case {} flies {} drones, the config lists {}", c.case_name,
-                swarm.cameras.size(), c.agents.size());
+                swarm.info().cameras.size(), c.agents.size());
   if (c.graph == "grid" && (c.grid_nx < 2 || c.grid_ny < 2))
     throw_error("world.grid: {} x {} intersections, need at least 2 x 2", c.grid_nx, c.grid_ny);
   if (!(c.width >= 1 && c.height >= 1))

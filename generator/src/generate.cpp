@@ -78,8 +78,8 @@ nlohmann::json make_meta(const GenerateConfig& c, const SwarmCase& swarm, const 
     const Rgb8& colour = kClassPalette[static_cast<size_t>(id)];
     classes.push_back({{"id", id}, {"name", kClassNames[static_cast<size_t>(id)]}, {"color", colour}});
   }
-  for (size_t a = 0; a < swarm.cameras.size(); ++a)
-    agents.push_back({{"index", a}, {"name", swarm.cameras[a]}});
+  for (size_t a = 0; a < swarm.info().cameras.size(); ++a)
+    agents.push_back({{"index", a}, {"name", swarm.info().cameras[a]}});
   for (const RoadEdge& e : edges)
     edge_list.push_back({{"index", e.index},
                          {"folder", e.folder},
@@ -192,10 +192,10 @@ struct UnitFrame {
   std::vector<int> best;
 
   std::string airsim(size_t agent, const char* modality, const char* ext, DatasetLayout::Root root) const {
-    return ctx.layout.airsim_file(modality, edge.folder, ctx.swarm->cameras[agent], frame, ext, root);
+    return ctx.layout.airsim_file(modality, edge.folder, ctx.swarm->info().cameras[agent], frame, ext, root);
   }
   std::string native(size_t agent, const char* name) const {
-    return DatasetLayout::native_file(edge.folder, ctx.swarm->cameras[agent], frame, name);
+    return DatasetLayout::native_file(edge.folder, ctx.swarm->info().cameras[agent], frame, name);
   }
   // The clean file of agent a at `modality`, and its copies in the noise root (a degraded holder's RGB
   // is its own degraded view instead).
@@ -212,7 +212,7 @@ struct UnitFrame {
 nlohmann::json agent_entry(const UnitFrame& u, size_t a) {
   using Root = DatasetLayout::Root;
   nlohmann::json agent = {{"index", a},
-                          {"name", u.ctx.swarm->cameras[a]},
+                          {"name", u.ctx.swarm->info().cameras[a]},
                           {"rgb", u.airsim(a, "scene", "png", Root::kClean)},
                           {"depth", u.native(a, "depth.npy")},
                           {"labels", u.native(a, "labels.png")},
@@ -290,7 +290,7 @@ void write_record(const UnitFrame& u, size_t unit, const Eigen::MatrixXd& overla
                          {"best_supporter", u.best}};
   if (const nlohmann::json label = swarm.frame_label(u.plan); !label.is_null()) line.update(label);
   const auto label_path = [&](Root root) {
-    return fmt::format("{}/{}/{}/{}", u.ctx.layout.label_prefix(root), u.edge.folder, swarm.cameras[0],
+    return fmt::format("{}/{}/{}/{}", u.ctx.layout.label_prefix(root), u.edge.folder, swarm.info().cameras[0],
                        u.frame);
   };
   const size_t n = u.outputs.size();
@@ -346,8 +346,9 @@ void assemble_dataset(const fs::path& out, const DatasetLayout& layout, const Sw
     noise_labels += record["noise_label_line"].get<std::string>() + "\n";
   }
   remove_stale_temporaries(out);
-  write_text_atomic(out / layout.airsim_root(DatasetLayout::Root::kClean) / swarm.label_file, labels);
-  write_text_atomic(out / layout.airsim_root(DatasetLayout::Root::kNoise) / swarm.label_file, noise_labels);
+  write_text_atomic(out / layout.airsim_root(DatasetLayout::Root::kClean) / swarm.info().label_file, labels);
+  write_text_atomic(out / layout.airsim_root(DatasetLayout::Root::kNoise) / swarm.info().label_file,
+                    noise_labels);
   write_text_atomic(out / DatasetLayout::kFrames, frames);
 }
 
@@ -359,7 +360,7 @@ bool write_share(const UnitContext& ctx, const std::vector<RoadEdge>& edges, con
     mine.push_back(u);
   const std::string label =
       shard.count > 1 ? fmt::format("generate {}/{}", shard.index, shard.count) : "generate";
-  const size_t agents = ctx.swarm->cameras.size();
+  const size_t agents = ctx.swarm->info().cameras.size();
   Progress progress(mine.size(), agents, quiet, label);
   const bool complete = write_units(mine, agents, ctx.out, stop, progress, work, [&](size_t u) {
     const RoadEdge& edge = edges[units[u].edge];
@@ -387,7 +388,8 @@ Shard parse_shard(const std::string& spec) {
 }
 
 GenerateSummary generate_dataset(GenerateConfig config, const GenerateOptions& options) {
-  if (config.case_name == "shapes") return generate_shapes_dataset(config, options);
+  if (case_info(config.case_name).task == Task::kClassification)
+    return generate_shapes_dataset(config, options);
   resolve_config(config);
   const SwarmCase& swarm = swarm_case(config.case_name);
   Intrinsics intrinsics = Intrinsics::from_hfov(config.width, config.height, config.hfov_deg);

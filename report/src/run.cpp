@@ -19,8 +19,6 @@ namespace {
 
 using nlohmann::json;
 
-const char* const kCases[] = {"srms", "mrms", "mrmps", "shapes"};
-
 json parse_json(const fs::path& path) {
   try {
     return json::parse(read_text(path));
@@ -184,10 +182,29 @@ void read_settings(const fs::path& path, std::map<std::string, std::string>& set
     throw_error("{}: not valid YAML ({})", path.string(), e.msg);
   }
   if (!node.IsMap()) throw_error("{}: expected a mapping of settings", path.string());
+  // Each case's own settings as "cases.<case>.<key>", under that name also where an older config.yaml
+  // spelled it into the key ("srms_query_size").
   for (const auto& kv : node) {
-    if (!kv.second.IsScalar())
-      throw_error("{}: {}: expected a single value", path.string(), kv.first.as<std::string>());
-    settings[kv.first.as<std::string>()] = kv.second.as<std::string>();
+    const std::string key = kv.first.as<std::string>();
+    if (key == "cases" && kv.second.IsMap()) {
+      for (const auto& c : kv.second) {
+        if (!c.second.IsMap() && !c.second.IsNull())
+          throw_error("{}: cases.{}: expected a mapping of settings", path.string(),
+                      c.first.as<std::string>());
+        for (const auto& e : c.second) {
+          const std::string name = "cases." + c.first.as<std::string>() + "." + e.first.as<std::string>();
+          if (!e.second.IsScalar()) throw_error("{}: {}: expected a single value", path.string(), name);
+          settings[name] = e.second.as<std::string>();
+        }
+      }
+      continue;
+    }
+    if (!kv.second.IsScalar()) throw_error("{}: {}: expected a single value", path.string(), key);
+    const auto moved = std::find_if(std::begin(kMovedCaseKeys), std::end(kMovedCaseKeys),
+                                    [&](const MovedCaseKey& m) { return key == m.old_key; });
+    settings[moved == std::end(kMovedCaseKeys) ? key
+                                               : fmt::format("cases.{}.{}", moved->case_name, moved->key)] =
+        kv.second.as<std::string>();
   }
 }
 
@@ -327,8 +344,7 @@ namespace {
 // results.json's run-level fields and its methods.
 void read_results_fields(BenchRun& run, const Fields& f, const fs::path& results) {
   run.case_name = f.text("case", true);
-  if (std::find(std::begin(kCases), std::end(kCases), run.case_name) == std::end(kCases))
-    f.fail("case", fmt::format("'{}' is not srms, mrms, mrmps or shapes", run.case_name));
+  if (!find_case(run.case_name)) f.fail("case", fmt::format("'{}' is not {}", run.case_name, case_names()));
   run.dataset = f.text("dataset", false);
   if (f.has("input_size")) {
     const json& size = f.array("input_size", true);
@@ -367,8 +383,7 @@ void read_run_settings(BenchRun& run, const fs::path& dir) {
   fill("iterations", run.iterations > 0, std::to_string(run.iterations));
   fill("width", !std::isnan(run.width), fmt::format("{}", run.width));
   fill("output_stride", run.output_stride > 0, std::to_string(run.output_stride));
-  fill(run.case_name == "srms" ? "srms_query_size" : "query_size", run.query_size > 0,
-       std::to_string(run.query_size));
+  fill("query_size", run.query_size > 0, std::to_string(run.query_size));
   fill("key_size", run.key_size > 0, std::to_string(run.key_size));
   for (auto& [key, value] : run.settings) value = canonical(value);
   // The seed and the variant tell runs of one table apart; they are not settings of it.
@@ -385,8 +400,10 @@ void read_run_settings(BenchRun& run, const fs::path& dir) {
       throw_error("{}: {}: '{}' is not an integer", config.string(), key, it->second);
     }
   };
-  if (run.query_size == 0)
-    run.query_size = setting(run.case_name == "srms" ? "srms_query_size" : "query_size");
+  if (run.query_size == 0) {
+    const std::string own = "cases." + run.case_name + ".query_size";
+    run.query_size = setting(run.settings.count(own) ? own.c_str() : "query_size");
+  }
   if (run.key_size == 0) run.key_size = setting("key_size");
   if (run.output_stride == 0) run.output_stride = setting("output_stride");
 }

@@ -11,12 +11,9 @@ namespace {
 // setting but the swept one.
 std::map<std::string, std::string> signature(const BenchRun& run, SweptSetting setting) {
   std::map<std::string, std::string> s = run.settings;
-  if (setting == SweptSetting::kQuerySize) {
-    s.erase("query_size");
-    s.erase("srms_query_size");
-  } else {
-    s.erase("key_size");
-  }
+  const char* key = setting == SweptSetting::kQuerySize ? "query_size" : "key_size";
+  s.erase(key);
+  for (const CaseInfo& c : all_cases()) s.erase("cases." + c.name + "." + key);
   s["(case)"] = run.case_name;
   s["(dataset)"] = run.dataset.lexically_normal().string();
   return s;
@@ -56,10 +53,15 @@ std::vector<Sweep> find_sweeps(const std::vector<BenchRun>& runs, SweptSetting s
 }
 
 std::vector<size_t> primary_runs(const std::vector<BenchRun>& runs) {
+  // The cases in the order of the report's tables, each case's in SPEC order.
+  std::vector<const CaseInfo*> cases;
+  for (const CaseInfo& c : all_cases()) cases.push_back(&c);
+  std::stable_sort(cases.begin(), cases.end(),
+                   [](const CaseInfo* a, const CaseInfo* b) { return a->table < b->table; });
   std::vector<size_t> primary;
-  for (const char* c : {"mrms", "mrmps", "shapes", "srms"})
+  for (const CaseInfo* c : cases)
     for (size_t i = 0; i < runs.size(); ++i)
-      if (runs[i].case_name == c) {
+      if (runs[i].case_name == c->name) {
         primary.push_back(i);
         break;
       }

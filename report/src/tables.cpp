@@ -109,10 +109,7 @@ std::string source(const BenchRun& run) {
   return text;
 }
 
-Table segmentation_table(const BenchRun* mrms, const BenchRun* mrmps, const std::string& title) {
-  std::vector<const BenchRun*> runs;
-  for (const BenchRun* r : {mrms, mrmps})
-    if (r) runs.push_back(r);
+Table segmentation_table(const std::vector<const BenchRun*>& runs, const std::string& title) {
   Table t;
   t.title = title;
   t.caption =
@@ -132,7 +129,7 @@ Table segmentation_table(const BenchRun* mrms, const BenchRun* mrmps, const std:
   }
   if (std::find(selection.begin(), selection.end(), true) != selection.end())
     t.caption += "; WhenToCom and Grouping accuracy %";
-  for (const auto& [name, variant] : row_order(runs, "mrms")) {
+  for (const auto& [name, variant] : row_order(runs, runs.front()->case_name)) {
     MethodFigures absent;
     absent.name = name;
     absent.variant = variant;
@@ -297,30 +294,50 @@ Table sweep_table(const std::vector<BenchRun>& runs, const Sweep& sweep) {
   return t;
 }
 
+namespace {
+
+// The table of `runs`, all of cases tabulated as `kind`: side by side, or one run's alone.
+Table case_table(CaseTable kind, const std::vector<const BenchRun*>& runs, const std::string& title) {
+  if (kind == CaseTable::kSegmentation) return segmentation_table(runs, title);
+  return kind == CaseTable::kClassification ? shapes_table(*runs.front(), title)
+                                            : srms_table(*runs.front(), title);
+}
+
+// "MRMS", "MRMS and MRMPS".
+std::string titles(const std::vector<const BenchRun*>& runs) {
+  std::string text;
+  for (size_t i = 0; i < runs.size(); ++i)
+    text += (i == 0 ? "" : i + 1 == runs.size() ? " and " : ", ") + case_label(runs[i]->case_name);
+  return text;
+}
+
+}  // namespace
+
 std::vector<Table> result_tables(const std::vector<BenchRun>& runs) {
   const std::vector<size_t> primary = primary_runs(runs);
-  const auto first_of = [&](const std::string& c) -> const BenchRun* {
-    for (size_t i : primary)
-      if (runs[i].case_name == c) return &runs[i];
-    return nullptr;
-  };
+  // The first run of each case beside the paper's figures: the segmentation cases side by side in one
+  // table (the paper's tables 1 and 2), each other case alone.
   std::vector<Table> tables;
-  const BenchRun* mrms = first_of("mrms");
-  const BenchRun* mrmps = first_of("mrmps");
-  if (mrms || mrmps) {
-    const std::string cases = mrms && mrmps ? "MRMS and MRMPS" : mrms ? "MRMS" : "MRMPS";
-    tables.push_back(segmentation_table(mrms, mrmps, cases));
-    const BenchRun paper_mrms = paper_run("mrms"), paper_mrmps = paper_run("mrmps");
-    tables.push_back(segmentation_table(mrms ? &paper_mrms : nullptr, mrmps ? &paper_mrmps : nullptr,
-                                        cases + ": the paper"));
-  }
-  if (const BenchRun* shapes = first_of("shapes")) {
-    tables.push_back(shapes_table(*shapes, "3D shapes"));
-    tables.push_back(shapes_table(paper_run("shapes"), "3D shapes: the paper"));
-  }
-  if (const BenchRun* srms = first_of("srms")) {
-    tables.push_back(srms_table(*srms, "SRMS"));
-    tables.push_back(srms_table(paper_run("srms"), "SRMS: the paper"));
+  for (CaseTable kind : {CaseTable::kSegmentation, CaseTable::kClassification, CaseTable::kTarget}) {
+    std::vector<size_t> of_kind;
+    for (size_t i : primary)
+      if (case_info(runs[i].case_name).table == kind) of_kind.push_back(i);
+    std::vector<std::vector<size_t>> groups;
+    if (kind == CaseTable::kSegmentation && !of_kind.empty())
+      groups.push_back(of_kind);
+    else
+      for (size_t i : of_kind) groups.push_back({i});
+    for (const std::vector<size_t>& group : groups) {
+      std::vector<const BenchRun*> ours, theirs;
+      std::vector<BenchRun> paper;
+      for (size_t i : group) {
+        ours.push_back(&runs[i]);
+        paper.push_back(paper_run(runs[i].case_name));
+      }
+      for (const BenchRun& p : paper) theirs.push_back(&p);
+      tables.push_back(case_table(kind, ours, titles(ours)));
+      tables.push_back(case_table(kind, theirs, titles(ours) + ": the paper"));
+    }
   }
   for (size_t i : primary)
     if (Table t = class_iou_table(runs[i], case_label(runs[i].case_name) + ": IoU per class");
@@ -335,13 +352,7 @@ std::vector<Table> result_tables(const std::vector<BenchRun>& runs) {
     if (std::find(primary.begin(), primary.end(), i) != primary.end()) continue;
     const BenchRun& r = runs[i];
     const std::string title = fmt::format("{}: run {} ({})", case_label(r.case_name), i + 1, r.label());
-    if (r.case_name == "shapes")
-      tables.push_back(shapes_table(r, title));
-    else if (r.case_name == "srms")
-      tables.push_back(srms_table(r, title));
-    else
-      tables.push_back(segmentation_table(r.case_name == "mrms" ? &r : nullptr,
-                                          r.case_name == "mrmps" ? &r : nullptr, title));
+    tables.push_back(case_table(case_info(r.case_name).table, {&r}, title));
   }
   return tables;
 }

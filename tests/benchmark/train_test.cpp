@@ -22,7 +22,7 @@ using mapsim::test::TempDir;
 
 BenchConfig tiny_config() {
   BenchConfig c = preset_config("smoke");
-  c.iterations = c.shapes_iterations = 30;
+  c.iterations = 30;
   c.learning_rate = 3e-3;
   c.eval_every = 10;
   c.checkpoint_every = 10;

@@ -88,7 +88,7 @@ TEST(CommunicationPlan, FractionZeroDegradesNobodyAndFractionOneDegradesHalfTheS
   for (const std::string name : {"srms", "mrms", "mrmps"}) {
     const SwarmCase& c = swarm_case(name);
     std::mt19937_64 rng(3);
-    const size_t n = c.cameras.size();
+    const size_t n = c.info().cameras.size();
     const CommunicationPlan none = c.plan(n, 0.0, rng);
     EXPECT_EQ(std::count(none.degraded.begin(), none.degraded.end(), true), 0) << name;
     const CommunicationPlan all = c.plan(n, 1.0, rng);

@@ -50,10 +50,10 @@ TEST(GenerateConfig, EveryCaseResolvesToItsCameraCount) {
     GenerateConfig config;
     config.case_name = name;
     resolve_config(config);
-    EXPECT_EQ(config.agents.size(), swarm_case(name).cameras.size()) << name;
+    EXPECT_EQ(config.agents.size(), swarm_case(name).info().cameras.size()) << name;
   }
-  EXPECT_EQ(swarm_case("mrms").cameras.size(), 6u);
-  EXPECT_EQ(swarm_case("srms").cameras.front(), "target");
+  EXPECT_EQ(swarm_case("mrms").info().cameras.size(), 6u);
+  EXPECT_EQ(swarm_case("srms").info().cameras.front(), "target");
 }
 
 TEST(GenerateConfig, UnknownKeyIsAnErrorNamingFileAndKey) {

@@ -22,7 +22,7 @@ BenchRun load(const test::TempDir& dir, const std::string& name, const json& res
 TEST(ReportTables, MrmsRowsInThePaperOrderWithExactCells) {
   test::TempDir dir;
   const BenchRun run = load(dir, "run", fixtures::mrms_results());
-  const Table t = segmentation_table(&run, nullptr, "MRMS");
+  const Table t = segmentation_table({&run}, "MRMS");
   EXPECT_EQ(t.header, (Row{"Model", "MRMS MBpf / links", "MRMS Noisy", "MRMS Normal", "MRMS Avg",
                            "MRMS WhenToCom", "MRMS Grouping"}));
   ASSERT_EQ(t.rows.size(), 4u);
@@ -41,7 +41,7 @@ TEST(ReportTables, AMethodNamesItsOwnRowAndOneThePaperLacksComesLast) {
   results["methods"]["gossip"]["label"] = "Gossip";
   results["methods"]["catall"]["label"] = "CatAll (ours)";
   const BenchRun run = load(dir, "run", results);
-  const Table t = segmentation_table(&run, nullptr, "MRMS");
+  const Table t = segmentation_table({&run}, "MRMS");
   ASSERT_EQ(t.rows.size(), 5u);
   EXPECT_EQ(t.rows[2][0], "CatAll (ours)");
   EXPECT_EQ(t.rows[3][0], "When2com");
@@ -55,7 +55,7 @@ TEST(ReportTables, MrmsAndMrmpsSideBySideWithDashesWhereAMethodIsAbsent) {
   mrmps_results["case"] = "mrmps";
   mrmps_results["methods"] = {{"tarmac", fixtures::segmentation_method(0.2978, 0.5139, 0.4059, 4, 2.0)}};
   const BenchRun mrmps = load(dir, "mrmps", mrmps_results);
-  const Table t = segmentation_table(&mrms, &mrmps, "MRMS and MRMPS");
+  const Table t = segmentation_table({&mrms, &mrmps}, "MRMS and MRMPS");
   EXPECT_EQ(t.header,
             (Row{"Model", "MRMS MBpf / links", "MRMS Noisy", "MRMS Normal", "MRMS Avg", "MRMS WhenToCom",
                  "MRMS Grouping", "MRMPS MBpf / links", "MRMPS Noisy", "MRMPS Normal", "MRMPS Avg"}));

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -13,16 +14,21 @@
 
 namespace mapsim::bench {
 
+// A case's own settings in place of the run's (a config's `cases.<case>` section); unset: the run's.
+struct CaseSettings {
+  std::optional<int> input_size;  // a square network input, pixels (3D shapes: its images' size)
+  std::optional<int64_t> iterations;
+  std::optional<int> output_stride;  // where a whole object needs a coarser grid than a street
+  std::optional<int64_t> query_size;
+  std::optional<double> self_warmup;
+};
+
+// The cases' own settings that every preset keeps: the paper's query size where a case has its own.
+std::map<std::string, CaseSettings> default_case_settings();
+
 // Every setting of a run; a preset fills it, a YAML file (benchmark/examples/bench.yaml) may override keys.
 struct BenchConfig {
   int input_width = 64, input_height = 64;  // network input, pixels (the dataset is resized at load)
-  // The 3D-shape case's own: a square input at its images' size, and as many steps as its cheaper
-  // steps (a third of a 128 x 128 segmentation step's time at the cpu preset) allow.
-  int shapes_input_size = 64;
-  int64_t shapes_iterations = 1000;
-  // Its encoder's output stride instead, where a whole object needs a coarser grid than a street; 0 =
-  // output_stride.
-  int shapes_output_stride = 0;
   std::string backbone = "resnet18";  // the trunk: resnet18 (the paper's) or convnet (docs/benchmark.md)
   double width = 0.25;                // channel multiplier (1 = the paper's ResNet18)
   // The encoder's output stride: resnet18 32 (the paper's), 16 or 8 (dilated); convnet 4 to 32.
@@ -30,7 +36,6 @@ struct BenchConfig {
   int key_query_stride = 0;     // When2com's key/query trunk's, as output_stride, or 0 = output_stride
   int batch = 2;                // frames per step, each with all N agents
   int64_t iterations = 1000;    // training steps per method
-  int64_t mrms_iterations = 0;  // MRMS's instead, where its match needs more; 0 = iterations
   double learning_rate = 1e-3;  // Adam
   std::string lr_schedule = "constant";  // constant, or cosine: from learning_rate down to 0 at the last step
   uint64_t seed = 1337;
@@ -40,12 +45,10 @@ struct BenchConfig {
   int64_t test_frames = 0;         // test frames used (0 = the whole split)
   int eval_batch = 4;
   int64_t query_size = 32, key_size = 1024;  // When2com's Q and K
-  int64_t srms_query_size = 8;               // Q in SRMS (the paper's)
   double delta = 0;  // activation threshold; 0 = the variant's (1/N paper, 0.2 reference)
   // Fraction of the training steps in which an agent is not a candidate of its own softmax row, so the
   // match between agents forms before the self entry (When2com's "when") can take every row.
   double self_warmup = 0;
-  double srms_self_warmup = 0;  // SRMS's instead: its one scored agent's row took itself without it
   // Probability, per agent and training step, that the decoder's copy of the agent's own features beside
   // a fused map is zeroed, so that the decoder must read the fused map and the attention gets gradient
   // (docs/results/notes/2026-12-18-own-dropout.md); 0 = the paper's. Validation and test read both.
@@ -53,11 +56,10 @@ struct BenchConfig {
   // paper: the paper's formulas; reference: the authors' released code's where it differs, for the
   // methods it has (docs/benchmark.md, "Variants").
   std::string variant = "paper";
+  std::map<std::string, CaseSettings> cases = default_case_settings();  // by case name
 };
 
-// The settings a case trains with: for the 3D-shape case, input_width = input_height = shapes_input_size,
-// iterations = shapes_iterations and output_stride = shapes_output_stride unless 0; for MRMS,
-// iterations = mrms_iterations unless 0; for SRMS, self_warmup = srms_self_warmup; the others as given.
+// The settings the dataset's case trains with: the run's, with its `cases` entry's in their place.
 BenchConfig for_case(const BenchConfig& config, const DatasetIndex& index);
 
 // Whether training step `step` (counted from 0) lets each agent be a candidate of its own row of M:

@@ -8,11 +8,11 @@
 #include <string>
 #include <vector>
 
+#include "mapsim/common/cases.hpp"
+
 namespace mapsim::bench {
 
 namespace fs = std::filesystem;
-
-enum class Task { kSegmentation, kClassification };
 
 // One agent's files in one frame; paths are absolute.
 struct AgentFiles {
@@ -35,8 +35,8 @@ struct FrameFiles {
 
 struct DatasetIndex {
   fs::path root;
-  std::string case_name;  // srms | mrms | mrmps | shapes
-  Task task = Task::kSegmentation;
+  std::string case_name;            // srms | mrms | mrmps | shapes
+  Task task = Task::kSegmentation;  // case_info(case_name).task
   int num_classes = 11;
   std::vector<std::string> agent_names;
   int width = 0, height = 0;  // stored image size, pixels
@@ -44,13 +44,10 @@ struct DatasetIndex {
 
   int num_agents() const { return static_cast<int>(agent_names.size()); }
   std::vector<size_t> split_frames(const std::string& split) const;
-  // The agents whose predictions are supervised and scored: only the target in srms, otherwise all.
+  // The agents whose predictions are supervised and scored: only the target where the case says so.
   std::vector<bool> scored_agents() const;
+  const CaseInfo& info() const { return case_info(case_name); }
 };
-
-// The task of a case: classification for shapes, segmentation for srms, mrms and mrmps; none for any
-// other name.
-std::optional<Task> task_of_case(const std::string& case_name);
 
 // Reads `dir`: a MAPSim dataset (meta.json present) or a folder holding `airsim-<case>-data/` and
 // `airsim-<case>-noise-data/`. Throws mapsim::Error naming the file at fault.

@@ -1,12 +1,13 @@
 #pragma once
-// The segmentation cases of SPEC section 6, by name: the swarm's camera names, its default formation
-// and the AirSim-MAP communication label file of its roots.
+// The segmentation cases of SPEC section 6, by name: how the swarm flies and who holds whose view;
+// what the case is (its cameras, its label file) is common/cases.hpp's.
 #include <cstdint>
 #include <nlohmann/json.hpp>
 #include <random>
 #include <string>
 #include <vector>
 
+#include "mapsim/common/cases.hpp"
 #include "mapsim/generator/config.hpp"
 
 namespace mapsim {
@@ -22,9 +23,7 @@ struct CommunicationPlan {
 
 struct SwarmCase {
   std::string name;                    // "srms", "mrms", "mrmps"
-  std::vector<std::string> cameras;    // the reference loader's camera folder names, in agent order
-  std::vector<AgentConfig> formation;  // offsets in units of the formation spacing
-  std::string label_file;              // gt_when_to_communicate.txt or gt_mimo_communicate.txt
+  std::vector<AgentConfig> formation;  // offsets in units of the formation spacing, in camera order
   // Draws the frame's plan: which agents are degraded (`fraction`: see GenerateConfig) and, where the
   // case keeps a clean copy, which agent holds it.
   CommunicationPlan (*plan)(size_t agents, double fraction, std::mt19937_64& rng);
@@ -34,6 +33,8 @@ struct SwarmCase {
                             const std::vector<int>& best_supporters, const std::string& path);
   // The frame's label in frames.jsonl beside the per-agent fields (srms: "srms_label"), or null.
   nlohmann::json (*frame_label)(const CommunicationPlan& plan);
+
+  const CaseInfo& info() const { return case_info(name); }
 };
 
 // Throws mapsim::Error listing the known cases for an unknown name.

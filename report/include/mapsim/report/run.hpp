@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "mapsim/common/cases.hpp"
+
 namespace mapsim::report {
 
 namespace fs = std::filesystem;
@@ -86,7 +88,10 @@ struct BenchRun {
   // a copy of this run, for a single seed).
   std::vector<BenchRun> seed_runs;
 
-  bool segmentation() const { return case_name != "shapes"; }
+  bool segmentation() const {
+    const CaseInfo* c = find_case(case_name);
+    return !c || c->task == Task::kSegmentation;
+  }
   // The folders, for tables and notes: dir, or "PARENT/{a, b, ...}" for parts side by side.
   std::string label() const;
   // nullptr when the run has no such method of that variant.

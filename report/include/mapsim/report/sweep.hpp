@@ -1,6 +1,6 @@
 #pragma once
 // Which runs form a query-size or key-size sweep: runs of one case on one dataset whose settings differ
-// only in that one (query_size, with srms_query_size, or key_size).
+// only in that one (query_size, with a case's own cases.<case>.query_size, or key_size).
 #include <string>
 #include <vector>
 

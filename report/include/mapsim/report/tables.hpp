@@ -17,9 +17,10 @@ struct Table {
   std::vector<std::vector<std::string>> rows;  // each as long as header
 };
 
-// MRMS and MRMPS side by side (either may be null, not both): Model, then per case its bandwidth
-// (MBpf / links), mIoU % Noisy, Normal, Avg, and WhenToCom and Grouping % where a method reports them.
-Table segmentation_table(const BenchRun* mrms, const BenchRun* mrmps, const std::string& title);
+// Runs of the multi-agent segmentation cases side by side (MRMS and MRMPS, at least one): Model, then per
+// run its bandwidth (MBpf / links), mIoU % Noisy, Normal, Avg, and WhenToCom and Grouping % where a
+// method reports them.
+Table segmentation_table(const std::vector<const BenchRun*>& runs, const std::string& title);
 // Model | Bandwidth (links as a fraction of full connectivity / MBpf) | Degraded | Normal (accuracy %),
 // plus WhenToCom and Grouping where a method reports them.
 Table shapes_table(const BenchRun& run, const std::string& title);
