@@ -18,9 +18,10 @@ view=(--scene scenes/examples/reference_city.yaml --eye -20,-90,45 --look-at 8,-
 "$mapsim" generate --preset ci --out "$out/dataset" --stats
 "$mapsim" stats "$out/dataset"
 "$mapsim" preview "$out/dataset" --frame 0 --out "$out/dataset_frame0.png"
-# A smoke benchmark of every method on that dataset; prints the results table (docs/benchmark.md).
+# A smoke benchmark of every method on that dataset; prints the results table (docs/benchmark.md). The
+# ci dataset flies train edges only, so the figures are of the train split (--test-split train).
 dataset_case=$(python3 -c 'import json, sys; print(json.load(open(sys.argv[1]))["case"])' "$out/dataset/meta.json")
-"$mapsim" bench --data "$out/dataset" --split "$dataset_case" --methods all --preset smoke --out "$out/bench" --quiet
+"$mapsim" bench --data "$out/dataset" --split "$dataset_case" --methods all --preset smoke --test-split train --out "$out/bench" --quiet
 echo
 echo "demo: renders in $out/embree (ray-cast) and $out/osmesa (rasterized reference):"
 echo "      rgb.png, depth.npy, labels.png, labels_color.png, instances.png, camera.json"

@@ -49,8 +49,9 @@ while [ $# -gt 0 ]; do
     *) echo "reproduce: unknown argument '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
+scored=()  # the flags naming the split that bench scores, where not the test split
 case "$preset" in
-  smoke) generate_preset=ci default_seeds=1 ;;
+  smoke) generate_preset=ci default_seeds=1 scored=(--test-split train) ;;  # ci data: train edges only
   cpu) generate_preset=cpu default_seeds=3 ;;
   paper) generate_preset=paper default_seeds=1 ;;
   *) echo "reproduce: --preset $preset: expected smoke, cpu or paper" >&2; exit 2 ;;
@@ -216,7 +217,7 @@ for i in "${mine[@]}"; do
   IFS='|' read -r name _ case methods keys <<< "${grid[$i]}"
   [ -f "$out/runs/$name/results.json" ] && continue
   args=(bench --data "$out/data/$case" --split "$case" --methods "$methods" --preset "$preset" --out "$out/runs/$name"
-        --threads "$threads" --resume --quiet)
+        --threads "$threads" --resume --quiet "${scored[@]}")
   printf "$keys" > "$out/configs/$name.yaml"
   args+=(--config "$out/configs/$name.yaml")
   log "bench $name ($methods)"

@@ -25,6 +25,7 @@ void run_bench(BenchFlags& f) {
   if (f.print_config) {  // what a run would write to config.yaml, for scripts that need a resolved value
     bench::BenchConfig config = bench::resolve_config(f.options.preset, f.config);
     if (!f.options.variant.empty()) config.variant = f.options.variant;
+    if (!f.options.test_split.empty()) config.test_split = f.options.test_split;
     std::printf("%s", bench::to_yaml(config).c_str());
     return;
   }
@@ -79,6 +80,10 @@ void add_bench_command(CLI::App& app) {
          "paper (the paper's formulas) or reference (the released code's, for the methods it has), "
          "over the config's; with --print-methods, lists only the methods the reference variant changes")
       ->check(CLI::IsMember({"paper", "reference"}));
+  cmd->add_option("--test-split", flags->options.test_split,
+                  "The split the figures are of, over the config's (test): val or train score another, for a "
+                  "dataset without test frames; results.json names it")
+      ->check(CLI::IsMember({"test", "val", "train"}));
   cmd->add_option("--threads", flags->options.threads, "Intra-op threads (0 = the cores)")
       ->capture_default_str()
       ->check(CLI::Range(0, 1024));

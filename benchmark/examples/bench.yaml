@@ -22,6 +22,7 @@ delta: 0                 # activation threshold; 0 = the variant's: 1/N (the pap
 self_warmup: 0           # fraction of the steps in which an agent is no candidate of its own row of M (0 = the paper's)
 own_dropout: 0.5         # per agent and training step, the chance that the decoder's copy of its own features is zeroed (0 = the paper's)
 variant: paper           # paper: the paper's formulas; reference: the released code's, for the methods it has
+test_split: test         # the split the figures are of; val or train for a dataset without test frames (--test-split)
 # A case's own settings in place of the ones above, by case (srms, mrms, mrmps, shapes); a key left out
 # is the run's. Keys: input_size (a square input), iterations, output_stride, query_size, self_warmup.
 cases:

@@ -163,6 +163,9 @@ void apply_config_file(BenchConfig& c, const fs::path& path) {
   m.get("self_warmup", c.self_warmup, 0.0, 0.99);
   m.get("own_dropout", c.own_dropout, 0.0, 0.99);
   get_either("variant", c.variant, "paper", "reference");
+  m.get("test_split", c.test_split);
+  if (c.test_split != "test" && c.test_split != "val" && c.test_split != "train")
+    throw_error("{}: test_split: '{}' is not test, val or train", path.string(), c.test_split);
   apply_cases(c, m.map("cases"), path);
   m.finish();
 }
@@ -212,6 +215,7 @@ std::string to_yaml(const BenchConfig& c) {
   out << YAML::Key << "self_warmup" << YAML::Value << c.self_warmup;
   out << YAML::Key << "own_dropout" << YAML::Value << c.own_dropout;
   out << YAML::Key << "variant" << YAML::Value << c.variant;
+  out << YAML::Key << "test_split" << YAML::Value << c.test_split;
   out << YAML::Key << "cases" << YAML::Value << YAML::BeginMap;
   for (const auto& [name, s] : c.cases) {
     out << YAML::Key << name << YAML::Value << YAML::BeginMap;

@@ -119,10 +119,12 @@ MethodResult read_method_result(const fs::path& path) {
   return r;
 }
 
-std::string results_markdown(const DatasetIndex& index, const std::vector<MethodResult>& results) {
+std::string results_markdown(const DatasetIndex& index, const BenchConfig& config,
+                             const std::vector<MethodResult>& results) {
   const bool segmentation = index.task == Task::kSegmentation;
-  std::string md = fmt::format("## {} ({} agents, {})\n\n", index.case_name, index.num_agents(),
-                               segmentation ? "mIoU, %" : "accuracy, %");
+  std::string md =
+      fmt::format("## {} ({} agents, {} on the {} split)\n\n", index.case_name, index.num_agents(),
+                  segmentation ? "mIoU, %" : "accuracy, %", config.test_split);
   if (segmentation) {
     md += "| Model | Bandwidth (MBpf / # of links) | Noisy | Normal | Avg. | WhenToCom | Grouping |\n";
     md += "|---|---|---|---|---|---|---|\n";
@@ -159,6 +161,7 @@ void write_results(const fs::path& dir, const DatasetIndex& index, const BenchCo
               {"output_stride", config.output_stride},
               {"key_query_stride", resolved_key_query_stride(config)},
               {"variant", config.variant},
+              {"test_split", config.test_split},
               {"query_size", config.query_size},
               {"key_size", config.key_size},
               {"seed", config.seed},
@@ -181,7 +184,7 @@ void write_results(const fs::path& dir, const DatasetIndex& index, const BenchCo
                          cell(r.links), cell(r.mbpf), cell(r.train_images_per_s));
   }
   write_text_atomic(dir / kResultsCsv, csv);
-  write_text_atomic(dir / kResultsMd, results_markdown(index, results));
+  write_text_atomic(dir / kResultsMd, results_markdown(index, config, results));
 }
 
 }  // namespace mapsim::bench

@@ -450,6 +450,16 @@ void add_training_figures(MethodResult& r, const TrainState& s, int64_t iteratio
 
 }  // namespace
 
+std::vector<size_t> scored_frames(const DatasetIndex& index, const BenchConfig& config) {
+  const std::vector<size_t> frames = first(index.split_frames(config.test_split), config.test_frames);
+  if (frames.empty())
+    throw_error(
+        "{}: no frames in the {} split to score; --test-split val or train scores another (results.json "
+        "and the report name it)",
+        index.root.string(), config.test_split);
+  return frames;
+}
+
 MethodResult train_method(const DatasetIndex& index, const std::string& name, const BenchConfig& run_config,
                           const fs::path& dir, const TrainControl& control) {
   const BenchConfig c = for_case(run_config, index);
@@ -458,13 +468,8 @@ MethodResult train_method(const DatasetIndex& index, const std::string& name, co
     throw_error("--methods: '{}' is for the 3D-shape case only, not {}", name, index.case_name);
   const std::vector<size_t> train = index.split_frames("train");
   const std::vector<size_t> val = first(index.split_frames("val"), c.val_frames);
-  std::vector<size_t> test = first(index.split_frames("test"), c.test_frames);
+  const std::vector<size_t> test = scored_frames(index, c);
   if (train.empty()) throw_error("{}: no frames in the train split", index.root.string());
-  if (test.empty()) {  // a tiny dataset (a CI one) may fly train edges only: the figures say so in the log
-    test = first(train, c.test_frames);
-    append_log(control,
-               fmt::format("{}: no test frames, {} is tested on the train split", index.root.string(), name));
-  }
 
   const torch::Device device = pick_device();
   torch::manual_seed(c.seed);
@@ -563,14 +568,17 @@ std::vector<MethodResult> run_benchmark(const BenchOptions& o) {
   // Everything that can be refused is checked before the run folder is touched.
   BenchConfig c = resolve_config(o.preset, o.config);
   if (!o.variant.empty()) c.variant = o.variant;
+  if (!o.test_split.empty()) c.test_split = o.test_split;
   const DatasetIndex index = read_dataset(o.data);
   if (o.split != index.case_name)
     throw_error("--split {}: {} holds the '{}' case", o.split, o.data.string(), index.case_name);
+  scored_frames(index, c);
   const std::vector<std::string> methods = chosen_methods(o, index);
   const std::string header =
-      fmt::format("# mapsim bench --data {} --split {} --methods {} --preset {}{}{}\n", o.data.string(),
+      fmt::format("# mapsim bench --data {} --split {} --methods {} --preset {}{}{}{}\n", o.data.string(),
                   o.split, o.methods, o.preset, o.config.empty() ? "" : " --config " + o.config.string(),
-                  o.variant.empty() ? "" : " --variant " + o.variant);
+                  o.variant.empty() ? "" : " --variant " + o.variant,
+                  o.test_split.empty() ? "" : " --test-split " + o.test_split);
   const std::string config_text = header + to_yaml(c);
   const bool continuing = check_run_folder(o, config_text, methods);
 

@@ -360,6 +360,9 @@ void read_results_fields(BenchRun& run, const Fields& f, const fs::path& results
   run.width = f.number("width");
   run.classes = f.texts("classes", false);
   if (f.has("variant")) run.variant = f.text("variant", true);
+  if (f.has("test_split")) run.test_split = f.text("test_split", true);
+  if (run.test_split != "test" && run.test_split != "val" && run.test_split != "train")
+    f.fail("test_split", fmt::format("'{}' is not test, val or train", run.test_split));
   if (run.variant != "paper" && run.variant != "reference")
     f.fail("variant", fmt::format("'{}' is not paper or reference", run.variant));
   if (!f.has("methods") || !f.at("methods").is_object()) f.fail("methods", "expected an object of methods");

@@ -43,6 +43,13 @@ std::vector<RowKey> row_order(const std::vector<const BenchRun*>& runs, const st
   return order;
 }
 
+// The split the runs' figures are of: "test", or their common other one, or several named.
+std::string scored_split(const std::vector<const BenchRun*>& runs) {
+  std::set<std::string> splits;
+  for (const BenchRun* r : runs) splits.insert(r->test_split);
+  return fmt::format("{}", fmt::join(splits, " / "));
+}
+
 bool reports_selection(const BenchRun& run) {
   return std::any_of(run.methods.begin(), run.methods.end(), [](const MethodFigures& m) {
     return !std::isnan(m.when2com_acc) || !std::isnan(m.grouping_acc);
@@ -112,9 +119,10 @@ std::string source(const BenchRun& run) {
 Table segmentation_table(const std::vector<const BenchRun*>& runs, const std::string& title) {
   Table t;
   t.title = title;
-  t.caption =
-      "mIoU % on the test split (Noisy: degraded agents, Normal: the others, Avg: their mean); bandwidth in "
-      "MB per agent per frame / links per agent";
+  t.caption = fmt::format(
+      "mIoU % on the {} split (Noisy: degraded agents, Normal: the others, Avg: their mean); bandwidth in "
+      "MB per agent per frame / links per agent",
+      scored_split(runs));
   t.header = {"Model"};
   std::vector<bool> selection;
   for (const BenchRun* r : runs) {
@@ -155,8 +163,9 @@ Table segmentation_table(const std::vector<const BenchRun*>& runs, const std::st
 Table shapes_table(const BenchRun& run, const std::string& title) {
   return one_run_table(
       run, title,
-      "Accuracy % on the degraded agents and on the normal ones; bandwidth as links per agent over "
-      "full connectivity (N - 1) / MB per agent per frame",
+      fmt::format("Accuracy % on the {} split's degraded agents and on its normal ones; bandwidth as links "
+                  "per agent over full connectivity (N - 1) / MB per agent per frame",
+                  run.test_split),
       {"Model", "Bandwidth (links / MBpf)", "Degraded", "Normal"}, [&](const MethodFigures& m) {
         const auto fraction = [n = run.num_agents](const MethodFigures& x) {
           return std::isnan(x.link_fraction) && n > 1 ? x.links / (n - 1) : x.link_fraction;
@@ -171,8 +180,9 @@ Table shapes_table(const BenchRun& run, const std::string& title) {
 Table srms_table(const BenchRun& run, const std::string& title) {
   return one_run_table(
       run, title,
-      "mIoU % of the target agent on the test split (Noisy: degraded, Normal: the others, Avg: their "
-      "mean); MB per agent per frame",
+      fmt::format("mIoU % of the target agent on the {} split (Noisy: degraded, Normal: the others, Avg: "
+                  "their mean); MB per agent per frame",
+                  run.test_split),
       {"Model", "MBpf", "Noisy", "Normal", "Avg"}, [](const MethodFigures& m) {
         return std::vector<std::string>{seed_cell(m, &MethodFigures::mbpf, mbpf_cell),
                                         seed_cell(m, &MethodFigures::miou_noisy, percent_cell),
@@ -185,7 +195,9 @@ Table class_iou_table(const BenchRun& run, const std::string& title) {
   Table t;
   t.title = title;
   t.caption =
-      "IoU % per class on the test split, noisy / normal agents (- where a class is absent); " + source(run);
+      fmt::format("IoU % per class on the {} split, noisy / normal agents (- where a class is absent); ",
+                  run.test_split) +
+      source(run);
   size_t classes = run.classes.size();
   for (const MethodFigures& m : run.methods)
     classes = std::max({classes, m.class_iou_noisy.size(), m.class_iou_normal.size()});

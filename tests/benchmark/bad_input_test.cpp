@@ -107,6 +107,16 @@ const BadInput kCases[] = {
      },
      {"--data is required"}},
     // Config files
+    {"BenchNoTestFrames",
+     [](const fs::path& d) {
+       auto a = bench_args(d);
+       test::write_fixture(d / "data", {.frames = 3});  // frames 0 to 2 of every five are train frames
+       return a;
+     },
+     {"{dir}/data: no frames in the test split to score", "--test-split val or train"}},
+    {"BenchConfigUnknownTestSplit",
+     [](const fs::path& d) { return with_config(d, "test_split: dev\n"); },
+     {"{dir}/bench.yaml", "test_split", "'dev' is not test, val or train"}},
     {"BenchConfigUnknownKey",
      [](const fs::path& d) { return with_config(d, "iteration: 5\n"); },
      {"{dir}/bench.yaml", "iteration"}},

@@ -279,11 +279,22 @@ TEST(BenchEndToEnd, GeneratedCiDatasetRunsEveryMethodAtTheSmokePreset) {
   const auto generated = mapsim::test::run_mapsim({"generate", "--preset", "ci", "--case", "mrms", "--out",
                                                    (dir / "data").string(), "--quiet", "--threads", "2"});
   ASSERT_EQ(generated.exit_code, 0) << generated.err;
-  const auto bench = mapsim::test::run_mapsim({"bench", "--data", (dir / "data").string(), "--split", "mrms",
-                                               "--methods", "all", "--preset", "smoke", "--out",
-                                               (dir / "run").string(), "--threads", "2", "--quiet"});
+  // The ci dataset flies train edges only: without --test-split there is nothing to score.
+  std::vector<std::string> args = {
+      "bench", "--data", (dir / "data").string(), "--split",   "mrms", "--methods", "all", "--preset",
+      "smoke", "--out",  (dir / "run").string(),  "--threads", "2",    "--quiet"};
+  const auto refused = mapsim::test::run_mapsim(args);
+  EXPECT_NE(refused.exit_code, 0);
+  EXPECT_NE(refused.err.find("no frames in the test split to score; --test-split val or train"),
+            std::string::npos)
+      << refused.err;
+  EXPECT_FALSE(fs::exists(dir / "run"));
+  args.insert(args.end(), {"--test-split", "train"});
+  const auto bench = mapsim::test::run_mapsim(args);
   ASSERT_EQ(bench.exit_code, 0) << bench.err;
   const nlohmann::json results = nlohmann::json::parse(read_text(dir / "run/results.json"));
+  EXPECT_EQ(results["test_split"], "train");
+  EXPECT_NE(read_text(dir / "run/results.md").find("on the train split"), std::string::npos);
   EXPECT_EQ(results["case"], "mrms");
   EXPECT_EQ(results["key_query_stride"], 32);  // smoke's 0 resolved to its output_stride
   EXPECT_EQ(results["variant"], "paper");

@@ -40,9 +40,10 @@ TEST(ReportEndToEnd, BenchThenReportLoadsEveryImageInHeadlessChromium) {
   const auto generated = test::run_mapsim(
       {"generate", "--preset", "ci", "--case", "mrms", "--out", (dir / "data").string(), "--quiet"});
   ASSERT_EQ(generated.exit_code, 0) << generated.err;
-  const auto bench = test::run_mapsim({"bench", "--data", (dir / "data").string(), "--split", "mrms",
-                                       "--methods", "when2com,catall,nocom,allnorm", "--preset", "smoke",
-                                       "--out", (dir / "run").string(), "--quiet", "--threads", "2"});
+  const auto bench =
+      test::run_mapsim({"bench", "--data", (dir / "data").string(), "--split", "mrms", "--methods",
+                        "when2com,catall,nocom,allnorm", "--preset", "smoke", "--test-split", "train",
+                        "--out", (dir / "run").string(), "--quiet", "--threads", "2"});
   ASSERT_EQ(bench.exit_code, 0) << bench.err;
   const auto report =
       test::run_mapsim({"report", (dir / "run").string(), "--out", (dir / "report").string()});
@@ -50,6 +51,7 @@ TEST(ReportEndToEnd, BenchThenReportLoadsEveryImageInHeadlessChromium) {
   EXPECT_NE(report.out.find("report in"), std::string::npos) << report.out;
 
   EXPECT_NE(read_text(dir / "report/tables.md").find("| When2com |"), std::string::npos);
+  EXPECT_NE(read_text(dir / "report/tables.md").find("mIoU % on the train split"), std::string::npos);
   EXPECT_TRUE(fs::exists(dir / "report/plots/mrms-bandwidth.svg"));
   // A picture of When2com's graph exactly when the benchmark wrote its selections.
   EXPECT_EQ(fs::exists(dir / "report/graphs/mrms-when2com-1.png"),

@@ -56,6 +56,8 @@ struct BenchConfig {
   // paper: the paper's formulas; reference: the authors' released code's where it differs, for the
   // methods it has (docs/benchmark.md, "Variants").
   std::string variant = "paper";
+  // The split the figures are of: test, or val or train where asked (a dataset without test frames).
+  std::string test_split = "test";
   std::map<std::string, CaseSettings> cases = default_case_settings();  // by case name
 };
 
@@ -119,8 +121,9 @@ struct BenchOptions {
   std::string split;            // the dataset's case: srms | mrms | mrmps | shapes
   std::string methods = "all";  // all, or names separated by commas
   std::string preset = "smoke";
-  fs::path config;      // optional YAML overriding the preset
-  std::string variant;  // paper | reference over the config's; empty: the config's
+  fs::path config;         // optional YAML overriding the preset
+  std::string variant;     // paper | reference over the config's; empty: the config's
+  std::string test_split;  // test | val | train over the config's; empty: the config's
   fs::path out;
   int threads = 0;  // intra-op threads (0 = the cores)
   bool resume = false;
@@ -138,6 +141,11 @@ inline constexpr const char* kResultFiles[] = {kResultsJson, kResultsCsv, kResul
 // results.json, results.csv and results.md in `dir` (laid out like the paper's tables).
 void write_results(const fs::path& dir, const DatasetIndex& index, const BenchConfig& config,
                    const std::vector<MethodResult>& results);
-std::string results_markdown(const DatasetIndex& index, const std::vector<MethodResult>& results);
+std::string results_markdown(const DatasetIndex& index, const BenchConfig& config,
+                             const std::vector<MethodResult>& results);
+
+// The frames the figures are of (config.test_split's, the first test_frames); throws naming the dataset
+// and the flag to pass when that split has none.
+std::vector<size_t> scored_frames(const DatasetIndex& index, const BenchConfig& config);
 
 }  // namespace mapsim::bench

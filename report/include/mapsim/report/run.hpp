@@ -82,8 +82,9 @@ struct BenchRun {
   // what decides whether two runs differ only in one setting.
   // Neither `seed` nor `variant` is in it: runs that differ only in those are one table.
   std::map<std::string, std::string> settings;
-  std::string seed;               // config.yaml's seed, as written; "" when unknown
-  std::string variant = "paper";  // results.json's variant (absent: paper); its methods carry it too
+  std::string seed;                 // config.yaml's seed, as written; "" when unknown
+  std::string variant = "paper";    // results.json's variant (absent: paper); its methods carry it too
+  std::string test_split = "test";  // the split its figures are of (results.json's; absent: test)
   // After average_seeds: the runs averaged into this one, one per seed, in the order given (one entry,
   // a copy of this run, for a single seed).
   std::vector<BenchRun> seed_runs;
