@@ -30,9 +30,10 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    // One line, like every other user error.
+    // One line, like every other user error; exit 2 for a command line mapsim cannot parse, as getopt
+    // tools do, 1 for what goes wrong while running (docs/reliability.md, "Exit codes").
     std::fprintf(stderr, "mapsim: error: %s (see mapsim --help)\n", e.what());
-    return e.get_exit_code();
+    return 2;
   } catch (const mapsim::Interrupted& e) {
     std::fprintf(stderr, "mapsim: %s\n", e.what());
     return 130;

@@ -35,6 +35,17 @@ TEST(RenderCli, WritesExactlyTheFilesOfTheSpec) {
   EXPECT_EQ(folder.depth_planar.height(), 72);
 }
 
+TEST(RenderCli, UsageErrorsExitTwoAndRuntimeErrorsOne) {
+  TempDir dir;
+  const auto mistyped = run_mapsim({"render", "--widht", "96", "--out", (dir / "a").string()});
+  EXPECT_EQ(mistyped.exit_code, 2) << mistyped.err;
+  EXPECT_NE(mistyped.err.find("see mapsim --help"), std::string::npos) << mistyped.err;
+  EXPECT_EQ(run_mapsim({"rendr"}).exit_code, 2);
+  const auto missing = run_mapsim(render_args(dir / "b", {"--scene", (dir / "none.obj").string()}));
+  EXPECT_EQ(missing.exit_code, 1) << missing.err;
+  EXPECT_EQ(run_mapsim({"--version"}).exit_code, 0);
+}
+
 TEST(RenderCli, NormalsFlagAddsNormalsNpy) {
   TempDir dir;
   const auto result = run_mapsim(render_args(dir / "out", {"--normals"}));
