@@ -199,12 +199,10 @@ void apply_config_file(GenerateConfig& c, const std::filesystem::path& path) {
   apply_edges(c, root.map("edges"));
   apply_swarm(c, root.map("swarm"));
   apply_capture(c, root);
-  if (root.has("degradation")) {
-    ConfigMap degradation = root.map("degradation");
-    degradation.get("fraction", c.degraded_fraction, 0.0, 1.0);
-    if (degradation.has("options")) c.degradation = parse_degradation_mix(degradation);
-    degradation.finish();
-  }
+  ConfigMap degradation = root.map("degradation");
+  degradation.get("fraction", c.degraded_fraction, 0.0, 1.0);
+  if (degradation.has("options")) c.degradation = parse_degradation_mix(degradation);
+  degradation.finish();
   apply_shapes(c.shapes, root.map("shapes"), path);
   root.finish();
 }

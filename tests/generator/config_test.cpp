@@ -65,6 +65,15 @@ TEST(GenerateConfig, UnknownKeyIsAnErrorNamingFileAndKey) {
   EXPECT_NE(message.find("camera.widht"), std::string::npos) << message;
 }
 
+TEST(GenerateConfig, MisspelledTopLevelKeyListsEverySectionDegradationToo) {
+  TempDir dir;
+  const fs::path path = write_yaml(dir, "degredation:\n  fraction: 0.5\n");
+  GenerateConfig config;
+  const std::string message = error_of([&] { apply_config_file(config, path); });
+  EXPECT_NE(message.find("degredation: unknown key"), std::string::npos) << message;
+  EXPECT_NE(message.find(", degradation,"), std::string::npos) << message;
+}
+
 TEST(GenerateConfig, OutOfRangeValueNamesTheKey) {
   TempDir dir;
   GenerateConfig config;
