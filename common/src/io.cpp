@@ -7,6 +7,7 @@
 #include <unistd.h>
 #include <zlib.h>
 
+#include <cctype>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -82,6 +83,12 @@ std::vector<uint8_t> read_file(const fs::path& path) {
 std::string read_text(const fs::path& path) {
   const auto bytes = read_file(path);
   return std::string(bytes.begin(), bytes.end());
+}
+
+std::string lower_extension(const fs::path& path) {
+  std::string ext = path.extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ext;
 }
 
 void ensure_writable_dir(const fs::path& dir) {

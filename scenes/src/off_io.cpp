@@ -3,7 +3,6 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <cctype>
 #include <charconv>
 #include <cmath>
 
@@ -187,10 +186,7 @@ std::vector<ModelNetEntry> scan_modelnet_folder(const fs::path& root) {
       if (!fs::is_directory(dir, ec)) continue;
       has_split = true;
       for (const auto& file : list(dir)) {
-        std::string ext = file.path().extension().string();
-        std::transform(ext.begin(), ext.end(), ext.begin(),
-                       [](unsigned char c) { return char(std::tolower(c)); });
-        if (ext == ".off" && file.is_regular_file(ec))
+        if (lower_extension(file.path()) == ".off" && file.is_regular_file(ec))
           entries.push_back({class_dir.path().filename().string(), split, file.path()});
       }
     }

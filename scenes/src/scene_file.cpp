@@ -6,6 +6,7 @@
 
 #include "generators.hpp"
 #include "mapsim/common/config.hpp"
+#include "mapsim/common/io.hpp"
 #include "mapsim/common/labels.hpp"
 #include "mapsim/renderer/mesh_loader.hpp"
 #include "mapsim/scenes/grid_city.hpp"
@@ -25,7 +26,10 @@ constexpr struct {
     {"cad_model", generate_cad_model},
 };
 
-bool is_gltf(const fs::path& path) { return path.extension() == ".glb" || path.extension() == ".gltf"; }
+bool is_gltf(const fs::path& path) {
+  const std::string ext = lower_extension(path);
+  return ext == ".glb" || ext == ".gltf";
+}
 
 Vec3f read_vec3(ConfigMap& map, const std::string& key, const Vec3f& fallback) {
   std::array<double, 3> v{fallback.x(), fallback.y(), fallback.z()};
@@ -115,7 +119,7 @@ SceneGenerator find_scene_generator(const ConfigMap& section, const std::string&
 }
 
 Scene load_scene(const fs::path& path) {
-  const std::string ext = path.extension().string();
+  const std::string ext = lower_extension(path);
   Scene scene;
   if (ext != ".yaml" && ext != ".yml") {
     MeshLoadOptions options;

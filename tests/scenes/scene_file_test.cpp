@@ -72,6 +72,13 @@ TEST(SceneFile, UnknownTopLevelKeyNamesFileAndKey) {
   EXPECT_NE(message.find("s.yaml: lights: unknown key"), std::string::npos) << message;
 }
 
+TEST(SceneFile, UpperCaseYamlExtensionIsASceneFileNotAMesh) {
+  TempDir dir;
+  // Read as YAML, the unknown key is named; read as a mesh, assimp would refuse the file instead.
+  const auto message = load_error(write(dir, "S.YAML", "generate: [{type: grid_city}]\nlights: 3\n"));
+  EXPECT_NE(message.find("S.YAML: lights: unknown key"), std::string::npos) << message;
+}
+
 TEST(SceneFile, UnknownGeneratorKeyNamesItsPath) {
   TempDir dir;
   const auto message = load_error(write(dir, "s.yaml", "generate:\n  - {type: grid_city, blocks: 3}\n"));

@@ -17,6 +17,9 @@ void write_text_atomic(const fs::path& path, const std::string& text);
 std::vector<uint8_t> read_file(const fs::path& path);
 std::string read_text(const fs::path& path);
 
+// The file name's extension in lower case (".YAML" -> ".yaml"): formats are chosen by it, whatever the case.
+std::string lower_extension(const fs::path& path);
+
 // Creates `dir` (and parents) and checks that a file can be created in it; throws naming `dir`.
 void ensure_writable_dir(const fs::path& dir);
 // Checks, without creating anything, that `dir` is a writable folder or could be created as one.
