@@ -27,6 +27,7 @@ struct RenderFlags {
   bool no_shadows = false;
   bool normals = false;
   bool stats = false;
+  bool force = false;
 };
 
 Vec3d to_vec3(const std::vector<double>& v, const char* flag) {
@@ -51,7 +52,7 @@ void run_render(const RenderFlags& f) {
   }
   camera.world_from_camera =
       look_at(to_vec3(f.eye, "--eye"), to_vec3(f.look_at, "--look-at"), to_vec3(f.up, "--up"));
-  check_can_create_dir(f.out);
+  check_render_folder(f.out, f.force);
 
   const auto t0 = Clock::now();
   const Scene scene = f.scene.empty() ? default_scene() : load_scene(f.scene);
@@ -104,7 +105,7 @@ void add_render_command(CLI::App& app) {
       ->delimiter(',')
       ->required();
   cmd->add_option("--up", flags->up, "Up direction X,Y,Z (default +z)")->delimiter(',');
-  cmd->add_option("--out", flags->out, "Output folder")->required();
+  cmd->add_option("--out", flags->out, "Output folder: new or empty, or any with --force")->required();
   cmd->add_option("--threads", flags->threads, "Worker threads (0 = all cores)")
       ->capture_default_str()
       ->check(CLI::Range(0, 1024));
@@ -114,6 +115,8 @@ void add_render_command(CLI::App& app) {
   cmd->add_flag("--no-shadows", flags->no_shadows, "Turn off sun shadows");
   cmd->add_flag("--normals", flags->normals, "Also write normals.npy (world frame, H x W x 3 float32)");
   cmd->add_flag("--stats", flags->stats, "Print scene size and timings");
+  cmd->add_flag("--force", flags->force,
+                "Write into a non-empty folder beside its files (never over a file of a render)");
   cmd->callback([flags] { run_render(*flags); });
 }
 

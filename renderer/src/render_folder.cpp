@@ -62,7 +62,24 @@ double percentile(std::vector<float>& values, double fraction) {
   return values[k];
 }
 
+// Every name write_render_folder can write.
+constexpr const char* kRenderFiles[] = {"rgb.png",          "depth.npy",   "labels.png", "instances.png",
+                                        "labels_color.png", "normals.npy", "camera.json"};
+
 }  // namespace
+
+void check_render_folder(const fs::path& dir, bool force) {
+  check_can_create_dir(dir);
+  std::error_code ec;
+  if (!fs::exists(dir, ec) || (fs::is_directory(dir, ec) && fs::is_empty(dir, ec))) return;
+  if (!fs::is_directory(dir, ec)) throw_error("{}: exists and is not a folder", dir.string());
+  if (!force)
+    throw_error("{}: not empty; give a new or empty folder, or --force to write beside what is there",
+                dir.string());
+  for (const char* name : kRenderFiles)
+    if (fs::exists(dir / name, ec))
+      throw_error("{} exists (--force writes beside other files, never over one)", (dir / name).string());
+}
 
 void write_render_folder(const fs::path& dir, const Camera& camera, const RenderOutput& output) {
   ensure_writable_dir(dir);

@@ -237,6 +237,20 @@ const BadInput kCases[] = {
        return a;
      },
      {"{dir}/notes.txt"}},
+    {"RenderIntoANonEmptyFolder",
+     [](const fs::path& d) {
+       write(d / "out" / "thesis.tex", "precious");
+       return render_args(d, example(kCity));
+     },
+     {"{dir}/out", "not empty", "--force"}},
+    {"RenderForcedOverAPreviousRender",
+     [](const fs::path& d) {
+       write(d / "out" / "camera.json", "{}");
+       auto a = render_args(d, example(kCity));
+       a.push_back("--force");
+       return a;
+     },
+     {"{dir}/out/camera.json exists", "never over one"}},
     {"OutputInProc",
      [](const fs::path& d) {
        auto a = render_args(d, example(kCity));

@@ -46,6 +46,25 @@ TEST(RenderCli, UsageErrorsExitTwoAndRuntimeErrorsOne) {
   EXPECT_EQ(run_mapsim({"--version"}).exit_code, 0);
 }
 
+TEST(RenderCli, ANonEmptyFolderIsRefusedAndForceNeverWritesOverARender) {
+  TempDir dir;
+  ASSERT_EQ(run_mapsim(render_args(dir / "out")).exit_code, 0);
+  const std::string before = read_text(dir / "out" / "camera.json");
+  const auto again = run_mapsim(render_args(dir / "out"));
+  EXPECT_EQ(again.exit_code, 1);
+  EXPECT_NE(again.err.find("not empty"), std::string::npos) << again.err;
+  const auto forced = run_mapsim(render_args(dir / "out", {"--force"}));
+  EXPECT_EQ(forced.exit_code, 1);
+  EXPECT_NE(forced.err.find("rgb.png exists"), std::string::npos) << forced.err;
+  EXPECT_EQ(read_text(dir / "out" / "camera.json"), before);
+  // Beside other files: with --force only.
+  fs::create_directories(dir / "notes");
+  std::ofstream(dir / "notes" / "readme.txt") << "mine\n";
+  EXPECT_EQ(run_mapsim(render_args(dir / "notes")).exit_code, 1);
+  ASSERT_EQ(run_mapsim(render_args(dir / "notes", {"--force"})).exit_code, 0);
+  EXPECT_EQ(list_files(dir / "notes").size(), 7u);
+}
+
 TEST(RenderCli, NormalsFlagAddsNormalsNpy) {
   TempDir dir;
   const auto result = run_mapsim(render_args(dir / "out", {"--normals"}));

@@ -8,6 +8,10 @@
 
 namespace mapsim {
 
+// Throws mapsim::Error unless `dir` is new or empty, or with `force` holds none of the files that a render
+// folder can: one rule with generate and bench (a folder of other files only when told, never over one).
+void check_render_folder(const std::filesystem::path& dir, bool force);
+
 // Writes every file atomically; on failure removes what it wrote and throws mapsim::Error.
 void write_render_folder(const std::filesystem::path& dir, const Camera& camera, const RenderOutput& output);
 
