@@ -24,7 +24,8 @@ own_dropout: 0.5         # per agent and training step, the chance that the deco
 variant: paper           # paper: the paper's formulas; reference: the released code's, for the methods it has
 test_split: test         # the split the figures are of; val or train for a dataset without test frames (--test-split)
 # A case's own settings in place of the ones above, by case (srms, mrms, mrmps, shapes); a key left out
-# is the run's. Keys: input_size (a square input), iterations, output_stride, query_size, self_warmup.
+# is the run's. Keys: input_size (a square input), batch, iterations, output_stride, query_size,
+# self_warmup.
 cases:
   shapes:
     iterations: 6000     # its steps at its stride cost a third of a segmentation step

@@ -25,6 +25,7 @@ BenchConfig for_case(const BenchConfig& config, const DatasetIndex& index) {
   if (it == config.cases.end()) return c;
   const CaseSettings& s = it->second;
   if (s.input_size) c.input_width = c.input_height = *s.input_size;
+  if (s.batch) c.batch = *s.batch;
   if (s.iterations) c.iterations = *s.iterations;
   if (s.output_stride) c.output_stride = *s.output_stride;
   if (s.query_size) c.query_size = *s.query_size;
@@ -114,6 +115,7 @@ void apply_cases(BenchConfig& c, ConfigMap cases, const fs::path& path) {
     ConfigMap e = cases.map(info.name);
     CaseSettings& s = c.cases[info.name];
     get_optional(e, "input_size", s.input_size, 32, 4096);
+    get_optional(e, "batch", s.batch, 1, 1024);
     get_optional(e, "iterations", s.iterations, int64_t{1}, int64_t{100000000});
     get_optional(e, "output_stride", s.output_stride, 4, 32);
     if (s.output_stride)
@@ -220,6 +222,7 @@ std::string to_yaml(const BenchConfig& c) {
   for (const auto& [name, s] : c.cases) {
     out << YAML::Key << name << YAML::Value << YAML::BeginMap;
     if (s.input_size) out << YAML::Key << "input_size" << YAML::Value << *s.input_size;
+    if (s.batch) out << YAML::Key << "batch" << YAML::Value << *s.batch;
     if (s.iterations) out << YAML::Key << "iterations" << YAML::Value << *s.iterations;
     if (s.output_stride) out << YAML::Key << "output_stride" << YAML::Value << *s.output_stride;
     if (s.query_size) out << YAML::Key << "query_size" << YAML::Value << *s.query_size;

@@ -53,7 +53,7 @@ TEST(BenchConfig, CasesSectionGivesACaseItsOwnSettingsAndTheOthersTrainWithTheRu
   write_text_atomic(
       dir / "c.yaml",
       "input_width: 96\ninput_height: 48\niterations: 7\ncases:\n"
-      "  shapes: {input_size: 40, iterations: 9, output_stride: 16}\n  mrms: {iterations: 11}\n");
+      "  shapes: {input_size: 40, batch: 5, iterations: 9, output_stride: 16}\n  mrms: {iterations: 11}\n");
   BenchConfig c = preset_config("paper");
   EXPECT_EQ(for_case(c, index_of("shapes")).input_width, 224);
   EXPECT_EQ(for_case(c, index_of("mrmps")).input_width, 512);
@@ -65,6 +65,7 @@ TEST(BenchConfig, CasesSectionGivesACaseItsOwnSettingsAndTheOthersTrainWithTheRu
     EXPECT_EQ(segmentation.input_height, 48) << name;
     EXPECT_EQ(segmentation.iterations, std::string(name) == "mrms" ? 11 : 7) << name;
     EXPECT_EQ(segmentation.output_stride, 32) << name;
+    EXPECT_EQ(segmentation.batch, 2) << name;
   }
   EXPECT_EQ(for_case(c, index_of("srms")).query_size, 8);  // the paper's Q in SRMS, kept by every preset
   EXPECT_EQ(for_case(c, index_of("mrms")).query_size, 32);
@@ -73,6 +74,7 @@ TEST(BenchConfig, CasesSectionGivesACaseItsOwnSettingsAndTheOthersTrainWithTheRu
   EXPECT_EQ(shapes.input_height, 40);
   EXPECT_EQ(shapes.iterations, 9);
   EXPECT_EQ(shapes.output_stride, 16);
+  EXPECT_EQ(shapes.batch, 5);
 }
 
 TEST(BenchConfig, CasesSectionOfAFileKeepsThePresetsOtherKeysOfThatCase) {

@@ -17,6 +17,7 @@ namespace mapsim::bench {
 // A case's own settings in place of the run's (a config's `cases.<case>` section); unset: the run's.
 struct CaseSettings {
   std::optional<int> input_size;  // a square network input, pixels (3D shapes: its images' size)
+  std::optional<int> batch;       // frames per step
   std::optional<int64_t> iterations;
   std::optional<int> output_stride;  // where a whole object needs a coarser grid than a street
   std::optional<int64_t> query_size;
