@@ -26,10 +26,12 @@ GenerateConfig ci_preset() {
   c.step_hz = 10;
   c.capture_every = 20;
   c.max_frames_per_edge = 3;
-  // shapes: 6 classes x 3 models (2 train, 1 test) at 64 x 64, a few trials per split.
+  // shapes: 6 classes x 3 models (2 train, 1 test) at 64 x 64, a few trials per split; too few models
+  // to hold some out for validation.
   c.shapes.classes = {"airplane", "bed", "car", "chair", "guitar", "lamp"};
   c.shapes.models_per_class = 3;
   c.shapes.test_fraction = 1.0 / 3;
+  c.shapes.val_fraction = 0;
   c.shapes.size = 64;
   c.shapes.train_trials = 6;
   c.shapes.val_trials = c.shapes.test_trials = 3;
@@ -42,14 +44,15 @@ GenerateConfig cpu_preset() {
   GenerateConfig c;
   c.width = c.height = 128;
   c.capture_every = 60;
-  // shapes: every class, 10 models each (8 train, 2 test) at 64 x 64: a CPU benchmark trains on it in
-  // minutes. 2,000 train trials, so that the benchmark's 4,000 steps of 2 see most trials about 4 times: on
-  // 400, CatAll fits the training trials without generalising
-  // (docs/results/notes/2026-12-18-resnet18-cpu-grids.md).
-  c.shapes.models_per_class = 10;
+  // shapes: every class, 12 models each (8 train, 2 val, 2 test) at 64 x 64: a CPU benchmark trains on
+  // it in minutes. 2,000 train trials: on 400, CatAll fits the training trials without generalising
+  // (docs/results/notes/2026-12-18-resnet18-cpu-grids.md). 300 val and test trials: on 100 a degraded
+  // accuracy is a draw of about 300 views, +-2.8 points (docs/results/notes/2026-12-20-shapes-validation.md).
+  c.shapes.models_per_class = 12;
+  c.shapes.val_fraction = 0.2;
   c.shapes.size = 64;
   c.shapes.train_trials = 2000;
-  c.shapes.val_trials = c.shapes.test_trials = 100;
+  c.shapes.val_trials = c.shapes.test_trials = 300;
   return c;
 }
 
@@ -178,6 +181,7 @@ void apply_shapes(ShapesConfig& s, ConfigMap shapes, const std::filesystem::path
   }
   shapes.get("models_per_class", s.models_per_class, 1, 100000);
   shapes.get("test_fraction", s.test_fraction, 0.0, 1.0);
+  shapes.get("val_fraction", s.val_fraction, 0.0, 0.9);
   shapes.get("views", s.views, 3, 360);
   shapes.get("elevation_deg", s.elevation_deg, -89.0, 89.0);
   shapes.get("size", s.size, 8, 8192);
@@ -267,6 +271,7 @@ nlohmann::json config_to_json(const GenerateConfig& c) {
         {"classes", c.shapes.classes},
         {"models_per_class", c.shapes.models_per_class},
         {"test_fraction", c.shapes.test_fraction},
+        {"val_fraction", c.shapes.val_fraction},
         {"views", c.shapes.views},
         {"elevation_deg", c.shapes.elevation_deg},
         {"size", c.shapes.size},

@@ -45,7 +45,7 @@ uint64_t agent_stream(int agent) { return static_cast<uint64_t>(agent) + 1; }
 struct ShapeModel {
   std::string name;   // "<class>_<nnnn>" (the CAD library, as `mapsim shapes` names it) or the file's stem
   int class_id = 0;   // ModelNet40's
-  std::string split;  // "train" or "test"
+  std::string split;  // "train", "val" (held out of the train models) or "test"
   fs::path file;      // the .off file; empty for the CAD library
   int instance = 0;   // the CAD library's instance
 };
@@ -125,10 +125,28 @@ std::vector<ShapeModel> folder_models(const ShapesConfig& s, const std::vector<i
   return models;
 }
 
-// A split's models by class (classes without a model left out); val trials draw from the train models,
-// as ModelNet40 has no val split.
+// ModelNet40 has no val split: the last round(val_fraction * n) of each class's n train models (by name,
+// as both sources order them) become val models.
+void hold_out_val_models(std::vector<ShapeModel>& models, double val_fraction) {
+  std::map<int, std::vector<ShapeModel*>> train;
+  for (ShapeModel& m : models)
+    if (m.split == "train") train[m.class_id].push_back(&m);
+  for (auto& [id, members] : train) {
+    const auto n = static_cast<size_t>(std::lround(val_fraction * static_cast<double>(members.size())));
+    for (size_t i = members.size() - n; i < members.size(); ++i) members[i]->split = "val";
+  }
+}
+
+// The models a split's trials draw from: its own, or for val without held-out models the train models.
+std::string models_of(const std::vector<ShapeModel>& models, const std::string& split) {
+  const bool held_out =
+      std::any_of(models.begin(), models.end(), [](const ShapeModel& m) { return m.split == "val"; });
+  return split == "val" && !held_out ? "train" : split;
+}
+
+// A split's models by class (classes without a model left out).
 std::vector<std::vector<size_t>> split_pool(const std::vector<ShapeModel>& models, const std::string& split) {
-  const std::string from = split == "test" ? "test" : "train";
+  const std::string from = models_of(models, split);
   std::map<int, std::vector<size_t>> by_class;
   for (size_t i = 0; i < models.size(); ++i)
     if (models[i].split == from) by_class[models[i].class_id].push_back(i);
@@ -350,7 +368,7 @@ nlohmann::json make_meta(const GenerateConfig& c, const std::vector<ShapeModel>&
   for (const Pose& pose : rig) poses.push_back(rows(pose.matrix()));
   nlohmann::json splits = nlohmann::json::object();
   for (size_t i = 0; i < kSplits.size(); ++i) {
-    const std::string from = i == 2 ? "test" : "train";
+    const std::string from = models_of(models, kSplits[i]);
     splits[kSplits[i]] = {{"trials", trials[i]},
                           {"models_from", from},
                           {"models", std::count_if(models.begin(), models.end(),
@@ -434,9 +452,9 @@ Pools trial_pools(const std::vector<ShapeModel>& models, const std::array<int, 3
     if (trials[i] > 0 && pools[i].size() < kTriplets)
       throw_error(
           "shapes.{}_trials: {} trials, but the {} models cover {} class(es) and a trial needs {} (select "
-          "more "
-          "classes, or give every split models: shapes.models_per_class, shapes.test_fraction)",
-          kSplits[i], trials[i], i == 2 ? "test" : "train", pools[i].size(), kTriplets);
+          "more classes, or give every split models: shapes.models_per_class, shapes.test_fraction, "
+          "shapes.val_fraction)",
+          kSplits[i], trials[i], models_of(models, kSplits[i]), pools[i].size(), kTriplets);
   }
   return pools;
 }
@@ -472,8 +490,9 @@ GenerateSummary generate_shapes_dataset(const GenerateConfig& config, const Gene
   if (s.views < kViewsPerTriplet)
     throw_error("shapes.views: {}, a triplet needs {} distinct views", s.views, kViewsPerTriplet);
   const std::vector<int> classes = selected_classes(s);
-  const std::vector<ShapeModel> models =
+  std::vector<ShapeModel> models =
       s.source == "cad" ? cad_models(config, classes) : folder_models(s, classes);
+  hold_out_val_models(models, s.val_fraction);
   const std::array<int, 3> trials = {s.train_trials, s.val_trials, s.test_trials};
   Pools pools = trial_pools(models, trials);
   Intrinsics intrinsics = Intrinsics::from_hfov(s.size, s.size, s.hfov_deg);

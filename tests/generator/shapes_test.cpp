@@ -280,6 +280,21 @@ TEST(ShapesSource, ModelNetFolderOfTheCadLibraryGivesTheSameViewsAndTrials) {
   EXPECT_EQ(read_text(dir / "cad" / "frames.jsonl"), read_text(dir / "folder" / "frames.jsonl"));
 }
 
+TEST(ShapesSplits, ValFractionHoldsTrainModelsOutForTheValTrialsAlone) {
+  TempDir dir;
+  std::ofstream(dir / "val.yaml") << "shapes:\n  val_fraction: 0.5\n";  // of 2 train models a class, 1
+  generate_ci(dir / "out", 0, std::nullopt, dir / "val.yaml");
+  const nlohmann::json meta = test::read_json(dir / "out" / "meta.json");
+  std::map<std::string, int> models_per_split;
+  for (const auto& model : meta["models"]) ++models_per_split[model["split"].get<std::string>()];
+  EXPECT_EQ(models_per_split, (std::map<std::string, int>{{"test", 6}, {"train", 6}, {"val", 6}}));
+  EXPECT_EQ(meta["splits"]["val"]["models_from"], "val");
+  EXPECT_EQ(meta["splits"]["val"]["models"], 6);
+  for (const auto& trial : test::read_frames(dir / "out"))
+    for (const auto& agent : trial["agents"])
+      EXPECT_EQ(meta["models"][agent["model"].get<size_t>()]["split"], trial["split"]) << trial.dump();
+}
+
 TEST(ShapesConfig, ExampleConfigWritesItsSmallDataset) {
   TempDir dir;
   test::generate(dir / "example",

@@ -28,11 +28,15 @@ struct ShapesConfig {
   std::vector<std::string> classes;  // empty: all 40
   int models_per_class = 100;        // cad source: models made per class (train + test), as the paper's
   double test_fraction = 0.2;        // cad source: the last models of a class are test
-  int views = 12;                    // cameras every 360/views degrees around the up axis
+  // The last round(val_fraction * n) of a class's n train models are val models: validation (the best
+  // checkpoint, the convergence check) then scores models that training never saw. 0: val trials draw
+  // from the train models.
+  double val_fraction = 0.1;
+  int views = 12;  // cameras every 360/views degrees around the up axis
   double elevation_deg = 30;
   int size = 224;        // square images
   double hfov_deg = 50;  // wide enough for the unit sphere at the rig's distance
-  int train_trials = 8000, val_trials = 1000, test_trials = 2000;  // val trials draw from the train models
+  int train_trials = 8000, val_trials = 1000, test_trials = 2000;
 };
 
 struct GenerateConfig {
