@@ -131,13 +131,13 @@ done
 
 # 2. The grid: name|weight|case|methods|config keys, one run per case and method, then the sweep points.
 # A weight is the seconds the method trained in the cpu grid on one core (its results.json's
-# train_seconds; MRMS's twice its 4,000-step seconds, now that it trains 8,000): only their ratios
-# matter, for the deal. A method without one (a new one) weighs its case's most.
+# train_seconds; MRMS's twice its 4,000-step seconds, now that it trains 8,000; 3D shapes' three times
+# their 6,000 steps of 2 frames, now that they train 4,500 of 8): only their ratios matter, for the deal. A method without one (a new one) weighs its case's most.
 declare -A seconds=(
   [srms]="allnorm=269 auxattend=309 catall=284 commnet=312 nocom=256 randcom=244 tarmac=246 vain=296 when2com=331 when2com_no_hcom=341 who2com=336"
   [mrms]="allnorm=626 auxattend=776 catall=801 commnet=778 nocom=674 randcom=687 tarmac=669 vain=666 when2com=917 when2com_no_hcom=1034 who2com=1063"
   [mrmps]="allnorm=278 auxattend=314 catall=304 commnet=349 nocom=277 randcom=282 tarmac=276 vain=315 when2com=454 when2com_no_hcom=429 who2com=383"
-  [shapes]="allnorm=108 auxattend=119 catall=126 commnet=123 mvcnn=117 nocom=101 randcom=108 tarmac=117 vain=116 when2com=190 when2com_no_hcom=164 who2com=181"
+  [shapes]="allnorm=324 auxattend=357 catall=378 commnet=369 mvcnn=351 nocom=303 randcom=324 tarmac=351 vain=348 when2com=570 when2com_no_hcom=492 who2com=543"
 )
 resolved=$("$mapsim" bench --preset "$preset" --print-config)
 # The preset's own seed first, so that --seeds 1 is the grid of one seed as before.
@@ -176,9 +176,11 @@ done
 # the key-size sweep at Q = 32 (its K = 16 point is the other's). The point of the preset's own Q and
 # K is the shapes table's When2com run (shapes-when2com-s<seed>), so it is not trained again (the
 # report takes it from there). Paper variant only, When2com only.
-# At the cpu preset the sweep points train half the table's steps, so that a seed of the whole grid
-# fits an hour on 2 cores (docs/results/notes/2026-12-18-convnet-cpu-preset.md); the preset's point is
-# then a sweep run of its own.
+# At the cpu preset the sweep points train two thirds of the table's steps at the run's batch (the
+# table's 3D shapes train 4,500 steps of 8 frames, a sweep point 3,000 of 2), so that a seed of the
+# whole grid stays near an hour on 2 cores
+# (docs/results/notes/2026-12-18-convnet-cpu-preset.md, 2026-12-20-shapes-validation.md); the preset's
+# point is then a sweep run of its own.
 preset_point=q$(sed -n 's/^query_size: //p' <<< "$resolved")-k$(sed -n 's/^key_size: //p' <<< "$resolved")
 sweep_keys=
 sweep_weight=190  # the shapes table's When2com's: the same steps
@@ -186,7 +188,7 @@ if [ "$preset" = cpu ]; then
   sweep_weight=80
   shapes_steps=$(awk '/^  shapes:/ { in_shapes = 1; next } /^  [a-z]/ { in_shapes = 0 }
     in_shapes && $1 == "iterations:" { print $2 }' <<< "$resolved")
-  sweep_keys="cases:\n  shapes:\n    iterations: $((shapes_steps / 2))\n"
+  sweep_keys="cases:\n  shapes:\n    iterations: $((shapes_steps * 2 / 3))\n    batch: $(sed -n 's/^batch: //p' <<< "$resolved")\n"
   preset_point=
 fi
 sweep=(q1-k16 q128-k16 q32-k16 q32-k1024 q8-k16 q32-k64 q2-k16 q32-k256 q64-k16 q4-k16 q16-k16)

@@ -28,7 +28,8 @@ test_split: test         # the split the figures are of; val or train for a data
 # self_warmup.
 cases:
   shapes:
-    iterations: 6000     # its steps at its stride cost a third of a segmentation step
+    batch: 8             # 72 views a step: at 18 the held-out validation still rose
+    iterations: 4500
     output_stride: 16    # a 4 x 4 grid: at 16 x 16 the degraded views lost their object
   srms:
     query_size: 8        # the paper's Q in SRMS (every preset's)

@@ -66,8 +66,11 @@ BenchConfig preset_config(const std::string& name) {
     c.own_dropout = 0.5;
     c.cases["srms"].self_warmup = 0.5;
     c.cases["shapes"].output_stride = 16;  // a 4 x 4 grid: at 16 x 16 the degraded views lost their object
-    c.cases["shapes"].iterations = 6000;   // steps at that stride cost a third of a segmentation step
-  } else if (name == "paper") {            // SPEC section 9
+    // 72 views a step: at 18 the held-out validation still rose through the last quarter, and batch 8
+    // scored 6 to 8 points higher (docs/results/notes/2026-12-20-shapes-validation.md).
+    c.cases["shapes"].batch = 8;
+    c.cases["shapes"].iterations = 4500;
+  } else if (name == "paper") {  // SPEC section 9
     c.input_width = c.input_height = 512;
     c.cases["shapes"].input_size = 224;  // the paper dataset's own
     c.width = 1.0;

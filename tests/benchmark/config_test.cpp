@@ -85,6 +85,8 @@ TEST(BenchConfig, CasesSectionOfAFileKeepsThePresetsOtherKeysOfThatCase) {
   const BenchConfig shapes = for_case(c, index_of("shapes"));
   EXPECT_EQ(shapes.iterations, 3000);
   EXPECT_EQ(shapes.output_stride, 16);
+  EXPECT_EQ(shapes.batch, 8);
+  EXPECT_EQ(for_case(c, index_of("mrms")).batch, 2);
   EXPECT_EQ(c.cases.at("srms").self_warmup, 0.5);
   // What the run writes reads back to the same settings.
   write_text_atomic(dir / "resolved.yaml", to_yaml(c));
