@@ -32,6 +32,7 @@ find_package(CLI11 REQUIRED)
 find_package(MPI REQUIRED COMPONENTS CXX)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)  # TGA and other textures OpenCV does not read
 if(MAPSIM_WITH_BENCHMARK)
   # Debian's CPU LibTorch, or a CUDA one given by CMAKE_PREFIX_PATH (docs/benchmark.md).
   find_package(Torch REQUIRED)

@@ -6,13 +6,16 @@
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 #include <fmt/format.h>
+#include <stb_image.h>
 
 #include <algorithm>
 #include <assimp/Importer.hpp>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <memory>
 #include <opencv2/core.hpp>
@@ -22,6 +25,7 @@
 #include <utility>
 
 #include "mapsim/common/error.hpp"
+#include "mapsim/common/io.hpp"
 
 namespace mapsim {
 
@@ -119,14 +123,27 @@ Image<Rgb8> from_bgr(const cv::Mat& bgr) {
   return image;
 }
 
+// An image file's bytes in any format OpenCV reads, or else stb_image (TGA, PSD, GIF, HDR, PIC: TGA is
+// what Collada and OBJ models often name).
+std::optional<Image<Rgb8>> decode_image(const uint8_t* bytes, size_t size) {
+  if (size == 0 || size > static_cast<size_t>(std::numeric_limits<int>::max())) return std::nullopt;
+  const cv::Mat bgr = cv::imdecode(cv::Mat(1, static_cast<int>(size), CV_8UC1, const_cast<uint8_t*>(bytes)),
+                                   cv::IMREAD_COLOR);
+  if (!bgr.empty()) return from_bgr(bgr);
+  int width = 0, height = 0, channels = 0;
+  std::unique_ptr<stbi_uc, void (*)(void*)> rgb(
+      stbi_load_from_memory(bytes, static_cast<int>(size), &width, &height, &channels, 3), stbi_image_free);
+  if (!rgb || width <= 0 || height <= 0) return std::nullopt;
+  static_assert(sizeof(Rgb8) == 3, "stb_image's rows are tightly packed RGB");
+  Image<Rgb8> image(width, height);
+  std::memcpy(image.data(), rgb.get(), image.size() * sizeof(Rgb8));
+  return image;
+}
+
 std::optional<Image<Rgb8>> decode_embedded(const aiTexture& texture) {
-  if (texture.mHeight == 0) {
-    // Compressed (PNG, JPEG, ...): mWidth is the byte count.
-    const cv::Mat bytes(1, static_cast<int>(texture.mWidth), CV_8UC1, texture.pcData);
-    const cv::Mat bgr = cv::imdecode(bytes, cv::IMREAD_COLOR);
-    if (bgr.empty()) return std::nullopt;
-    return from_bgr(bgr);
-  }
+  // Compressed (PNG, JPEG, ...): mWidth is the byte count.
+  if (texture.mHeight == 0)
+    return decode_image(reinterpret_cast<const uint8_t*>(texture.pcData), texture.mWidth);
   Image<Rgb8> image(static_cast<int>(texture.mWidth), static_cast<int>(texture.mHeight));
   for (size_t i = 0; i < image.size(); ++i) {
     const aiTexel& t = texture.pcData[i];
@@ -212,14 +229,15 @@ class MaterialTable {
       if (path.starts_with('*')) return std::nullopt;  // an embedded reference whose texture is absent
       std::string portable = path;
       std::replace(portable.begin(), portable.end(), '\\', '/');  // files written on Windows
-      // Absolute paths stay absolute; checked first because imread prints its own warning when missing.
+      // Absolute paths stay absolute.
       const fs::path file = find_ignoring_case(mesh_path_.parent_path() / fs::path(portable));
       if (file.empty()) return std::nullopt;
-      const cv::Mat bgr = cv::imread(file.string(), cv::IMREAD_COLOR);
-      if (bgr.empty()) return std::nullopt;
-      return from_bgr(bgr);
+      const std::vector<uint8_t> bytes = read_file(file);
+      return decode_image(bytes.data(), bytes.size());
     } catch (const cv::Exception&) {
       return std::nullopt;  // a corrupt image: the same as a missing one
+    } catch (const Error&) {
+      return std::nullopt;  // an unreadable file: the same
     }
   }
 

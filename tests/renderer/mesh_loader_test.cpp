@@ -538,6 +538,40 @@ TEST(MeshLoader, DiffuseTextureIsReadInRgbOrderWithUvsAsGiven) {
   }
 }
 
+// OpenCV reads no TGA; Collada and OBJ models often name one (assimp-testmodels' duck.dae: duckCM.tga).
+TEST(MeshLoader, TgaTextureIsRead) {
+  TempDir dir;
+  // Uncompressed true-colour, 2 x 1, top-left origin, BGR: red then green.
+  std::string tga(18, '\0');
+  tga[2] = 2;
+  tga[12] = 2;
+  tga[14] = 1;
+  tga[16] = 24;
+  tga[17] = 0x20;
+  write_file(dir / "rg.tga", tga + std::string("\x00\x00\xff\x00\xff\x00", 6));
+  write_file(dir / "m.mtl", "newmtl tex\nmap_Kd rg.tga\n");
+  write_file(dir / "t.obj", "mtllib m.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nusemtl tex\nf 1/1 2/1 3/1\n");
+  const Scene scene = load(dir / "t.obj");
+  const auto& texture = scene.materials[scene.meshes.at(0).material].texture;
+  ASSERT_NE(texture, nullptr);
+  ASSERT_EQ(texture->width(), 2);
+  EXPECT_EQ((*texture)(0, 0), (Rgb8{255, 0, 0}));
+  EXPECT_EQ((*texture)(1, 0), (Rgb8{0, 255, 0}));
+}
+
+TEST(MeshLoader, ColladaDuckFindsItsTgaTexture) {
+  if (!fs::is_directory(kTestModels))
+    GTEST_SKIP() << kTestModels << " is absent (apt-get install assimp-testmodels)";
+  testing::internal::CaptureStderr();
+  const Scene scene = load(kTestModels / "Collada" / "duck.dae");
+  const std::string err = testing::internal::GetCapturedStderr();
+  EXPECT_EQ(err.find("missing or unreadable"), std::string::npos) << err;
+  ASSERT_FALSE(scene.meshes.empty());
+  const auto& texture = scene.materials[scene.meshes[0].material].texture;
+  ASSERT_NE(texture, nullptr);
+  EXPECT_GT(texture->width(), 1);
+}
+
 TEST(MeshLoader, MaterialsNamingOneTextureShareTheImage) {
   TempDir dir;
   write_red_green_ppm(dir / "rg.ppm");
