@@ -9,7 +9,9 @@
 #include <stb_image.h>
 
 #include <algorithm>
+#include <assimp/DefaultLogger.hpp>
 #include <assimp/Importer.hpp>
+#include <assimp/LogStream.hpp>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
@@ -18,6 +20,7 @@
 #include <limits>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <optional>
@@ -273,6 +276,39 @@ uint8_t class_of(const MeshLoadOptions& options, const std::string& node, const 
   return labelled_class >= 0 ? static_cast<uint8_t>(labelled_class) : options.default_class;
 }
 
+// The first index or size error assimp logs. Some of its readers log malformed input and go on (the OFF
+// reader clamps a face's out-of-range vertex index to the last vertex), so such an import fails; its
+// other logged errors are recoveries that misplace no geometry (a missing OBJ material, an FBX layer).
+class FirstAssimpIndexError : public Assimp::LogStream {
+ public:
+  void write(const char* message) override {
+    std::string_view text(message);
+    if (!first_.empty() || (text.find("out of range") == std::string_view::npos &&
+                            text.find("out of bounds") == std::string_view::npos))
+      return;
+    // "Error, T0: <message>\n": the message alone.
+    if (const size_t colon = text.find(": "); text.starts_with("Error") && colon != std::string_view::npos)
+      text.remove_prefix(colon + 2);
+    while (!text.empty() && (text.back() == '\n' || text.back() == '\r')) text.remove_suffix(1);
+    first_ = text;
+  }
+  std::string first_;
+};
+
+// `importer.ReadFile` with assimp's logged index errors caught; assimp's logger is one global, hence the
+// lock.
+const aiScene* read_logging_errors(Assimp::Importer& importer, const std::string& file, std::string& error) {
+  static std::mutex logger;
+  const std::lock_guard lock(logger);
+  Assimp::DefaultLogger::create(nullptr, Assimp::Logger::NORMAL, 0);
+  auto* errors = new FirstAssimpIndexError;  // owned by the logger, deleted by kill()
+  Assimp::DefaultLogger::get()->attachStream(errors, Assimp::Logger::Err);
+  const aiScene* ai_scene = importer.ReadFile(file, aiProcess_ValidateDataStructure);
+  error = errors->first_;
+  Assimp::DefaultLogger::kill();
+  return ai_scene;
+}
+
 // Reads `path` with assimp after MAPSim's own checks, and post-processes it once those of the raw data
 // passed; throws naming the file.
 const aiScene* import_checked(Assimp::Importer& importer, const fs::path& path, const std::string& file) {
@@ -284,8 +320,10 @@ const aiScene* import_checked(Assimp::Importer& importer, const fs::path& path, 
 
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
   // Read and validate (face indices in range, no empty meshes, ...); post-processing waits for our checks.
-  const aiScene* ai_scene = importer.ReadFile(file, aiProcess_ValidateDataStructure);
+  std::string logged;
+  const aiScene* ai_scene = read_logging_errors(importer, file, logged);
   if (!ai_scene) throw_error("{}: assimp cannot read it: {}", file, importer.GetErrorString());
+  if (!logged.empty()) throw_error("{}: malformed: {}", file, logged);
   reject_bad_geometry(*ai_scene, file);
   if (!has_surfaces(*ai_scene))
     throw_error("{}: no triangle meshes (only points, lines, cameras or lights)", file);

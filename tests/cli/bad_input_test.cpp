@@ -206,6 +206,9 @@ const BadInput kCases[] = {
        return scene_args(d, "cut.off", "OFF\n4 2 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 1 2\n");
      },
      {"{dir}/cut.off"}},
+    {"OffFaceNamesAVertexThatDoesNotExist",
+     [](const fs::path& d) { return scene_args(d, "bad.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n"); },
+     {"{dir}/bad.off", "out of range"}},
     {"MeshGivenAsTheSceneMissing",
      [](const fs::path& d) { return render_args(d, (d / "nothing.obj").string()); },
      {"{dir}/nothing.obj"}},
