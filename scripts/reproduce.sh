@@ -132,7 +132,8 @@ done
 # 2. The grid: name|weight|case|methods|config keys, one run per case and method, then the sweep points.
 # A weight is the seconds the method trained in the cpu grid on one core (its results.json's
 # train_seconds; MRMS's twice its 4,000-step seconds, now that it trains 8,000; 3D shapes' three times
-# their 6,000 steps of 2 frames, now that they train 4,500 of 8): only their ratios matter, for the deal. A method without one (a new one) weighs its case's most.
+# their 6,000 steps of 2 frames, now that they train 4,500 of 8): only their ratios matter, for the
+# deal. A method without one (a new one) weighs its case's most.
 declare -A seconds=(
   [srms]="allnorm=269 auxattend=309 catall=284 commnet=312 nocom=256 randcom=244 tarmac=246 vain=296 when2com=331 when2com_no_hcom=341 who2com=336"
   [mrms]="allnorm=626 auxattend=776 catall=801 commnet=778 nocom=674 randcom=687 tarmac=669 vain=666 when2com=917 when2com_no_hcom=1034 who2com=1063"

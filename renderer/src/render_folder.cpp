@@ -69,10 +69,9 @@ constexpr const char* kRenderFiles[] = {"rgb.png",          "depth.npy",   "labe
 }  // namespace
 
 void check_render_folder(const fs::path& dir, bool force) {
-  check_can_create_dir(dir);
+  check_can_create_dir(dir);  // throws unless `dir` is a folder or could be made one
   std::error_code ec;
-  if (!fs::exists(dir, ec) || (fs::is_directory(dir, ec) && fs::is_empty(dir, ec))) return;
-  if (!fs::is_directory(dir, ec)) throw_error("{}: exists and is not a folder", dir.string());
+  if (!fs::exists(dir, ec) || fs::is_empty(dir, ec)) return;
   if (!force)
     throw_error("{}: not empty; give a new or empty folder, or --force to write beside what is there",
                 dir.string());
