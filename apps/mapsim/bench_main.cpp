@@ -1,13 +1,13 @@
-// mapsim bench: train and evaluate When2com and the baselines on a dataset (SPEC sections 9-12,
-// docs/benchmark.md).
+// mapsim-bench, which `mapsim bench` runs: train and evaluate When2com and the baselines on a dataset
+// (SPEC sections 9-12, docs/benchmark.md). The one executable that links Torch.
 #include <cstdio>
 #include <memory>
-#include <optional>
 
 #include "commands.hpp"
 #include "mapsim/benchmark/bench.hpp"
 #include "mapsim/common/error.hpp"
 #include "mapsim/common/io.hpp"
+#include "run_cli.hpp"
 
 namespace mapsim::cli {
 
@@ -53,14 +53,7 @@ void run_bench(BenchFlags& f) {
   std::printf("results in %s\n", f.out.c_str());
 }
 
-}  // namespace
-
-void add_bench_command(CLI::App& app) {
-  auto flags = std::make_shared<BenchFlags>();
-  CLI::App* cmd = app.add_subcommand(
-      "bench",
-      "Train and evaluate When2com and the baselines on a dataset; writes config.yaml, log.txt, "
-      "checkpoints and results.json/.csv/.md into RUNDIR; --resume continues a killed run");
+void add_bench_options(CLI::App* cmd, const std::shared_ptr<BenchFlags>& flags) {
   cmd->add_option("--data", flags->data, "Dataset folder (meta.json + frames.jsonl, or AirSim-MAP roots)");
   cmd->add_option("--split", flags->options.split, "The dataset's case: srms, mrms, mrmps or shapes");
   cmd->add_option(
@@ -100,4 +93,13 @@ void add_bench_command(CLI::App& app) {
   cmd->callback([flags] { run_bench(*flags); });
 }
 
+}  // namespace
+
 }  // namespace mapsim::cli
+
+int main(int argc, char** argv) {
+  CLI::App app{std::string(mapsim::cli::kBenchDescription), "mapsim bench"};
+  auto flags = std::make_shared<mapsim::cli::BenchFlags>();
+  mapsim::cli::add_bench_options(&app, flags);
+  return mapsim::cli::run_cli(app, argc, argv);
+}
