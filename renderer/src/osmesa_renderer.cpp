@@ -2,11 +2,6 @@
 // OpenGL (llvmpipe) only decides visibility: it writes the id of the nearest triangle at each pixel
 // centre. Depth, normals and colours are then computed on the CPU in double from that triangle's plane
 // and the pixel's ray, built from K and world_from_camera here, so no code is shared with Embree.
-#define GL_GLEXT_PROTOTYPES
-#include <GL/gl.h>
-#include <GL/glext.h>
-#include <GL/osmesa.h>
-
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -17,6 +12,7 @@
 
 #include "mapsim/common/error.hpp"
 #include "mapsim/common/labels.hpp"
+#include "osmesa_api.hpp"
 #include "registry.hpp"
 #include "shading.hpp"
 
@@ -56,22 +52,22 @@ Mat4d clip_from_camera(const Intrinsics& k) {
   return m;
 }
 
-GLuint compile_shader(GLenum type, const char* source) {
-  const GLuint shader = glCreateShader(type);
-  glShaderSource(shader, 1, &source, nullptr);
-  glCompileShader(shader);
+GLuint compile_shader(const osmesa::Api& gl, GLenum type, const char* source) {
+  const GLuint shader = gl.glCreateShader(type);
+  gl.glShaderSource(shader, 1, &source, nullptr);
+  gl.glCompileShader(shader);
   GLint ok = GL_FALSE;
-  glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+  gl.glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
   if (!ok) {
     std::array<char, 2048> log{};
-    glGetShaderInfoLog(shader, static_cast<GLsizei>(log.size()), nullptr, log.data());
+    gl.glGetShaderInfoLog(shader, static_cast<GLsizei>(log.size()), nullptr, log.data());
     throw_error("osmesa: compiling a shader failed: {}", log.data());
   }
   return shader;
 }
 
-void throw_on_gl_error(const char* what) {
-  if (const GLenum error = glGetError(); error != GL_NO_ERROR)
+void throw_on_gl_error(const osmesa::Api& gl, const char* what) {
+  if (const GLenum error = gl.glGetError(); error != GL_NO_ERROR)
     throw_error("osmesa: {} failed (OpenGL error 0x{:x})", what, static_cast<unsigned>(error));
 }
 
@@ -90,20 +86,20 @@ class OsmesaRenderer final : public Renderer {
         {OSMESA_FORMAT, OSMESA_RGBA},          {OSMESA_DEPTH_BITS, 0},
         {OSMESA_PROFILE, OSMESA_CORE_PROFILE}, {OSMESA_CONTEXT_MAJOR_VERSION, 4},
         {OSMESA_CONTEXT_MINOR_VERSION, 5},     {0, 0}};  // OSMesa reads key, value pairs up to a 0 key
-    context_ = OSMesaCreateContextAttribs(&attributes[0][0], nullptr);
+    context_ = gl_.OSMesaCreateContextAttribs(&attributes[0][0], nullptr);
     if (!context_)
       throw_error("osmesa: cannot create an OpenGL 4.5 core context (Mesa's llvmpipe is needed)");
     try {
       const CurrentContext current(*this);
       upload();
     } catch (...) {
-      OSMesaDestroyContext(context_);
+      gl_.OSMesaDestroyContext(context_);
       throw;
     }
   }
 
   // Destroying the context frees every GL object made in it.
-  ~OsmesaRenderer() override { OSMesaDestroyContext(context_); }
+  ~OsmesaRenderer() override { gl_.OSMesaDestroyContext(context_); }
 
   OsmesaRenderer(const OsmesaRenderer&) = delete;
   OsmesaRenderer& operator=(const OsmesaRenderer&) = delete;
@@ -117,15 +113,16 @@ class OsmesaRenderer final : public Renderer {
   // Makes the context current on the calling thread for one scope; one thread at a time.
   class CurrentContext {
    public:
-    explicit CurrentContext(const OsmesaRenderer& renderer) : lock_(renderer.mutex_) {
-      if (!OSMesaMakeCurrent(renderer.context_, renderer.window_.data(), GL_UNSIGNED_BYTE, 1, 1))
+    explicit CurrentContext(const OsmesaRenderer& renderer) : gl_(renderer.gl_), lock_(renderer.mutex_) {
+      if (!gl_.OSMesaMakeCurrent(renderer.context_, renderer.window_.data(), GL_UNSIGNED_BYTE, 1, 1))
         throw_error("osmesa: cannot make the context current");
     }
-    ~CurrentContext() { OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0); }
+    ~CurrentContext() { gl_.OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0); }
     CurrentContext(const CurrentContext&) = delete;
     CurrentContext& operator=(const CurrentContext&) = delete;
 
    private:
+    const osmesa::Api& gl_;
     std::lock_guard<std::mutex> lock_;
   };
 
@@ -150,61 +147,59 @@ class OsmesaRenderer final : public Renderer {
   }
 
   void upload() {
-    const GLuint vertex_shader = compile_shader(GL_VERTEX_SHADER, kVertexShader);
-    const GLuint fragment_shader = compile_shader(GL_FRAGMENT_SHADER, kFragmentShader);
-    program_ = glCreateProgram();
-    glAttachShader(program_, vertex_shader);
-    glAttachShader(program_, fragment_shader);
-    glLinkProgram(program_);
+    const GLuint vertex_shader = compile_shader(gl_, GL_VERTEX_SHADER, kVertexShader);
+    const GLuint fragment_shader = compile_shader(gl_, GL_FRAGMENT_SHADER, kFragmentShader);
+    program_ = gl_.glCreateProgram();
+    gl_.glAttachShader(program_, vertex_shader);
+    gl_.glAttachShader(program_, fragment_shader);
+    gl_.glLinkProgram(program_);
     GLint ok = GL_FALSE;
-    glGetProgramiv(program_, GL_LINK_STATUS, &ok);
+    gl_.glGetProgramiv(program_, GL_LINK_STATUS, &ok);
     if (!ok) {
       std::array<char, 2048> log{};
-      glGetProgramInfoLog(program_, static_cast<GLsizei>(log.size()), nullptr, log.data());
+      gl_.glGetProgramInfoLog(program_, static_cast<GLsizei>(log.size()), nullptr, log.data());
       throw_error("osmesa: linking the shader program failed: {}", log.data());
     }
-    clip_from_world_location_ = glGetUniformLocation(program_, "clip_from_world");
+    clip_from_world_location_ = gl_.glGetUniformLocation(program_, "clip_from_world");
 
-    glGenVertexArrays(1, &vertex_array_);
-    glBindVertexArray(vertex_array_);
+    gl_.glGenVertexArrays(1, &vertex_array_);
+    gl_.glBindVertexArray(vertex_array_);
     GLuint buffers[2];
-    glGenBuffers(2, buffers);
-    glBindBuffer(GL_ARRAY_BUFFER, buffers[0]);
-    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(positions_.size() * sizeof(Vec3f)),
-                 positions_.data(), GL_STATIC_DRAW);
-    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(Vec3f), nullptr);
-    glEnableVertexAttribArray(0);
-    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, buffers[1]);
-    glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(triangles_.size() * sizeof(Vec3u)),
-                 triangles_.data(), GL_STATIC_DRAW);
+    gl_.glGenBuffers(2, buffers);
+    gl_.glBindBuffer(GL_ARRAY_BUFFER, buffers[0]);
+    gl_.glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(positions_.size() * sizeof(Vec3f)),
+                     positions_.data(), GL_STATIC_DRAW);
+    gl_.glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(Vec3f), nullptr);
+    gl_.glEnableVertexAttribArray(0);
+    gl_.glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, buffers[1]);
+    gl_.glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(triangles_.size() * sizeof(Vec3u)),
+                     triangles_.data(), GL_STATIC_DRAW);
 
-    const auto clip_control = reinterpret_cast<PFNGLCLIPCONTROLPROC>(OSMesaGetProcAddress("glClipControl"));
-    if (!clip_control) throw_error("osmesa: glClipControl is not available");
-    clip_control(GL_LOWER_LEFT, GL_ZERO_TO_ONE);
-    glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_GREATER);  // reversed z: nearer is larger
-    glDisable(GL_CULL_FACE);
-    glDisable(GL_DITHER);
-    throw_on_gl_error("uploading the scene");
+    gl_.glClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE);
+    gl_.glEnable(GL_DEPTH_TEST);
+    gl_.glDepthFunc(GL_GREATER);  // reversed z: nearer is larger
+    gl_.glDisable(GL_CULL_FACE);
+    gl_.glDisable(GL_DITHER);
+    throw_on_gl_error(gl_, "uploading the scene");
   }
 
   // (Re)makes the id and depth attachments at the camera's size.
   void resize_framebuffer(int width, int height) const {
     if (framebuffer_ && width == framebuffer_width_ && height == framebuffer_height_) return;
     if (framebuffer_) {
-      glDeleteFramebuffers(1, &framebuffer_);
-      glDeleteRenderbuffers(2, renderbuffers_.data());
+      gl_.glDeleteFramebuffers(1, &framebuffer_);
+      gl_.glDeleteRenderbuffers(2, renderbuffers_.data());
     }
-    glGenFramebuffers(1, &framebuffer_);
-    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_);
-    glGenRenderbuffers(2, renderbuffers_.data());
-    glBindRenderbuffer(GL_RENDERBUFFER, renderbuffers_[0]);
-    glRenderbufferStorage(GL_RENDERBUFFER, GL_R32UI, width, height);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, renderbuffers_[0]);
-    glBindRenderbuffer(GL_RENDERBUFFER, renderbuffers_[1]);
-    glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT32F, width, height);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, renderbuffers_[1]);
-    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+    gl_.glGenFramebuffers(1, &framebuffer_);
+    gl_.glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_);
+    gl_.glGenRenderbuffers(2, renderbuffers_.data());
+    gl_.glBindRenderbuffer(GL_RENDERBUFFER, renderbuffers_[0]);
+    gl_.glRenderbufferStorage(GL_RENDERBUFFER, GL_R32UI, width, height);
+    gl_.glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, renderbuffers_[0]);
+    gl_.glBindRenderbuffer(GL_RENDERBUFFER, renderbuffers_[1]);
+    gl_.glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT32F, width, height);
+    gl_.glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, renderbuffers_[1]);
+    if (gl_.glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
       throw_error("osmesa: a {}x{} framebuffer is not supported", width, height);
     framebuffer_width_ = width;
     framebuffer_height_ = height;
@@ -215,25 +210,25 @@ class OsmesaRenderer final : public Renderer {
     const int width = camera.intrinsics.width, height = camera.intrinsics.height;
     const CurrentContext current(*this);
     resize_framebuffer(width, height);
-    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_);
-    glViewport(0, 0, width, height);
+    gl_.glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_);
+    gl_.glViewport(0, 0, width, height);
     const GLuint no_triangle[4] = {0, 0, 0, 0};
-    glClearBufferuiv(GL_COLOR, 0, no_triangle);
+    gl_.glClearBufferuiv(GL_COLOR, 0, no_triangle);
     const GLfloat farthest = 0.0f;
-    glClearBufferfv(GL_DEPTH, 0, &farthest);
+    gl_.glClearBufferfv(GL_DEPTH, 0, &farthest);
 
     const Mat4d camera_from_world = camera.world_from_camera.inverse().matrix();
     const Eigen::Matrix4f clip_from_world =
         (clip_from_camera(camera.intrinsics) * camera_from_world).cast<float>();
-    glUseProgram(program_);
-    glUniformMatrix4fv(clip_from_world_location_, 1, GL_FALSE, clip_from_world.data());  // column-major
-    glBindVertexArray(vertex_array_);
-    glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(3 * triangles_.size()), GL_UNSIGNED_INT, nullptr);
+    gl_.glUseProgram(program_);
+    gl_.glUniformMatrix4fv(clip_from_world_location_, 1, GL_FALSE, clip_from_world.data());  // column-major
+    gl_.glBindVertexArray(vertex_array_);
+    gl_.glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(3 * triangles_.size()), GL_UNSIGNED_INT, nullptr);
 
     std::vector<uint32_t> gl_rows(static_cast<size_t>(width) * height);
-    glPixelStorei(GL_PACK_ALIGNMENT, 4);
-    glReadPixels(0, 0, width, height, GL_RED_INTEGER, GL_UNSIGNED_INT, gl_rows.data());
-    throw_on_gl_error("drawing");
+    gl_.glPixelStorei(GL_PACK_ALIGNMENT, 4);
+    gl_.glReadPixels(0, 0, width, height, GL_RED_INTEGER, GL_UNSIGNED_INT, gl_rows.data());
+    throw_on_gl_error(gl_, "drawing");
     // GL's row 0 is the bottom of the picture.
     std::vector<uint32_t> ids(gl_rows.size());
     for (int y = 0; y < height; ++y)
@@ -300,6 +295,7 @@ class OsmesaRenderer final : public Renderer {
   std::vector<ObjectData> objects_;
   Sky sky_;
 
+  const osmesa::Api& gl_ = osmesa::api();
   OSMesaContext context_ = nullptr;
   mutable std::array<uint8_t, 4> window_{};  // the 1 x 1 RGBA window buffer, never read
   mutable std::mutex mutex_;
