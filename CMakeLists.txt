@@ -32,7 +32,11 @@ find_package(CLI11 REQUIRED)
 find_package(MPI REQUIRED COMPONENTS CXX)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
-pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)  # TGA and other textures OpenCV does not read
+# Image codecs: PNG reading, the JPEG degradation and textures, without OpenCV's imgcodecs, whose
+# dependencies take a tenth of a second to load in every process.
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+pkg_check_modules(SPNG REQUIRED IMPORTED_TARGET spng)
+pkg_check_modules(TURBOJPEG REQUIRED IMPORTED_TARGET libturbojpeg)
 if(MAPSIM_WITH_BENCHMARK)
   # Debian's CPU LibTorch, or a CUDA one given by CMAKE_PREFIX_PATH (docs/benchmark.md).
   find_package(Torch REQUIRED)

@@ -6,5 +6,5 @@ mapsim_library(mapsim_generator
     src/degradations/low_light.cpp src/degradations/salt_and_pepper.cpp src/degradations/jpeg.cpp
     src/degradations/dead_sensor.cpp
   PUBLIC_DEPS mapsim_scenes mapsim_renderer mapsim_common nlohmann_json::nlohmann_json
-  PRIVATE_DEPS MPI::MPI_CXX TBB::tbb opencv_core opencv_imgproc opencv_imgcodecs)
+  PRIVATE_DEPS MPI::MPI_CXX TBB::tbb opencv_core opencv_imgproc)
 target_compile_definitions(mapsim_generator PRIVATE MAPSIM_VERSION="${PROJECT_VERSION}")

@@ -4,6 +4,6 @@ mapsim_library(mapsim_renderer
     src/embree_renderer.cpp src/osmesa_renderer.cpp src/osmesa_api.cpp src/mesh_loader.cpp src/mesh_writer.cpp src/glb_writer.cpp
   PUBLIC_DEPS mapsim_common
   PRIVATE_DEPS embree TBB::tbb assimp::assimp nlohmann_json::nlohmann_json
-               opencv_core opencv_imgcodecs PkgConfig::STB)
+               PkgConfig::STB)
 # libOSMesa is loaded when an osmesa renderer is made (src/osmesa_api.hpp): only its headers here.
 target_include_directories(mapsim_renderer PRIVATE ${OSMESA_INCLUDE_DIRS})

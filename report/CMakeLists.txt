@@ -4,4 +4,4 @@ mapsim_library(mapsim_report
   SOURCES src/run.cpp src/paper.cpp src/tables.cpp src/sweep.cpp src/svg.cpp src/plots.cpp src/graph_figure.cpp
     src/relations.cpp src/verdicts.cpp src/html.cpp src/output_dir.cpp src/report.cpp
   PUBLIC_DEPS mapsim_common
-  PRIVATE_DEPS nlohmann_json::nlohmann_json yaml-cpp opencv_core opencv_imgproc opencv_imgcodecs)
+  PRIVATE_DEPS nlohmann_json::nlohmann_json yaml-cpp opencv_core opencv_imgproc)

@@ -1,13 +1,13 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets in build-fuzz (docs/fuzzing.md) and runs each for SECONDS (default 600),
-# one at a time and single-process: all five, or the TARGETs named (config road_graph off frames labels).
+# one at a time and single-process: all six, or the TARGETs named (config road_graph off image frames labels).
 # New inputs go to build-fuzz/fuzz-corpus/<name>, crashing inputs to build-fuzz/fuzz-findings/<name>/.
 # Exits non-zero when any target found something.
 set -euo pipefail
 seconds=${1:-600}
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=$root/build-fuzz
-targets=(config road_graph off frames labels)
+targets=(config road_graph off image frames labels)
 if [[ $# -gt 1 ]]; then targets=("${@:2}"); fi
 
 cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang \

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 #include <linux/magic.h>
+#include <spng.h>
 #include <sys/statfs.h>
 #include <sys/statvfs.h>
 #include <unistd.h>
@@ -12,8 +13,7 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
+#include <memory>
 #include <sstream>
 
 namespace mapsim {
@@ -27,21 +27,21 @@ fs::path temporary_name(const fs::path& path) {
   return path.parent_path() / fmt::format(".{}.{}.tmp", path.filename().string(), ::getpid());
 }
 
-cv::Mat read_png(const fs::path& path, int expected_type, const char* what) {
+// The PNG at `path`, which must have `channels` samples of `bit_depth` bits a pixel.
+DecodedPng read_png(const fs::path& path, int channels, int bit_depth, const char* what) {
   if (!fs::exists(path)) throw_error("{}: no such file", path.string());
-  cv::Mat mat = cv::imread(path.string(), cv::IMREAD_UNCHANGED);
-  if (mat.empty()) throw_error("{}: not a readable PNG image", path.string());
-  if (mat.type() != expected_type)
-    throw_error("{}: expected a {} PNG, found {} channel(s) of depth {}", path.string(), what, mat.channels(),
-                mat.depth() == CV_16U ? 16 : 8);
-  return mat;
+  DecodedPng png = decode_png(read_file(path), path.string());
+  if (png.channels != channels || png.bit_depth != bit_depth)
+    throw_error("{}: expected a {} PNG, found {} channel(s) of depth {}", path.string(), what, png.channels,
+                png.bit_depth);
+  return png;
 }
 
 template <typename T>
-Image<T> to_image(const cv::Mat& mat) {
-  Image<T> image(mat.cols, mat.rows);
-  for (int y = 0; y < mat.rows; ++y)
-    std::memcpy(&image(0, y), mat.ptr(y), sizeof(T) * static_cast<size_t>(mat.cols));
+Image<T> to_image(const DecodedPng& png) {
+  MAPSIM_CHECK_EQ(png.pixels.size(), sizeof(T) * static_cast<size_t>(png.width) * png.height);
+  Image<T> image(png.width, png.height);
+  std::memcpy(image.data(), png.pixels.data(), png.pixels.size());
   return image;
 }
 
@@ -189,16 +189,56 @@ std::vector<uint8_t> encode_png(const Image<uint16_t>& image) {
                     PngFormat::kGrey16);
 }
 
-Image<Rgb8> read_png_rgb(const fs::path& path) {
-  cv::Mat rgb;
-  cv::cvtColor(read_png(path, CV_8UC3, "8-bit RGB"), rgb, cv::COLOR_BGR2RGB);
-  return to_image<Rgb8>(rgb);
+namespace {
+
+// The output layout that keeps every sample of a PNG of this colour type and depth: 16-bit samples stay
+// 16-bit (host order), palettes become RGB, grey below 8 bits becomes 8-bit grey.
+std::pair<spng_format, int> png_layout(const spng_ihdr& ihdr) {
+  const bool wide = ihdr.bit_depth == 16;
+  switch (ihdr.color_type) {
+    case SPNG_COLOR_TYPE_GRAYSCALE:
+      return {wide ? SPNG_FMT_PNG : SPNG_FMT_G8, 1};
+    case SPNG_COLOR_TYPE_GRAYSCALE_ALPHA:
+      return {wide ? SPNG_FMT_GA16 : SPNG_FMT_GA8, 2};
+    case SPNG_COLOR_TYPE_TRUECOLOR:
+      return {wide ? SPNG_FMT_PNG : SPNG_FMT_RGB8, 3};
+    case SPNG_COLOR_TYPE_INDEXED:
+      return {SPNG_FMT_RGB8, 3};
+    default:
+      return {wide ? SPNG_FMT_RGBA16 : SPNG_FMT_RGBA8, 4};
+  }
 }
+
+}  // namespace
+
+DecodedPng decode_png(std::span<const uint8_t> bytes, const std::string& what) {
+  const std::unique_ptr<spng_ctx, void (*)(spng_ctx*)> ctx(spng_ctx_new(0), spng_ctx_free);
+  MAPSIM_CHECK(ctx != nullptr);
+  const auto fail = [&](int error) {
+    throw_error("{}: not a readable PNG image ({})", what, spng_strerror(error));
+  };
+  if (const int e = spng_set_image_limits(ctx.get(), kMaxImageSide, kMaxImageSide)) fail(e);
+  if (const int e = spng_set_png_buffer(ctx.get(), bytes.data(), bytes.size())) fail(e);
+  spng_ihdr ihdr{};
+  if (const int e = spng_get_ihdr(ctx.get(), &ihdr)) fail(e);
+  const auto [format, channels] = png_layout(ihdr);
+  size_t size = 0;
+  if (const int e = spng_decoded_image_size(ctx.get(), format, &size)) fail(e);
+  if (size > kMaxImageBytes)
+    throw_error("{}: a {}x{} PNG decodes to {} bytes, more than the {} an image may have", what, ihdr.width,
+                ihdr.height, size, kMaxImageBytes);
+  DecodedPng png{static_cast<int>(ihdr.width), static_cast<int>(ihdr.height), channels,
+                 ihdr.bit_depth == 16 ? 16 : 8, std::vector<uint8_t>(size)};
+  if (const int e = spng_decode_image(ctx.get(), png.pixels.data(), size, format, 0)) fail(e);
+  return png;
+}
+
+Image<Rgb8> read_png_rgb(const fs::path& path) { return to_image<Rgb8>(read_png(path, 3, 8, "8-bit RGB")); }
 Image<uint8_t> read_png_u8(const fs::path& path) {
-  return to_image<uint8_t>(read_png(path, CV_8UC1, "8-bit grey"));
+  return to_image<uint8_t>(read_png(path, 1, 8, "8-bit grey"));
 }
 Image<uint16_t> read_png_u16(const fs::path& path) {
-  return to_image<uint16_t>(read_png(path, CV_16UC1, "16-bit grey"));
+  return to_image<uint16_t>(read_png(path, 1, 16, "16-bit grey"));
 }
 
 std::vector<uint8_t> encode_npy(const float* data, std::span<const size_t> shape) {

@@ -21,14 +21,13 @@
 #include <map>
 #include <memory>
 #include <mutex>
-#include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
 #include <optional>
 #include <string_view>
 #include <utility>
 
 #include "mapsim/common/error.hpp"
 #include "mapsim/common/io.hpp"
+#include "mapsim/common/jpeg.hpp"
 
 namespace mapsim {
 
@@ -116,27 +115,39 @@ float srgb_to_linear(float c) { return c <= 0.04045f ? c / 12.92f : std::pow((c 
 // fmax/fmin map NaN to the other argument, so a NaN colour channel becomes 0.
 float unit_clamp(float c) { return std::fmin(std::fmax(c, 0.0f), 1.0f); }
 
-Image<Rgb8> from_bgr(const cv::Mat& bgr) {
-  Image<Rgb8> image(bgr.cols, bgr.rows);
-  for (int y = 0; y < bgr.rows; ++y)
-    for (int x = 0; x < bgr.cols; ++x) {
-      const cv::Vec3b& p = bgr.at<cv::Vec3b>(y, x);
-      image(x, y) = Rgb8{p[2], p[1], p[0]};
-    }
+// A texture's colour: grey is spread to RGB, alpha dropped, 16-bit samples cut to their high byte.
+Image<Rgb8> to_rgb8(const DecodedPng& png) {
+  const size_t sample_bytes = png.bit_depth / 8, pixel_bytes = sample_bytes * png.channels;
+  Image<Rgb8> image(png.width, png.height);
+  for (size_t i = 0; i < image.size(); ++i) {
+    const uint8_t* pixel = png.pixels.data() + i * pixel_bytes + (sample_bytes - 1);  // host order: high last
+    const auto sample = [&](int c) { return pixel[c * sample_bytes]; };
+    image.data()[i] =
+        png.channels < 3 ? Rgb8{sample(0), sample(0), sample(0)} : Rgb8{sample(0), sample(1), sample(2)};
+  }
   return image;
 }
 
-// An image file's bytes in any format OpenCV reads, or else stb_image (TGA, PSD, GIF, HDR, PIC: TGA is
-// what Collada and OBJ models often name).
+// An image file's bytes: PNG by libspng, JPEG by libjpeg-turbo, anything else stb_image reads (TGA, BMP,
+// PSD, GIF, HDR, PIC, PNM: TGA is what Collada and OBJ models often name). Empty when stb_image cannot
+// read it; a broken PNG or JPEG throws mapsim::Error.
 std::optional<Image<Rgb8>> decode_image(const uint8_t* bytes, size_t size) {
   if (size == 0 || size > static_cast<size_t>(std::numeric_limits<int>::max())) return std::nullopt;
-  const cv::Mat bgr = cv::imdecode(cv::Mat(1, static_cast<int>(size), CV_8UC1, const_cast<uint8_t*>(bytes)),
-                                   cv::IMREAD_COLOR);
-  if (!bgr.empty()) return from_bgr(bgr);
+  const std::span<const uint8_t> file(bytes, size);
+  constexpr uint8_t kPngMagic[] = {0x89, 'P', 'N', 'G'}, kJpegMagic[] = {0xFF, 0xD8, 0xFF};
+  const auto starts_with = [&](std::span<const uint8_t> magic) {
+    return size >= magic.size() && std::equal(magic.begin(), magic.end(), bytes);
+  };
+  if (starts_with(kPngMagic)) return to_rgb8(decode_png(file, "texture"));
+  if (starts_with(kJpegMagic)) return decode_jpeg(file, "texture");
   int width = 0, height = 0, channels = 0;
+  if (!stbi_info_from_memory(bytes, static_cast<int>(size), &width, &height, &channels) || width <= 0 ||
+      height <= 0 || static_cast<uint32_t>(width) > kMaxImageSide ||
+      static_cast<uint32_t>(height) > kMaxImageSide)
+    return std::nullopt;
   std::unique_ptr<stbi_uc, void (*)(void*)> rgb(
       stbi_load_from_memory(bytes, static_cast<int>(size), &width, &height, &channels, 3), stbi_image_free);
-  if (!rgb || width <= 0 || height <= 0) return std::nullopt;
+  if (!rgb) return std::nullopt;
   static_assert(sizeof(Rgb8) == 3, "stb_image's rows are tightly packed RGB");
   Image<Rgb8> image(width, height);
   std::memcpy(image.data(), rgb.get(), image.size() * sizeof(Rgb8));
@@ -237,10 +248,8 @@ class MaterialTable {
       if (file.empty()) return std::nullopt;
       const std::vector<uint8_t> bytes = read_file(file);
       return decode_image(bytes.data(), bytes.size());
-    } catch (const cv::Exception&) {
-      return std::nullopt;  // a corrupt image: the same as a missing one
     } catch (const Error&) {
-      return std::nullopt;  // an unreadable file: the same
+      return std::nullopt;  // a corrupt or unreadable image: the same as a missing one
     }
   }
 

@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "mapsim/common/error.hpp"
@@ -107,6 +106,23 @@ std::vector<uint8_t> png_of(const cv::Mat& bgr) {
   return encode_png(image);
 }
 
+// An 8-bit grey, RGB or RGBA PNG as BGR; empty when it cannot be read.
+cv::Mat read_bgr(const fs::path& path) {
+  DecodedPng png;
+  try {
+    png = decode_png(read_file(path), path.string());
+  } catch (const Error&) {
+    return {};
+  }
+  if (png.bit_depth != 8 || png.channels == 2) return {};
+  const int to_bgr = png.channels == 1   ? cv::COLOR_GRAY2BGR
+                     : png.channels == 3 ? cv::COLOR_RGB2BGR
+                                         : cv::COLOR_RGBA2BGR;
+  cv::Mat bgr;
+  cv::cvtColor(cv::Mat(png.height, png.width, CV_8UC(png.channels), png.pixels.data()), bgr, to_bgr);
+  return bgr;
+}
+
 // The agents' images, all or none: empty, with figure.missing set, when one cannot be read.
 std::vector<cv::Mat> read_agent_images(const SelectionFrame& frame, const fs::path& dataset,
                                        GraphFigure& figure) {
@@ -114,9 +130,7 @@ std::vector<cv::Mat> read_agent_images(const SelectionFrame& frame, const fs::pa
   for (const std::string& rel : frame.images) {
     const fs::path path = dataset / rel;
     std::error_code ec;
-    cv::Mat image = !dataset.empty() && fs::is_regular_file(path, ec)
-                        ? cv::imread(path.string(), cv::IMREAD_COLOR)
-                        : cv::Mat();
+    cv::Mat image = !dataset.empty() && fs::is_regular_file(path, ec) ? read_bgr(path) : cv::Mat();
     if (image.empty()) {
       figure.missing = path.string();
       return {};

@@ -1,9 +1,11 @@
 #include "mapsim/common/io.hpp"
 
 #include <gtest/gtest.h>
+#include <zlib.h>
 
 #include <cmath>
 #include <limits>
+#include <opencv2/imgcodecs.hpp>
 
 #include "test_support.hpp"
 
@@ -56,6 +58,57 @@ TEST(Io, ReadingThePngOfAnotherTypeNamesTheFile) {
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("grey.png"), std::string::npos) << e.what();
   }
+}
+
+// OpenCV (libpng) is the reader users check files with: every sample it reads is the one decode_png gives.
+TEST(Io, DecodedPngAgreesWithOpenCvForEveryFormatWritten) {
+  Image<Rgb8> rgb(5, 3);
+  std::vector<uint16_t> wide(15);
+  std::vector<uint8_t> rgba(5 * 3 * 4);
+  for (int i = 0; i < 15; ++i) {
+    rgb.data()[i] = {uint8_t(i), uint8_t(17 * i), uint8_t(250 - i)};
+    wide[i] = uint16_t(4099 * i + 1);
+  }
+  for (size_t i = 0; i < rgba.size(); ++i) rgba[i] = uint8_t(31 * i);
+  const std::vector<uint8_t> rgb_png = encode_png(rgb);
+  const DecodedPng rgb_decoded = decode_png(rgb_png, "rgb");
+  cv::Mat bgr = cv::imdecode(rgb_png, cv::IMREAD_UNCHANGED);
+  ASSERT_EQ(bgr.type(), CV_8UC3);
+  ASSERT_EQ(rgb_decoded.channels, 3);
+  for (int i = 0; i < 15; ++i)
+    for (int c = 0; c < 3; ++c) EXPECT_EQ(rgb_decoded.pixels[3 * i + c], bgr.data[3 * i + 2 - c]) << i;
+
+  const auto wide_png = encode_png(reinterpret_cast<const uint8_t*>(wide.data()), 5, 3, PngFormat::kGrey16);
+  const DecodedPng wide_decoded = decode_png(wide_png, "wide");
+  cv::Mat grey16 = cv::imdecode(wide_png, cv::IMREAD_UNCHANGED);
+  ASSERT_EQ(grey16.type(), CV_16UC1);
+  EXPECT_EQ(wide_decoded.bit_depth, 16);
+  EXPECT_EQ(std::memcmp(wide_decoded.pixels.data(), grey16.data, wide.size() * 2), 0);
+
+  const DecodedPng rgba_decoded = decode_png(encode_png(rgba.data(), 5, 3, PngFormat::kRgba8), "rgba");
+  EXPECT_EQ(rgba_decoded.channels, 4);
+  EXPECT_EQ(rgba_decoded.pixels, rgba);
+}
+
+TEST(Io, BrokenPngIsAnErrorNamingTheFile) {
+  std::vector<uint8_t> png = encode_png(Image<uint8_t>(8, 8));
+  png.resize(png.size() - 20);  // cut inside the image data
+  try {
+    decode_png(png, "cut.png");
+    FAIL() << "expected an error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("cut.png: not a readable PNG image"), std::string::npos) << e.what();
+  }
+}
+
+// A header may claim any size: one past the limit is refused before its pixels are allocated.
+TEST(Io, PngLargerThanTheLimitIsRefusedFromItsHeader) {
+  std::vector<uint8_t> png = encode_png(Image<uint8_t>(1, 1));
+  const uint32_t width = kMaxImageSide + 1;  // IHDR's width: bytes 16-19, its CRC at 29-32
+  for (int b = 0; b < 4; ++b) png[16 + b] = uint8_t(width >> (24 - 8 * b));
+  const uint32_t crc = uint32_t(crc32(0, png.data() + 12, 17));
+  for (int b = 0; b < 4; ++b) png[29 + b] = uint8_t(crc >> (24 - 8 * b));
+  EXPECT_THROW(decode_png(png, "huge.png"), Error);
 }
 
 TEST(Io, AtomicWriteLeavesOnlyTheFinalFile) {

@@ -1,5 +1,7 @@
 #pragma once
 // File I/O with the guarantee that a file appears complete under its final name or not at all.
+#include <cstddef>
+#include <cstdint>
 #include <filesystem>
 #include <span>
 #include <string>
@@ -32,6 +34,19 @@ std::vector<uint8_t> encode_png(const uint8_t* pixels, int width, int height, Pn
 std::vector<uint8_t> encode_png(const Image<Rgb8>& image);
 std::vector<uint8_t> encode_png(const Image<uint8_t>& image);
 std::vector<uint8_t> encode_png(const Image<uint16_t>& image);
+
+// Images MAPSim reads (PNG, JPEG, textures) are refused beyond these, before their pixels are allocated.
+inline constexpr uint32_t kMaxImageSide = 1u << 15;
+inline constexpr size_t kMaxImageBytes = size_t{1} << 30;
+
+// A decoded PNG: rows tightly packed, `channels` samples a pixel (grey, grey+alpha, RGB, RGBA; palettes
+// become RGB), 16-bit samples in host order. Throws mapsim::Error naming `what` for a broken file.
+struct DecodedPng {
+  int width = 0, height = 0, channels = 0, bit_depth = 8;
+  std::vector<uint8_t> pixels;
+};
+DecodedPng decode_png(std::span<const uint8_t> bytes, const std::string& what);
+// The PNG at `path`, which must be of the type named.
 Image<Rgb8> read_png_rgb(const fs::path& path);
 Image<uint8_t> read_png_u8(const fs::path& path);
 Image<uint16_t> read_png_u16(const fs::path& path);
