@@ -51,6 +51,7 @@ if(MAPSIM_WITH_BENCHMARK)
 endif()
 add_subdirectory(report)
 add_subdirectory(apps/mapsim)
+include(MapsimInstall)
 
 if(MAPSIM_BUILD_TESTS)
   enable_testing()

@@ -7,4 +7,3 @@ mapsim_library(mapsim_generator
     src/degradations/dead_sensor.cpp
   PUBLIC_DEPS mapsim_scenes mapsim_renderer mapsim_common nlohmann_json::nlohmann_json
   PRIVATE_DEPS MPI::MPI_CXX TBB::tbb opencv_core opencv_imgproc)
-target_compile_definitions(mapsim_generator PRIVATE MAPSIM_VERSION="${PROJECT_VERSION}")

@@ -11,4 +11,3 @@ mapsim_library(mapsim_scenes
     src/cad/vehicles.cpp src/cad/misc.cpp
   PUBLIC_DEPS mapsim_renderer
   PRIVATE_DEPS yaml-cpp nlohmann_json::nlohmann_json)
-target_compile_definitions(mapsim_scenes PRIVATE MAPSIM_VERSION="${PROJECT_VERSION}")

@@ -8,6 +8,8 @@ git ls-files -z '*.cpp' '*.hpp' | xargs -0 clang-format --dry-run -Werror
 ./scripts/build.sh
 build_dir=${MAPSIM_BUILD_DIR:-build}
 ctest --test-dir "$build_dir" --output-on-failure -j "$(nproc)" --timeout 900
+# Installed as a user installs it: an outside project against find_package(MAPSim), and the .deb.
+./scripts/check_install.sh "$build_dir"
 
 # The fast part again under AddressSanitizer and UndefinedBehaviorSanitizer (findings are fatal): the
 # library suites that do not run the mapsim binary, at -O1 (ASan's advice; half the compile time of -O3),

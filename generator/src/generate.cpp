@@ -19,6 +19,7 @@
 #include "mapsim/renderer/render.hpp"
 #include "mapsim/scenes/city.hpp"
 #include "mapsim/scenes/scene_file.hpp"
+#include "mapsim/version.hpp"
 #include "output_folder.hpp"
 #include "progress.hpp"
 #include "random.hpp"

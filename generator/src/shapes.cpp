@@ -23,6 +23,7 @@
 #include "mapsim/renderer/render.hpp"
 #include "mapsim/scenes/cad_library.hpp"
 #include "mapsim/scenes/off_io.hpp"
+#include "mapsim/version.hpp"
 #include "output_folder.hpp"
 #include "progress.hpp"
 #include "random.hpp"

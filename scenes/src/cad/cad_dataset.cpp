@@ -15,6 +15,7 @@
 #include "mapsim/common/io.hpp"
 #include "mapsim/scenes/cad_library.hpp"
 #include "mapsim/scenes/off_io.hpp"
+#include "mapsim/version.hpp"
 
 namespace mapsim {
 
