@@ -2,6 +2,7 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
+#include <optional>
 
 #include "commands.hpp"
 #include "mapsim/common/clock.hpp"
@@ -20,7 +21,8 @@ struct RenderFlags {
   int height = 512;
   double fov_deg = 90.0;
   std::vector<double> K;  // fx, fy, cx, cy
-  std::vector<double> eye, look_at, up = {0, 0, 1};
+  std::vector<double> eye, look_at, up = {0, 0, 1}, frame_from;
+  std::string mesh_up;
   std::string out;
   int threads = 0;
   int supersampling = 1;
@@ -50,13 +52,24 @@ void run_render(const RenderFlags& f) {
     K << f.K[0], 0, f.K[2], 0, f.K[1], f.K[3], 0, 0, 1;
     camera.intrinsics = Intrinsics::from_K(f.width, f.height, K);
   }
-  camera.world_from_camera =
-      look_at(to_vec3(f.eye, "--eye"), to_vec3(f.look_at, "--look-at"), to_vec3(f.up, "--up"));
+  const Vec3d up = to_vec3(f.up, "--up");
+  if (f.frame_from.empty()) {
+    if (f.eye.empty() || f.look_at.empty())
+      throw_error(
+          "render: give the camera as --eye and --look-at, or as --frame-from (the whole scene in view)");
+    camera.world_from_camera = look_at(to_vec3(f.eye, "--eye"), to_vec3(f.look_at, "--look-at"), up);
+  }
+  if (!f.mesh_up.empty() && f.scene.empty()) throw_error("--mesh-up: needs --scene MESH");
   check_render_folder(f.out, f.force);
 
   const auto t0 = Clock::now();
-  const Scene scene = f.scene.empty() ? default_scene() : load_scene(f.scene);
+  const std::optional<UpAxis> mesh_up =
+      f.mesh_up.empty() ? std::nullopt : std::optional(f.mesh_up == "y" ? UpAxis::kY : UpAxis::kZ);
+  const Scene scene = f.scene.empty() ? default_scene() : load_scene(f.scene, mesh_up);
   const double load_s = seconds_since(t0);
+  if (!f.frame_from.empty())
+    camera.world_from_camera =
+        frame_box(scene.bounds(), to_vec3(f.frame_from, "--frame-from"), camera.intrinsics, up);
   const auto t1 = Clock::now();
   const auto renderer = make_renderer(f.backend, scene);
   const double build_s = seconds_since(t1);
@@ -69,11 +82,22 @@ void run_render(const RenderFlags& f) {
   const RenderOutput output = renderer->render(camera, options);
   const double render_s = seconds_since(t2);
   write_render_folder(f.out, camera, output);
+  const Vec3d eye = camera.world_from_camera.translation();
+  if (camera_inside_object(scene, camera, output))
+    std::fprintf(stderr,
+                 "mapsim: warning: the camera at (%g, %g, %g) is inside an object: every pixel sees it from "
+                 "within its bounds (--stats prints the scene's bounds; --frame-from places the camera "
+                 "outside)\n",
+                 eye.x(), eye.y(), eye.z());
 
   if (f.stats) {
     const double pixels = double(f.width) * f.height;
+    const AlignedBox3d bounds = scene.bounds();
     std::printf("scene: %zu triangles, %zu objects, loaded in %.3f s\n", scene.triangle_count(),
                 scene.meshes.size(), load_s);
+    std::printf("bounds: min (%g, %g, %g), max (%g, %g, %g) m; camera at (%g, %g, %g)\n", bounds.min().x(),
+                bounds.min().y(), bounds.min().z(), bounds.max().x(), bounds.max().y(), bounds.max().z(),
+                eye.x(), eye.y(), eye.z());
     std::printf("backend %s: built in %.3f s, rendered %dx%d (supersampling %d) in %.4f s = %.2f Mpixel/s\n",
                 f.backend.c_str(), build_s, f.width, f.height, f.supersampling, render_s,
                 pixels / render_s * 1e-6);
@@ -97,14 +121,26 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--height", flags->height, "Image height in pixels")
       ->capture_default_str()
       ->check(CLI::Range(1, 16384));
-  cmd->add_option("--fov", flags->fov_deg, "Horizontal field of view in degrees")->capture_default_str();
+  CLI::Option* fov =
+      cmd->add_option("--fov", flags->fov_deg, "Horizontal field of view in degrees")->capture_default_str();
   cmd->add_option("--K", flags->K, "Explicit intrinsics fx,fy,cx,cy in pixels (instead of --fov)")
-      ->delimiter(',');
-  cmd->add_option("--eye", flags->eye, "Camera centre X,Y,Z (world, metres)")->delimiter(',')->required();
-  cmd->add_option("--look-at", flags->look_at, "Point the camera looks at, X,Y,Z")
       ->delimiter(',')
-      ->required();
+      ->excludes(fov);
+  CLI::Option* eye =
+      cmd->add_option("--eye", flags->eye, "Camera centre X,Y,Z (world, metres)")->delimiter(',');
+  CLI::Option* look_at =
+      cmd->add_option("--look-at", flags->look_at, "Point the camera looks at, X,Y,Z")->delimiter(',');
+  cmd->add_option(
+         "--frame-from", flags->frame_from,
+         "Instead of --eye/--look-at: look at the scene's centre from this side X,Y,Z (e.g. 1,-1,1), "
+         "far enough that all of it is in view")
+      ->delimiter(',')
+      ->excludes(eye)
+      ->excludes(look_at);
   cmd->add_option("--up", flags->up, "Up direction X,Y,Z (default +z)")->delimiter(',');
+  cmd->add_option("--mesh-up", flags->mesh_up,
+                  "The up axis of a bare mesh given as --scene (default: y for glTF, z for other formats)")
+      ->check(CLI::IsMember({"z", "y"}));
   cmd->add_option("--out", flags->out, "Output folder: new or empty, or any with --force")->required();
   cmd->add_option("--threads", flags->threads, "Worker threads (0 = all cores)")
       ->capture_default_str()

@@ -82,4 +82,21 @@ Pose look_at(const Vec3d& eye, const Vec3d& target, const Vec3d& up) {
   return world_from_camera;
 }
 
+Pose frame_box(const AlignedBox3d& box, const Vec3d& from, const Intrinsics& intrinsics, const Vec3d& up) {
+  if (box.isEmpty()) throw_error("camera: there is no geometry to frame");
+  if (!from.allFinite() || from.norm() < 1e-9)
+    throw_error("camera: the direction to frame from must be non-zero");
+  const Vec3d side = from.normalized();
+  const Vec3d centre = box.center();
+  const double radius = std::max(0.5 * box.diagonal().norm(), 1e-6);
+  // The narrowest half-angle of view: from the principal point to the nearest image edge.
+  const double half_fov =
+      std::min(std::atan(std::min(intrinsics.cx, intrinsics.width - intrinsics.cx) / intrinsics.fx),
+               std::atan(std::min(intrinsics.cy, intrinsics.height - intrinsics.cy) / intrinsics.fy));
+  if (!(half_fov > 0)) throw_error("camera: the principal point must lie inside the image to frame a scene");
+  const double distance = radius / std::sin(half_fov);
+  const bool from_above = side.cross(up).norm() < 1e-6 * std::max(1.0, up.norm());
+  return look_at(centre + distance * side, centre, from_above ? Vec3d::UnitY() : up);
+}
+
 }  // namespace mapsim

@@ -1,6 +1,7 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include <algorithm>
 #include <limits>
 
 #include "mapsim/common/error.hpp"
@@ -44,6 +45,20 @@ RenderOutput Renderer::render(const Camera& camera, const RenderOptions& options
     throw_error("supersampling: {} is outside 1..8", options.supersampling);
   if (options.threads < 0) throw_error("threads: {} is negative", options.threads);
   return render_checked(camera, options);
+}
+
+bool camera_inside_object(const Scene& scene, const Camera& camera, const RenderOutput& output) {
+  const Image<uint16_t>& instances = output.instances;
+  if (instances.size() == 0 || instances.data()[0] == 0) return false;  // 0: nothing hit
+  const uint16_t seen = instances.data()[0];
+  if (!std::all_of(instances.data(), instances.data() + instances.size(),
+                   [&](uint16_t id) { return id == seen; }))
+    return false;
+  AlignedBox3d object;
+  for (const TriangleMesh& mesh : scene.meshes)
+    if (mesh.instance_id == seen)
+      for (const Vec3f& p : mesh.positions) object.extend(p.cast<double>());
+  return object.contains(camera.world_from_camera.translation());
 }
 
 std::vector<std::string> renderer_names() {

@@ -12,6 +12,13 @@ size_t Scene::triangle_count() const {
   return count;
 }
 
+AlignedBox3d Scene::bounds() const {
+  AlignedBox3d box;
+  for (const auto& mesh : meshes)
+    for (const Vec3f& p : mesh.positions) box.extend(p.cast<double>());
+  return box;
+}
+
 uint16_t Scene::next_instance_id() const {
   uint16_t largest = 0;
   for (const auto& mesh : meshes) largest = std::max(largest, mesh.instance_id);

@@ -118,15 +118,18 @@ SceneGenerator find_scene_generator(const ConfigMap& section, const std::string&
   section.fail("type", fmt::format("unknown scene generator '{}' (known: {})", name, fmt::join(names, ", ")));
 }
 
-Scene load_scene(const fs::path& path) {
+Scene load_scene(const fs::path& path, std::optional<UpAxis> mesh_up) {
   const std::string ext = lower_extension(path);
   Scene scene;
   if (ext != ".yaml" && ext != ".yml") {
     MeshLoadOptions options;
-    if (is_gltf(path)) options.up = UpAxis::kY;
+    options.up = mesh_up.value_or(is_gltf(path) ? UpAxis::kY : UpAxis::kZ);
     load_mesh_file(path, options, scene);
     return scene;
   }
+  if (mesh_up)
+    throw_error("{}: the up axis of a scene file's meshes is each entry's `up:` key, not a flag",
+                path.string());
   ConfigMap root = ConfigMap::load_file(path);
   read_sun_and_sky(root, scene);
   for (ConfigMap& section : root.list_of_maps("generate")) {

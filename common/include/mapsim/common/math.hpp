@@ -15,6 +15,7 @@ using Vec3d = Eigen::Vector3d;
 using Mat3d = Eigen::Matrix3d;
 using Mat4d = Eigen::Matrix4d;
 using Vec3u = Eigen::Matrix<uint32_t, 3, 1>;
+using AlignedBox3d = Eigen::AlignedBox3d;
 // A rigid transform; the variable name says which frames it maps (world_from_camera).
 using Pose = Eigen::Isometry3d;
 

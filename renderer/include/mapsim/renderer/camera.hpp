@@ -36,4 +36,10 @@ struct Camera {
 // Throws mapsim::Error when eye == target or the view direction is parallel to `up`.
 Pose look_at(const Vec3d& eye, const Vec3d& target, const Vec3d& up = Vec3d::UnitZ());
 
+// world_from_camera for a camera on the side `from` of `box` (a direction from its centre, world frame),
+// looking at the centre, far enough that the box's bounding sphere fits the narrower field of view. A
+// direction parallel to `up` (a view from straight above) takes +y as the image's up.
+Pose frame_box(const AlignedBox3d& box, const Vec3d& from, const Intrinsics& intrinsics,
+               const Vec3d& up = Vec3d::UnitZ());
+
 }  // namespace mapsim

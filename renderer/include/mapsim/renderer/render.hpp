@@ -45,6 +45,10 @@ class Renderer {
   virtual RenderOutput render_checked(const Camera& camera, const RenderOptions& options) const = 0;
 };
 
+// True when every pixel sees one object and the camera centre lies inside that object's bounds: a camera
+// inside a closed model, which sees only its inside.
+bool camera_inside_object(const Scene& scene, const Camera& camera, const RenderOutput& output);
+
 // The scene must outlive the renderer. Throws mapsim::Error for an unknown backend name (listing the
 // known ones) or an invalid scene.
 std::unique_ptr<Renderer> make_renderer(const std::string& backend, const Scene& scene);

@@ -49,6 +49,8 @@ struct Scene {
   Sky sky;
 
   size_t triangle_count() const;
+  // The world-frame box around every vertex; empty (isEmpty()) for a scene without geometry.
+  AlignedBox3d bounds() const;
   uint16_t next_instance_id() const;  // one past the largest instance id in use
   // Throws mapsim::Error naming the mesh for NaN or infinite vertices, bad indices, a class or UV
   // count that does not match, a missing material, or instance id 0.
