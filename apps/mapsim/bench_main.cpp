@@ -101,5 +101,8 @@ int main(int argc, char** argv) {
   CLI::App app{std::string(mapsim::cli::kBenchDescription), "mapsim bench"};
   auto flags = std::make_shared<mapsim::cli::BenchFlags>();
   mapsim::cli::add_bench_options(&app, flags);
+  mapsim::cli::set_examples(
+      &app, {"mapsim bench --data data --split mrms --preset smoke --test-split train --out run",
+             "mapsim bench --split mrms --print-methods"});
   return mapsim::cli::run_cli(app, argc, argv);
 }

@@ -9,6 +9,7 @@
 #include "mapsim/common/io.hpp"
 #include "mapsim/renderer/mesh_writer.hpp"
 #include "mapsim/scenes/city.hpp"
+#include "run_cli.hpp"
 
 namespace mapsim::cli {
 
@@ -66,6 +67,7 @@ void add_city_command(CLI::App& app) {
   cmd->add_option("--out", flags->out, "Output mesh: .glb (glTF, +y up, textured) or .obj (z up)")
       ->required();
   cmd->add_flag("--stats", flags->stats, "Print object and triangle counts, seconds and peak memory");
+  set_examples(cmd, {"mapsim city --out city.glb --stats"});
   cmd->callback([flags] { run_city(*flags); });
 }
 

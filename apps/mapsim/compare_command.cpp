@@ -4,6 +4,7 @@
 
 #include "commands.hpp"
 #include "mapsim/renderer/render_folder.hpp"
+#include "run_cli.hpp"
 
 namespace mapsim::cli {
 
@@ -32,6 +33,7 @@ void add_compare_command(CLI::App& app) {
                   "Maximum 99th-percentile |depth difference| in metres where both hit")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
+  set_examples(cmd, {"mapsim compare view view-osmesa"});
   cmd->callback([flags] {
     const CompareResult result = compare_render_folders(flags->a, flags->b, flags->tolerances);
     std::fputs(result.summary.c_str(), stdout);

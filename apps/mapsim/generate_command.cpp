@@ -9,6 +9,7 @@
 #include "mapsim/common/error.hpp"
 #include "mapsim/generator/cases.hpp"
 #include "mapsim/generator/dataset.hpp"
+#include "run_cli.hpp"
 
 namespace mapsim::cli {
 
@@ -60,7 +61,8 @@ void add_generate_command(CLI::App& app) {
   cmd->add_option("--preset", flags->preset, "ci, cpu or paper (default paper)");
   cmd->add_option(
       "--case", flags->case_name,
-      "srms, mrms or mrmps (the swarm and its camera names), or shapes (CAD models, 9-agent trials)");
+      "srms, mrms or mrmps (the swarm and its camera names), or shapes (CAD models, 9-agent trials); "
+      "default: the config's case, mrmps without one");
   cmd->add_option("--out", flags->options.out,
                   "Dataset folder: new, empty, or this config's dataset to resume")
       ->required();
@@ -75,6 +77,8 @@ void add_generate_command(CLI::App& app) {
   cmd->add_option("--seed", flags->seed, "Seed of the procedural city (default: the config's)");
   cmd->add_flag("--quiet", flags->options.quiet, "No progress output");
   cmd->add_flag("--stats", flags->stats, "Print render-only and end-to-end agent-frames/s");
+  set_examples(cmd, {"mapsim generate --preset ci --case mrms --out data",
+                     "mpirun -np 2 mapsim generate --preset ci --case srms --out data-srms"});
   cmd->callback([flags] { run_generate(*flags); });
 }
 

@@ -18,5 +18,7 @@ int main(int argc, char** argv) {
   mapsim::cli::add_stats_command(app);
   mapsim::cli::add_bench_forward(app);
   mapsim::cli::add_report_command(app);
+  mapsim::cli::set_examples(&app, {"mapsim render --frame-from 1,-1,1 --out view",
+                                   "mapsim generate --preset ci --case mrms --out data"});
   return mapsim::cli::run_cli(app, argc, argv);
 }

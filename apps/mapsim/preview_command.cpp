@@ -4,6 +4,7 @@
 
 #include "commands.hpp"
 #include "mapsim/generator/inspect.hpp"
+#include "run_cli.hpp"
 
 namespace mapsim::cli {
 
@@ -23,6 +24,7 @@ void add_preview_command(CLI::App& app) {
   cmd->add_option("DATASET", flags->dataset, "Dataset folder written by mapsim generate")->required();
   cmd->add_option("--frame", flags->frame, "Frame: 0-based line of frames.jsonl")->required();
   cmd->add_option("--out", flags->out, "Output PNG")->required();
+  set_examples(cmd, {"mapsim preview data --frame 0 --out frame0.png"});
   cmd->callback([flags] {
     write_preview(flags->dataset, flags->frame, flags->out);
     std::printf("wrote %s\n", flags->out.c_str());

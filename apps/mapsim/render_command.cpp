@@ -9,6 +9,7 @@
 #include "mapsim/common/io.hpp"
 #include "mapsim/renderer/render_folder.hpp"
 #include "mapsim/scenes/scene_file.hpp"
+#include "run_cli.hpp"
 
 namespace mapsim::cli {
 
@@ -153,6 +154,9 @@ void add_render_command(CLI::App& app) {
   cmd->add_flag("--stats", flags->stats, "Print scene size and timings");
   cmd->add_flag("--force", flags->force,
                 "Write into a non-empty folder beside its files (never over a file of a render)");
+  set_examples(
+      cmd, {"mapsim render --frame-from 1,-1,1 --width 256 --height 256 --out view",
+            "mapsim render --backend osmesa --frame-from 1,-1,1 --width 256 --height 256 --out view-osmesa"});
   cmd->callback([flags] { run_render(*flags); });
 }
 

@@ -4,6 +4,7 @@
 
 #include "commands.hpp"
 #include "mapsim/report/report.hpp"
+#include "run_cli.hpp"
 
 namespace mapsim::cli {
 
@@ -40,6 +41,7 @@ void add_report_command(CLI::App& app) {
       ->required();
   cmd->add_option("--out", flags->out, "Report folder: new, empty, or a previous report (replaced whole)")
       ->required();
+  set_examples(cmd, {"mapsim report run --out report"});
   cmd->callback([flags] { run_report(*flags); });
 }
 

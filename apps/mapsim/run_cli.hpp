@@ -7,4 +7,8 @@ namespace mapsim::cli {
 
 int run_cli(CLI::App& app, int argc, char** argv);
 
+// Ends `cmd`'s --help with these command lines, runnable in an empty folder in the order of `mapsim
+// --help` (tests/cli/help_test.cpp runs them all but bench's and report's, which take minutes).
+void set_examples(CLI::App* cmd, std::initializer_list<const char*> examples);
+
 }  // namespace mapsim::cli

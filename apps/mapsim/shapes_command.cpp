@@ -4,6 +4,7 @@
 
 #include "commands.hpp"
 #include "mapsim/scenes/cad_library.hpp"
+#include "run_cli.hpp"
 
 namespace mapsim::cli {
 
@@ -38,6 +39,7 @@ void add_shapes_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--threads", o.threads, "Worker threads (0 = all cores); the files never depend on it")
       ->capture_default_str();
+  set_examples(cmd, {"mapsim shapes --out shapes --per-class 2"});
   cmd->callback([flags] { run_shapes(*flags); });
 }
 

@@ -39,8 +39,14 @@ TEST(RenderCli, UsageErrorsExitTwoAndRuntimeErrorsOne) {
   TempDir dir;
   const auto mistyped = run_mapsim({"render", "--widht", "96", "--out", (dir / "a").string()});
   EXPECT_EQ(mistyped.exit_code, 2) << mistyped.err;
-  EXPECT_NE(mistyped.err.find("see mapsim --help"), std::string::npos) << mistyped.err;
-  EXPECT_EQ(run_mapsim({"rendr"}).exit_code, 2);
+  EXPECT_NE(mistyped.err.find("--widht (did you mean --width?) (see mapsim render --help)"), std::string::npos)
+      << mistyped.err;
+  const auto no_command = run_mapsim({"rendr"});
+  EXPECT_EQ(no_command.exit_code, 2);
+  EXPECT_NE(no_command.err.find("'rendr' is not a command (did you mean render?)"), std::string::npos)
+      << no_command.err;
+  const auto far = run_mapsim({"render", "--completely-else", "--out", (dir / "c").string()});
+  EXPECT_EQ(far.err.find("did you mean"), std::string::npos) << far.err;  // nothing near: no guess
   const auto missing = run_mapsim(render_args(dir / "b", {"--scene", (dir / "none.obj").string()}));
   EXPECT_EQ(missing.exit_code, 1) << missing.err;
   EXPECT_EQ(run_mapsim({"--version"}).exit_code, 0);
