@@ -82,7 +82,7 @@ void run_render(const RenderFlags& f) {
   const auto t2 = Clock::now();
   const RenderOutput output = renderer->render(camera, options);
   const double render_s = seconds_since(t2);
-  write_render_folder(f.out, camera, output);
+  write_render_folder(f.out, camera, output, f.backend);
   const Vec3d eye = camera.world_from_camera.translation();
   if (camera_inside_object(scene, camera, output))
     std::fprintf(stderr,

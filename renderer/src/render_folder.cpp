@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <nlohmann/json.hpp>
+#include <tuple>
 
 #include "mapsim/common/io.hpp"
 #include "mapsim/common/json.hpp"
@@ -15,7 +16,7 @@ namespace mapsim {
 
 namespace {
 
-nlohmann::json camera_json(const Camera& camera) {
+nlohmann::json camera_json(const Camera& camera, const std::string& backend) {
   const Mat3d K = camera.intrinsics.K();
   const Mat4d world_from_camera = camera.world_from_camera.matrix();
   nlohmann::json k = nlohmann::json::array(), pose = nlohmann::json::array();
@@ -26,10 +27,12 @@ nlohmann::json camera_json(const Camera& camera) {
   return {{"width", camera.intrinsics.width},
           {"height", camera.intrinsics.height},
           {"K", k},
-          {"world_from_camera", pose}};
+          {"world_from_camera", pose},
+          {"backend", backend}};
 }
 
-Camera camera_from_json(const fs::path& path) {
+// The camera and the backend of a camera.json.
+std::pair<Camera, std::string> camera_from_json(const fs::path& path) {
   try {
     const auto j = nlohmann::json::parse(read_text(path));
     Mat3d K;
@@ -46,7 +49,7 @@ Camera camera_from_json(const fs::path& path) {
     };
     camera.intrinsics = Intrinsics::from_K(pixels("width"), pixels("height"), K);
     camera.world_from_camera.matrix() = pose;
-    return camera;
+    return {camera, j.contains("backend") ? j.at("backend").get<std::string>() : std::string()};
   } catch (const nlohmann::json::exception& e) {
     throw_error("{}: not a camera file: {}", path.string(), e.what());
   } catch (const Error& e) {
@@ -80,7 +83,8 @@ void check_render_folder(const fs::path& dir, bool force) {
       throw_error("{} exists (--force writes beside other files, never over one)", (dir / name).string());
 }
 
-void write_render_folder(const fs::path& dir, const Camera& camera, const RenderOutput& output) {
+void write_render_folder(const fs::path& dir, const Camera& camera, const RenderOutput& output,
+                         const std::string& backend) {
   ensure_writable_dir(dir);
   std::vector<std::pair<std::string, std::vector<uint8_t>>> files;
   if (!output.rgb.empty()) files.emplace_back("rgb.png", encode_png(output.rgb));
@@ -93,7 +97,7 @@ void write_render_folder(const fs::path& dir, const Camera& camera, const Render
                             static_cast<size_t>(output.normals.width()), 3};
     files.emplace_back("normals.npy", encode_npy(output.normals.data()->data(), shape));
   }
-  const std::string camera_text = camera_json(camera).dump(2) + "\n";
+  const std::string camera_text = camera_json(camera, backend).dump(2) + "\n";
   files.emplace_back("camera.json", std::vector<uint8_t>(camera_text.begin(), camera_text.end()));
   std::vector<fs::path> written;
   try {
@@ -111,7 +115,7 @@ void write_render_folder(const fs::path& dir, const Camera& camera, const Render
 RenderFolder read_render_folder(const fs::path& dir) {
   if (!fs::is_directory(dir)) throw_error("{}: not a folder", dir.string());
   RenderFolder folder;
-  folder.camera = camera_from_json(dir / "camera.json");
+  std::tie(folder.camera, folder.backend) = camera_from_json(dir / "camera.json");
   if (fs::exists(dir / "rgb.png")) folder.rgb = read_png_rgb(dir / "rgb.png");
   folder.depth_planar = read_npy_f32(dir / "depth.npy");
   folder.labels = read_png_u8(dir / "labels.png");
@@ -163,21 +167,25 @@ CompareResult compare_render_folders(const fs::path& a_dir, const fs::path& b_di
     const double mse = squared / (3.0 * static_cast<double>(n));
     r.psnr_db = mse == 0.0 ? std::numeric_limits<double>::infinity() : 10.0 * std::log10(255.0 * 255.0 / mse);
   }
-  const bool rgb_ok = !have_rgb || r.psnr_db >= tol.min_psnr_db;
+  const bool one_unlit = a.backend != b.backend && (a.backend == "osmesa" || b.backend == "osmesa");
+  r.rgb_held = have_rgb && (!one_unlit || tol.hold_unlit_rgb);
+  const bool rgb_ok = !r.rgb_held || r.psnr_db >= tol.min_psnr_db;
   const bool labels_ok = r.label_agreement >= tol.min_label_agreement;
   const bool depth_ok = r.depth_error_p99_m <= tol.max_depth_error_m;
   r.passed = rgb_ok && labels_ok && depth_ok;
   const auto verdict = [](bool ok) { return ok ? "ok" : "FAIL"; };
   r.summary = fmt::format(
-      "rgb psnr: {} (min {:.2f} dB) {}\n"
+      "rgb psnr: {} {}\n"
       "label agreement: {:.5f} (min {:.5f}) {}\n"
       "instance agreement: {:.5f}\n"
       "hit agreement: {:.5f}\n"
       "depth error p99: {:.6f} m (max {:.6f} m) {}, median {:.6f} m\n",
       have_rgb ? fmt::format("{:.2f} dB", r.psnr_db) : std::string("n/a (no rgb.png in one folder)"),
-      tol.min_psnr_db, verdict(rgb_ok), r.label_agreement, tol.min_label_agreement, verdict(labels_ok),
-      r.instance_agreement, r.hit_agreement, r.depth_error_p99_m, tol.max_depth_error_m, verdict(depth_ok),
-      r.depth_error_median_m);
+      r.rgb_held ? fmt::format("(min {:.2f} dB) {}", tol.min_psnr_db, verdict(rgb_ok))
+      : have_rgb ? std::string("(not held: osmesa renders unlit albedo; --min-psnr holds it)")
+                 : std::string(),
+      r.label_agreement, tol.min_label_agreement, verdict(labels_ok), r.instance_agreement, r.hit_agreement,
+      r.depth_error_p99_m, tol.max_depth_error_m, verdict(depth_ok), r.depth_error_median_m);
   return r;
 }
 

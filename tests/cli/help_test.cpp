@@ -42,7 +42,7 @@ TEST(Help, TheExamplesRunInAnEmptyFolder) {
   test::TempDir dir;
   const std::filesystem::path before = std::filesystem::current_path();
   std::filesystem::current_path(dir.path());
-  for (const char* command : {"generate", "preview", "stats", "render", "city", "shapes"})
+  for (const char* command : {"generate", "preview", "stats", "render", "compare", "city", "shapes"})
     for (const auto& example : examples_in(run_mapsim({command, "--help"}).out)) {
       const auto result = run_mapsim(example);
       EXPECT_EQ(result.exit_code, 0) << "mapsim " << ::testing::PrintToString(example) << ": " << result.err;

@@ -39,7 +39,8 @@ TEST(RenderCli, UsageErrorsExitTwoAndRuntimeErrorsOne) {
   TempDir dir;
   const auto mistyped = run_mapsim({"render", "--widht", "96", "--out", (dir / "a").string()});
   EXPECT_EQ(mistyped.exit_code, 2) << mistyped.err;
-  EXPECT_NE(mistyped.err.find("--widht (did you mean --width?) (see mapsim render --help)"), std::string::npos)
+  EXPECT_NE(mistyped.err.find("--widht (did you mean --width?) (see mapsim render --help)"),
+            std::string::npos)
       << mistyped.err;
   const auto no_command = run_mapsim({"rendr"});
   EXPECT_EQ(no_command.exit_code, 2);
@@ -50,6 +51,20 @@ TEST(RenderCli, UsageErrorsExitTwoAndRuntimeErrorsOne) {
   const auto missing = run_mapsim(render_args(dir / "b", {"--scene", (dir / "none.obj").string()}));
   EXPECT_EQ(missing.exit_code, 1) << missing.err;
   EXPECT_EQ(run_mapsim({"--version"}).exit_code, 0);
+}
+
+// OSMesa renders unlit albedo: against Embree its RGB is reported, not held, unless --min-psnr is given.
+TEST(RenderCli, CompareHoldsAnOsmesaFolderToLabelsAndDepthOnly) {
+  TempDir dir;
+  ASSERT_EQ(run_mapsim(render_args(dir / "embree")).exit_code, 0);
+  ASSERT_EQ(run_mapsim(render_args(dir / "osmesa", {"--backend", "osmesa"})).exit_code, 0);
+  const auto unheld = run_mapsim({"compare", (dir / "embree").string(), (dir / "osmesa").string()});
+  EXPECT_EQ(unheld.exit_code, 0) << unheld.out << unheld.err;
+  EXPECT_NE(unheld.out.find("(not held: osmesa renders unlit albedo"), std::string::npos) << unheld.out;
+  const auto held =
+      run_mapsim({"compare", (dir / "embree").string(), (dir / "osmesa").string(), "--min-psnr", "30"});
+  EXPECT_EQ(held.exit_code, 2) << held.out;  // shaded against unlit: far below 30 dB
+  EXPECT_EQ(run_mapsim({"compare", (dir / "embree").string(), (dir / "embree").string()}).exit_code, 0);
 }
 
 TEST(RenderCli, ANonEmptyFolderIsRefusedAndForceNeverWritesOverARender) {
