@@ -5,6 +5,8 @@
 
 #include <fstream>
 #include <functional>
+#include <map>
+#include <set>
 
 #include "mapsim/common/error.hpp"
 #include "mapsim/common/io.hpp"
@@ -32,6 +34,45 @@ TEST(GenerateConfig, ExampleConfigLoadsAndResolves) {
   ASSERT_EQ(config.agents.size(), 5u);
   EXPECT_DOUBLE_EQ(config.agents[1].across_m, 10);
   EXPECT_DOUBLE_EQ(config.agents[1].yaw_rate_dps, -6);
+}
+
+// The leaves of a config's JSON by dotted path; an array is one leaf.
+void flatten(const nlohmann::json& j, const std::string& prefix, std::map<std::string, nlohmann::json>& out) {
+  if (!j.is_object()) {
+    out[prefix] = j;
+    return;
+  }
+  for (const auto& [key, value] : j.items()) flatten(value, prefix.empty() ? key : prefix + "." + key, out);
+}
+
+// generate.yaml shows every key, and marks "(paper: X)" exactly the values that are not the paper preset's.
+TEST(GenerateConfig, ExampleConfigHasEveryKeyAndMarksWhatIsNotThePapers) {
+  const fs::path example = test::source_dir() / "generator/examples/generate.yaml";
+  GenerateConfig paper = preset_config("paper"), file = preset_config("paper");
+  apply_config_file(file, example);
+  resolve_config(paper);
+  resolve_config(file);
+  std::map<std::string, nlohmann::json> papers, files;
+  flatten(config_to_json(paper), "", papers);
+  flatten(config_to_json(file), "", files);
+  std::set<std::string> differing, marked, shown;
+  for (const auto& [path, value] : files) {
+    const std::string leaf = path.substr(path.rfind('.') + 1);
+    if (value != papers.at(path)) differing.insert(leaf);
+  }
+  std::ifstream in(example);
+  for (std::string line; std::getline(in, line);) {
+    const size_t colon = line.find(':'), start = line.find_first_not_of(' ');
+    if (line.starts_with('#') || colon == std::string::npos || line[start] == '-') continue;
+    const std::string key = line.substr(start, colon - start);
+    shown.insert(key);
+    if (line.find("(paper: ") != std::string::npos) marked.insert(key);
+  }
+  EXPECT_EQ(marked, differing);
+  for (const auto& [path, value] : files) {
+    const std::string leaf = path.substr(path.rfind('.') + 1);
+    EXPECT_TRUE(shown.contains(leaf)) << path << " is not in generate.yaml";
+  }
 }
 
 TEST(GenerateConfig, PresetsGiveTheirSizes) {
