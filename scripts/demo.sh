@@ -5,7 +5,8 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/install_deps.sh
-./scripts/build.sh
+# Only what the demo runs (mapsim, and mapsim-bench beside it); test.sh builds the tests.
+MAPSIM_BUILD_TARGETS=mapsim ./scripts/build.sh
 build_dir=${MAPSIM_BUILD_DIR:-build}
 mapsim="$build_dir/apps/mapsim/mapsim"
 out=${MAPSIM_DEMO_OUT:-out/demo}

@@ -50,6 +50,11 @@ void run_bench(BenchFlags& f) {
       std::printf("%-16s %.1f training images/s (%.1f s timed)\n", r.method.c_str(), r.train_images_per_s,
                   r.train_seconds);
   std::printf("%s", read_text(fs::path(f.out) / "results.md").c_str());
+  if (f.options.preset == "smoke")
+    std::printf(
+        "note: the smoke preset trains a few steps to show that every method runs end to end; that is too "
+        "little "
+        "to learn, so these figures compare nothing (the cpu preset's do: docs/results)\n");
   std::printf("results in %s\n", f.out.c_str());
 }
 

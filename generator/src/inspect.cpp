@@ -4,6 +4,7 @@
 #include <tbb/parallel_for.h>
 
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <mutex>
 #include <nlohmann/json.hpp>
@@ -63,6 +64,18 @@ void paste(Image<Rgb8>& sheet, const Image<Rgb8>& tile, int x0, int y0) {
     for (int x = 0; x < tile.width(); ++x) sheet(x0 + x, y0 + y) = tile(x, y);
 }
 
+// A white strip `width` wide naming each column of `column_width` pixels.
+Image<Rgb8> column_titles(const std::vector<std::string>& titles, int column_width, int width) {
+  constexpr int kHeight = 18;
+  cv::Mat strip(kHeight, width, CV_8UC3, cv::Scalar(255, 255, 255));
+  for (size_t c = 0; c < titles.size(); ++c)
+    cv::putText(strip, titles[c], cv::Point(static_cast<int>(c) * column_width + 4, kHeight - 5),
+                cv::FONT_HERSHEY_SIMPLEX, 0.4, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
+  Image<Rgb8> out(width, kHeight);
+  std::memcpy(out.data(), strip.data, out.size() * sizeof(Rgb8));  // black on white: the same in BGR
+  return out;
+}
+
 }  // namespace
 
 void write_preview(const fs::path& dataset, size_t frame, const fs::path& out_png) {
@@ -72,22 +85,31 @@ void write_preview(const fs::path& dataset, size_t frame, const fs::path& out_pn
   check_can_create_dir(out_png.parent_path().empty() ? fs::path(".") : out_png.parent_path());
   const auto& agents = frames[frame]["agents"];
   std::vector<std::vector<Image<Rgb8>>> rows;
+  std::vector<std::string> titles;  // every agent's row has the same columns
   for (const auto& agent : agents) {
+    titles = {"clean RGB"};
     std::vector<Image<Rgb8>> row = {read_png_rgb(dataset / agent["rgb"].get<std::string>())};
-    if (agent.contains("noise"))
+    if (agent.contains("noise")) {
       row.push_back(read_png_rgb(dataset / agent["noise"]["rgb"].get<std::string>()));
+      titles.emplace_back("noise RGB");
+    }
     row.push_back(colorize_depth(read_npy_f32(dataset / agent["depth"].get<std::string>())));
+    titles.emplace_back("depth");
     // The shapes case has no label images: its labels are a class per agent.
-    if (agent.contains("labels"))
+    if (agent.contains("labels")) {
       row.push_back(colorize_labels(read_png_u8(dataset / agent["labels"].get<std::string>())));
+      titles.emplace_back("classes");
+    }
     rows.push_back(std::move(row));
   }
   const int w = rows.front()[0].width(), h = rows.front()[0].height();
   const int columns = static_cast<int>(rows.front().size());
-  Image<Rgb8> sheet(columns * w, h * static_cast<int>(rows.size()));
+  const Image<Rgb8> header = column_titles(titles, w, columns * w);
+  Image<Rgb8> sheet(columns * w, header.height() + h * static_cast<int>(rows.size()));
+  paste(sheet, header, 0, 0);
   for (size_t r = 0; r < rows.size(); ++r)
     for (int c = 0; c < columns; ++c)
-      paste(sheet, rows[r][static_cast<size_t>(c)], c * w, static_cast<int>(r) * h);
+      paste(sheet, rows[r][static_cast<size_t>(c)], c * w, header.height() + static_cast<int>(r) * h);
   write_file_atomic(out_png, encode_png(sheet));
 }
 

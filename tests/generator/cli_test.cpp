@@ -118,11 +118,19 @@ TEST(PreviewCli, ContactSheetHasARowPerAgentOfRgbNoiseRgbDepthAndLabels) {
       run_mapsim({"preview", (dir / "ds").string(), "--frame", "4", "--out", (dir / "sheet.png").string()});
   ASSERT_EQ(result.exit_code, 0) << result.err;
   const Image<Rgb8> sheet = read_png_rgb(dir / "sheet.png");
+  constexpr int kTitles = 18;  // the strip naming the columns
   EXPECT_EQ(sheet.width(), 4 * 96);
-  EXPECT_EQ(sheet.height(), 5 * 96);
+  EXPECT_EQ(sheet.height(), kTitles + 5 * 96);
   // The labels column is drawn in the palette: its top-left pixel has a class colour.
-  const Rgb8 label_pixel = sheet(3 * 96 + 10, 10);
+  const Rgb8 label_pixel = sheet(3 * 96 + 10, kTitles + 10);
   EXPECT_NE(std::find(kClassPalette.begin(), kClassPalette.end(), label_pixel), kClassPalette.end());
+  // Each column's title is written in black on white above it.
+  for (int column = 0; column < 4; ++column) {
+    int dark = 0;
+    for (int y = 0; y < kTitles; ++y)
+      for (int x = column * 96; x < column * 96 + 96; ++x) dark += sheet(x, y)[0] < 128;
+    EXPECT_GT(dark, 20) << "column " << column << " has no title";
+  }
 }
 
 TEST(PreviewCli, FrameBeyondTheDatasetIsAnError) {
