@@ -132,7 +132,7 @@ std::vector<cv::Mat> read_agent_images(const SelectionFrame& frame, const fs::pa
     std::error_code ec;
     cv::Mat image = !dataset.empty() && fs::is_regular_file(path, ec) ? read_bgr(path) : cv::Mat();
     if (image.empty()) {
-      figure.missing = path.string();
+      figure.missing = rel;
       return {};
     }
     images.push_back(image);

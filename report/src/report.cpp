@@ -71,7 +71,8 @@ nlohmann::json relations_json(const std::vector<CaseVerdicts>& verdicts) {
 // Collects the report's files, its page and its Markdown tables while the sections are made.
 class Builder {
  public:
-  explicit Builder(const std::vector<BenchRun>& runs) : runs_(runs), primary_(primary_runs(runs)) {}
+  Builder(const std::vector<BenchRun>& runs, const fs::path& out)
+      : runs_(runs), primary_(primary_runs(runs)), out_(out) {}
 
   void tables() {
     add_table(runs_table(runs_));
@@ -155,9 +156,10 @@ class Builder {
         for (const SelectionFrame& frame : s.frames) {
           if (frame.attention.empty()) continue;
           const GraphFigure figure = draw_graph_figure(
-              frame, s.agents, run.dataset,
+              frame, s.agents, run.dataset.empty() ? fs::path() : out_ / run.dataset,
               fmt::format("{} {}, test frame {}", case_label(run.case_name), row_name(*m), frame.frame));
-          if (!figure.images_read && missing_image.empty()) missing_image = figure.missing;
+          if (!figure.images_read && missing_image.empty())
+            missing_image = (run.dataset / figure.missing).string();
           add_figure(fmt::format("graphs/{}-{}-{}.png", run.case_name, file_part(method_key(*m)), ++k),
                      figure.png,
                      fmt::format("{} {}, test frame {}{}", case_label(run.case_name), row_name(*m),
@@ -200,7 +202,6 @@ class Builder {
       nlohmann::json parts = nlohmann::json::array();
       for (const fs::path& part : r.parts) parts.push_back(part.string());
       inputs.push_back({{"dir", r.dir.string()},
-                        {"absolute", fs::absolute(r.dir).lexically_normal().string()},
                         {"parts", parts},
                         {"case", r.case_name},
                         {"dataset", r.dataset.string()},
@@ -214,7 +215,6 @@ class Builder {
     for (const OutputFile& f : files_) written.push_back(f.path);
     written.push_back("report.json");
     const nlohmann::json report = {{"generator", kReportGenerator},
-                                   {"out", out.string()},
                                    {"inputs", inputs},
                                    {"files", written},
                                    {"notes", notes_},
@@ -262,6 +262,7 @@ class Builder {
 
   const std::vector<BenchRun>& runs_;
   std::vector<size_t> primary_;
+  fs::path out_;  // the report folder, which every path of runs_ is relative to
   std::vector<OutputFile> files_;
   std::string html_, markdown_;
   std::vector<std::string> notes_;
@@ -281,8 +282,9 @@ ReportSummary write_report(const ReportOptions& options) {
   for (const fs::path& dir : options.runs) runs.push_back(load_run(dir));
   runs = average_seeds(merge_parts(std::move(runs)));
   check_report_dir(out);
+  relative_to_report(runs, out);
 
-  Builder builder(runs);
+  Builder builder(runs, out);
   builder.tables();
   builder.relations();
   builder.bandwidth_plots();

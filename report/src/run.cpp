@@ -462,6 +462,20 @@ std::vector<BenchRun> merge_parts(std::vector<BenchRun> runs) {
   return merged;
 }
 
+void relative_to_report(std::vector<BenchRun>& runs, const fs::path& out) {
+  const fs::path base = fs::absolute(out).lexically_normal();
+  const auto relative = [&](fs::path& p) {
+    if (!p.empty()) p = fs::absolute(p).lexically_normal().lexically_relative(base);
+  };
+  for (BenchRun& run : runs) {
+    relative(run.dir);
+    relative(run.dataset);
+    for (fs::path& part : run.parts) relative(part);
+    for (auto& [name, selections] : run.selections) relative(selections.path);
+    relative_to_report(run.seed_runs, out);
+  }
+}
+
 std::vector<BenchRun> average_seeds(std::vector<BenchRun> runs) {
   std::vector<std::vector<BenchRun>> groups;
   for (BenchRun& run : runs) {

@@ -65,13 +65,11 @@ TEST(ReportParts, TheReportShowsThePartsAsOneTableAndListsThem) {
   const std::string tables = read_text(dir / "out/tables.md");
   for (const char* row : {"| When2com |", "| CatAll |", "| OccDeg |"})
     EXPECT_NE(tables.find(row), std::string::npos) << row;
-  EXPECT_NE(tables.find("| 1 | " + (dir / "runs").string() + "/{mrms-when2com, mrms-rest} | MRMS |"),
-            std::string::npos)
-      << tables;
+  EXPECT_NE(tables.find("| 1 | ../runs/{mrms-when2com, mrms-rest} | MRMS |"), std::string::npos) << tables;
   EXPECT_EQ(tables.find("| 2 |"), std::string::npos) << "one run, not two";
   const json j = json::parse(read_text(dir / "out/report.json"));
   ASSERT_EQ(j["inputs"].size(), 1u);
-  EXPECT_EQ(j["inputs"][0]["parts"], json::array({a.string(), b.string()}));
+  EXPECT_EQ(j["inputs"][0]["parts"], json::array({"../runs/mrms-when2com", "../runs/mrms-rest"}));
   EXPECT_EQ(j["inputs"][0]["methods"], json::array({"when2com", "catall", "nocom"}));
 }
 

@@ -38,6 +38,23 @@ ReportSummary report(const std::vector<fs::path>& runs, const fs::path& out) {
   return write_report({runs, out});
 }
 
+// A report moves with its run folders: every path in it is relative to the report folder, none is of the
+// machine it was made on (the runs and the dataset are given here as absolute paths).
+TEST(Report, NoFileHoldsAnAbsolutePath) {
+  test::TempDir dir;
+  ASSERT_TRUE(dir.path().is_absolute());
+  report({run_with_selections(dir)}, dir / "out");
+  for (const std::string& file : test::list_files(dir / "out")) {
+    if (file.ends_with(".png")) continue;
+    const std::string text = read_text(dir / "out" / file);
+    EXPECT_EQ(text.find(dir.path().string()), std::string::npos) << file;
+    EXPECT_EQ(text.find(fs::path(dir.path()).parent_path().string() + "/"), std::string::npos) << file;
+  }
+  const json j = json::parse(read_text(dir / "out/report.json"));
+  EXPECT_EQ(j["inputs"][0]["dir"], "../run");
+  EXPECT_EQ(j["inputs"][0]["dataset"], "../data");
+}
+
 TEST(Report, WritesTablesPlotsGraphsPageAndListsThemInReportJson) {
   test::TempDir dir;
   const ReportSummary s = report({run_with_selections(dir)}, dir / "out");
@@ -102,7 +119,7 @@ TEST(Report, QuerySweepOfThreeRunsDrawsOneCurveOfThreePointsPerSeries) {
   EXPECT_FALSE(fs::exists(dir / "out/plots/mrms-key-size.svg"));
   // Noisy, Normal, Avg, WhenToCom, Grouping (0.5 + 0.02 x 16), row spread (0.01 x 16), MBpf / links.
   EXPECT_NE(read_text(dir / "out/tables.md")
-                .find("| 16 | " + runs[2].string() +
+                .find("| 16 | " + runs[2].lexically_relative(dir / "out").string() +
                       " | 56.00 | 58.04 | 57.28 | 90.00 | 82.00 | 0.160 | 0.385 / 0.77 |"),
             std::string::npos);
 }
@@ -135,7 +152,7 @@ TEST(Report, GraphPictureWithImagesIsWiderThanTheMatrixAlone) {
   const GraphFigure without = draw_graph_figure(s.frames[0], s.agents, dir / "moved", "without");
   EXPECT_TRUE(with.images_read);
   EXPECT_FALSE(without.images_read);
-  EXPECT_EQ(without.missing, (dir / "moved/rgb/a0.png").string());
+  EXPECT_EQ(without.missing, "rgb/a0.png");  // relative to the dataset
   const cv::Mat a = cv::imdecode(with.png, cv::IMREAD_COLOR), b = cv::imdecode(without.png, cv::IMREAD_COLOR);
   ASSERT_FALSE(a.empty());
   ASSERT_FALSE(b.empty());

@@ -70,24 +70,16 @@ TEST(Reproduce, TwoSharesGiveTheFiguresOfOneRun) {
   const std::string tables = read_text(dir / "whole/report/tables.md");
   // The report makes one table of each case's runs: one run per case in its list, then the sweep points.
   for (const char* c : {"srms", "mrms", "mrmps"})
-    EXPECT_NE(
-        tables.find((dir / "whole/runs").string() + "/{" + c + "-allnorm-s1337, " + c + "-nocom-s1337, "),
-        std::string::npos)
+    EXPECT_NE(tables.find(std::string("../runs/{") + c + "-allnorm-s1337, " + c + "-nocom-s1337, "),
+              std::string::npos)
         << c;
-  EXPECT_NE(
-      tables.find("| 8 | " + (dir / "whole/runs").string() + "/{shapes-allnorm-s1337, shapes-nocom-s1337, "),
-      std::string::npos)
+  EXPECT_NE(tables.find("| 8 | ../runs/{shapes-allnorm-s1337, shapes-nocom-s1337, "), std::string::npos)
       << tables;
   EXPECT_NE(tables.find("| 14 | "), std::string::npos);
   EXPECT_EQ(tables.find("| 15 | "), std::string::npos);
   EXPECT_EQ(figures(dir / "split/runs"), whole);
-  // The tables name each run's folder; apart from that they are the same.
-  std::string split_tables = read_text(dir / "split/report/tables.md");
-  const std::string split_root = (dir / "split/").string(), whole_root = (dir / "whole/").string();
-  for (size_t at = split_tables.find(split_root); at != std::string::npos;
-       at = split_tables.find(split_root, at))
-    split_tables.replace(at, split_root.size(), whole_root);
-  EXPECT_EQ(split_tables, read_text(dir / "whole/report/tables.md"));
+  // The tables name each run's folder relative to the report, so the two are the same to the byte.
+  EXPECT_EQ(read_text(dir / "split/report/tables.md"), read_text(dir / "whole/report/tables.md"));
   EXPECT_TRUE(fs::exists(dir / "split/report/index.html"));
   EXPECT_TRUE(fs::exists(dir / "split/timings.tsv"));
 }

@@ -68,7 +68,7 @@ TEST(ReportSeeds, TablesShowMeanAndSpreadAndReportJsonEachSeed) {
   const json seeds = json::parse(read_text(dir / "out/report.json"))["inputs"][0]["seeds"];
   ASSERT_EQ(seeds.size(), 2u);
   EXPECT_EQ(seeds[1]["seed"], "1");
-  EXPECT_EQ(seeds[1]["parts"], json::array({b.string()}));
+  EXPECT_EQ(seeds[1]["parts"], json::array({b.lexically_relative(dir / "out").string()}));
   EXPECT_DOUBLE_EQ(seeds[1]["methods"]["when2com"]["miou_noisy"].get<double>(), 0.5452);
   EXPECT_TRUE(seeds[1]["methods"]["when2com"]["row_spread"].is_null());
 }

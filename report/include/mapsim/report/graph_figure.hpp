@@ -14,7 +14,7 @@ namespace mapsim::report {
 struct GraphFigure {
   std::vector<uint8_t> png;
   bool images_read = false;  // false: the matrix only (the dataset's images could not be read)
-  std::string missing;       // the first image that could not be read
+  std::string missing;       // the first image that could not be read, relative to the dataset
 };
 
 // `frame.attention` must not be empty. Images are read from `dataset` / frame.images[i].

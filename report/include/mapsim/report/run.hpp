@@ -114,6 +114,11 @@ std::vector<BenchRun> merge_parts(std::vector<BenchRun> runs);
 // group starts another. Every run returned has seed_runs, one entry for a single seed.
 std::vector<BenchRun> average_seeds(std::vector<BenchRun> runs);
 
+// Rewrites every path of `runs` (folders, parts, dataset, selections, and those of seed_runs) relative to
+// the report folder `out`, so that no report file holds a path of the machine it was made on; `out / p`
+// still names each for reading.
+void relative_to_report(std::vector<BenchRun>& runs, const fs::path& out);
+
 // The sample standard deviation of `get` over a method's seeds; NaN with fewer than two known values.
 double seed_spread(const MethodFigures& m, const std::function<double(const MethodFigures&)>& get);
 
