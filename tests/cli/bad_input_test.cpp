@@ -296,6 +296,19 @@ const BadInput kCases[] = {
                                        "--out",    (d / "out").string()};
      },
      {"{dir}/out", "meta.json", "not a MAPSim dataset's"}},
+    {"CompareAPngLargerThanTheLimit",
+     [](const fs::path& d) {
+       for (const char* folder : {"a", "b"}) {
+         auto args = render_args(d, example(kCity));
+         args.back() = (d / folder).string();
+         if (test::run_mapsim(args).exit_code != 0) throw std::runtime_error("render failed");
+       }
+       // A PNG header of 40000 x 40000 RGBA16 (12.8 GB): refused before its pixels are allocated.
+       fs::copy_file(test::source_dir() / "tests/fuzz/corpus/image/huge_header.png", d / "a" / "rgb.png",
+                     fs::copy_options::overwrite_existing);
+       return std::vector<std::string>{"compare", (d / "a").string(), (d / "b").string()};
+     },
+     {"{dir}/a/rgb.png", "not a readable PNG image"}},
     {"PreviewOfACorruptFramesJsonl",
      [](const fs::path& d) {
        write(d / "ds" / "meta.json", "{}");
