@@ -224,7 +224,7 @@ TEST_F(ShapesDataset, StatsAndPreviewReadIt) {
   write_preview(root(), 0, *dir_ / "sheet.png");
   const Image<Rgb8> sheet = read_png_rgb(*dir_ / "sheet.png");
   EXPECT_EQ(sheet.width(), 3 * 64);
-  EXPECT_EQ(sheet.height(), 9 * 64);
+  EXPECT_EQ(sheet.height(), 18 + 9 * 64);  // the strip naming the columns, then a row per agent
 }
 
 TEST(ShapesDeterminism, OneAndTwoThreadsWriteIdenticalDatasets) {
