@@ -1,6 +1,4 @@
 // Reading datasets (native and AirSim-MAP roots), loading batches, the training plan, bad inputs.
-#include "mapsim/benchmark/dataset.hpp"
-
 #include <gtest/gtest.h>
 #include <torch/torch.h>
 
@@ -12,6 +10,7 @@
 #include "mapsim/benchmark/loader.hpp"
 #include "mapsim/common/error.hpp"
 #include "mapsim/common/io.hpp"
+#include "mapsim/generator/dataset_index.hpp"
 #include "test_support.hpp"
 
 namespace mapsim::bench {

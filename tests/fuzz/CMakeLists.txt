@@ -24,9 +24,6 @@ mapsim_fuzz_target(config LIBS mapsim_scenes mapsim_generator)
 mapsim_fuzz_target(road_graph LIBS mapsim_scenes)
 mapsim_fuzz_target(off LIBS mapsim_scenes)
 mapsim_fuzz_target(image LIBS mapsim_common)
-# The dataset reader is Torch-free: built from its source rather than linking all of mapsim_benchmark.
 foreach(name frames labels)
-  mapsim_fuzz_target(${name} SOURCES ${PROJECT_SOURCE_DIR}/benchmark/src/dataset.cpp
-                     LIBS mapsim_common nlohmann_json::nlohmann_json)
-  target_include_directories(${name}_fuzz PRIVATE ${PROJECT_SOURCE_DIR}/benchmark/include)
+  mapsim_fuzz_target(${name} LIBS mapsim_generator)
 endforeach()

@@ -3,8 +3,8 @@
 #include <algorithm>
 
 #include "fuzz_support.hpp"
-#include "mapsim/benchmark/dataset.hpp"
 #include "mapsim/common/error.hpp"
+#include "mapsim/generator/dataset_index.hpp"
 
 namespace {
 
@@ -29,7 +29,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   mapsim::fuzz::write_file(dir / "meta.json", data, static_cast<size_t>(newline - data));
   mapsim::fuzz::write_file(dir / "frames.jsonl", rest, static_cast<size_t>(data + size - rest));
   try {
-    (void)mapsim::bench::read_dataset(dir);
+    (void)mapsim::read_dataset(dir);
   } catch (const mapsim::Error&) {
   }
   return 0;

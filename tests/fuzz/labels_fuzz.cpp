@@ -2,9 +2,9 @@
 // mrms and mrmps gt_mimo_communicate.txt), the rest is the file. read_dataset must return an index or
 // throw mapsim::Error.
 #include "fuzz_support.hpp"
-#include "mapsim/benchmark/dataset.hpp"
 #include "mapsim/common/error.hpp"
 #include "mapsim/common/io.hpp"
+#include "mapsim/generator/dataset_index.hpp"
 
 namespace {
 
@@ -45,7 +45,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   mapsim::fuzz::write_file(dir / (std::string("airsim-") + c.name + "-noise-data") / file, data + 1,
                            size - 1);
   try {
-    (void)mapsim::bench::read_dataset(dir);
+    (void)mapsim::read_dataset(dir);
   } catch (const mapsim::Error&) {
   }
   return 0;

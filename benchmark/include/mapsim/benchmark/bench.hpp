@@ -9,8 +9,8 @@
 #include <utility>
 #include <vector>
 
-#include "mapsim/benchmark/dataset.hpp"
 #include "mapsim/common/interrupt.hpp"
+#include "mapsim/generator/dataset_index.hpp"
 
 namespace mapsim::bench {
 

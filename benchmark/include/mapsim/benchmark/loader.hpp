@@ -12,7 +12,7 @@
 #include <thread>
 #include <vector>
 
-#include "mapsim/benchmark/dataset.hpp"
+#include "mapsim/generator/dataset_index.hpp"
 
 namespace mapsim::bench {
 

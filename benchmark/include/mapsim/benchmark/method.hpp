@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "mapsim/benchmark/dataset.hpp"
 #include "mapsim/benchmark/network.hpp"
+#include "mapsim/generator/dataset_index.hpp"
 
 namespace mapsim::bench {
 

@@ -1,7 +1,7 @@
 #pragma once
-// The benchmark's view of a dataset: every frame's files, its split and its communication labels, read
-// from a MAPSim dataset (meta.json + frames.jsonl, docs/dataset-format.md) or from AirSim-MAP roots alone
-// (gt_mimo_communicate.txt / gt_when_to_communicate.txt, SPEC section 8). Torch-free.
+// A dataset as its readers see it (the benchmark, the Python package): every frame's files, its split and
+// its communication labels, read from a MAPSim dataset (meta.json + frames.jsonl, docs/dataset-format.md)
+// or from AirSim-MAP roots alone (gt_mimo_communicate.txt / gt_when_to_communicate.txt, SPEC section 8).
 #include <cstddef>
 #include <filesystem>
 #include <optional>
@@ -10,7 +10,7 @@
 
 #include "mapsim/common/cases.hpp"
 
-namespace mapsim::bench {
+namespace mapsim {
 
 namespace fs = std::filesystem;
 
@@ -53,4 +53,4 @@ struct DatasetIndex {
 // `airsim-<case>-noise-data/`. Throws mapsim::Error naming the file at fault.
 DatasetIndex read_dataset(const fs::path& dir);
 
-}  // namespace mapsim::bench
+}  // namespace mapsim

@@ -1,4 +1,4 @@
-#include "mapsim/benchmark/dataset.hpp"
+#include "mapsim/generator/dataset_index.hpp"
 
 #include <algorithm>
 #include <fstream>
@@ -9,7 +9,7 @@
 #include "mapsim/common/io.hpp"
 #include "mapsim/common/json.hpp"
 
-namespace mapsim::bench {
+namespace mapsim {
 
 namespace {
 
@@ -348,4 +348,4 @@ DatasetIndex read_dataset(const fs::path& dir) {
   return fs::exists(dir / "meta.json") ? read_native(dir) : read_airsim(dir);
 }
 
-}  // namespace mapsim::bench
+}  // namespace mapsim
