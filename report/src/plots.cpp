@@ -36,27 +36,35 @@ std::string bandwidth_plot(const BenchRun& run, std::string& note) {
   const std::vector<Measure> ms = measures(run.segmentation());
   Axis x{"bandwidth, MB per agent per frame (log scale)", AxisScale::kLog10};
   Axis y{run.segmentation() ? "mIoU, %" : "accuracy, %", AxisScale::kLinear};
-  SvgPlot plot(fmt::format("{}: bandwidth against {}", case_label(run.case_name),
+  SvgPlot plot(fmt::format("{}: bandwidth against {}, ours and the paper's", case_label(run.case_name),
                            run.segmentation() ? "mIoU" : "accuracy"),
                x, y);
-  size_t points = 0;
-  for (size_t k = 0; k < ms.size(); ++k) {
-    PlotSeries series{ms[k].name, {}, false};
-    for (const MethodFigures* m : methods_in_paper_order(run)) {
-      const double v = m->*ms[k].field;
-      if (std::isnan(v) || std::isnan(m->mbpf)) continue;
-      if (m->mbpf > 0) {
-        series.points.push_back({m->mbpf, 100 * v, k == 0 ? row_name(*m) : "",  // one label per method
-                                 error_of(*m, ms[k].field)});
-        ++points;
-      } else {  // no communication: a level to compare with, not a point on a log axis
-        plot.add(ReferenceLine{100 * v, fmt::format("{}, {} (0 MBpf)", row_name(*m), ms[k].name),
-                               static_cast<int>(k)});
+  // Ours (with the seeds' spread), then the paper's figure (SPEC section 11) in series of its own.
+  const BenchRun paper = paper_run(run.case_name);
+  size_t ours = 0;
+  for (const BenchRun* r : {&run, &paper}) {
+    const bool of_paper = r == &paper;
+    for (size_t k = 0; k < ms.size(); ++k) {
+      PlotSeries series{of_paper ? fmt::format("the paper: {}", ms[k].name) : ms[k].name, {}, false};
+      const int colour = static_cast<int>(of_paper ? ms.size() + k : k);
+      for (const MethodFigures* m : methods_in_paper_order(*r)) {
+        const double v = m->*ms[k].field;
+        if (std::isnan(v) || std::isnan(m->mbpf)) continue;
+        if (m->mbpf > 0) {
+          series.points.push_back({m->mbpf, 100 * v, k == 0 ? row_name(*m) : "",  // one label per method
+                                   error_of(*m, ms[k].field)});
+          ours += !of_paper;
+        } else {  // no communication: a level to compare with, not a point on a log axis
+          plot.add(ReferenceLine{
+              100 * v,
+              fmt::format("{}{}, {} (0 MBpf)", of_paper ? "the paper: " : "", row_name(*m), ms[k].name),
+              colour});
+        }
       }
+      plot.add(std::move(series));
     }
-    plot.add(std::move(series));
   }
-  if (points == 0) {
+  if (ours == 0) {
     note = fmt::format("{}: no method with a bandwidth and a figure; no bandwidth plot", run.label());
     return "";
   }

@@ -72,19 +72,18 @@ nlohmann::json relations_json(const std::vector<CaseVerdicts>& verdicts) {
 class Builder {
  public:
   Builder(const std::vector<BenchRun>& runs, const fs::path& out)
-      : runs_(runs), primary_(primary_runs(runs)), out_(out) {}
+      : runs_(runs), primary_(primary_runs(runs)), out_(out), verdicts_(evaluate_relations(runs)) {}
 
   void tables() {
     add_table(runs_table(runs_));
     html_ += "<h2>Results</h2>\n";
     markdown_ += "## Results\n\n";
-    for (const Table& t : result_tables(runs_)) add_table(t);
+    for (const Table& t : result_tables(runs_, relation_marks(verdicts_))) add_table(t);
   }
 
   void relations() {
     html_ += "<h2>The paper's relations</h2>\n";
     markdown_ += "## The paper's relations\n\n";
-    verdicts_ = evaluate_relations(runs_);
     for (const Table& t : relation_tables(runs_, verdicts_)) add_table(t);
   }
 

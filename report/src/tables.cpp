@@ -60,24 +60,83 @@ std::string html_cell(const char* tag, const std::string& text) {
   return fmt::format("<{}>{}</{}>", tag, xml_escape(text), tag);
 }
 
-// One run's table: a row per method, Model then `cells`, then WhenToCom and Grouping where the run
-// reports them.
-Table one_run_table(const BenchRun& run, const std::string& title, const std::string& caption,
-                    std::vector<std::string> header,
-                    const std::function<std::vector<std::string>(const MethodFigures&)>& cells) {
+Figure field(double MethodFigures::*f) {
+  return [f](const MethodFigures& m) { return m.*f; };
+}
+
+// The paper's figures of row (name, variant) of the table's run k; only the paper variant's row has them.
+const MethodFigures* paper_row(const Beside& beside, size_t k, const std::string& name,
+                               const std::string& variant) {
+  if (k >= beside.paper.size() || variant == "reference") return nullptr;
+  return beside.paper[k]->method(name);
+}
+
+// Ours, then the paper's figure in brackets where it has one.
+std::string with_paper(const MethodFigures& m, const MethodFigures* paper, const Figure& figure,
+                       std::string (*format)(double)) {
+  const std::string ours = seed_cell(m, figure, format);
+  if (!paper || std::isnan(figure(*paper))) return ours;
+  return ours + " (" + format(figure(*paper)) + ")";
+}
+std::string pair_with_paper(const MethodFigures& m, const MethodFigures* paper, const Figure& a,
+                            std::string (*format_a)(double), const Figure& b,
+                            std::string (*format_b)(double)) {
+  const std::string ours = pair_cell(seed_cell(m, a, format_a), seed_cell(m, b, format_b));
+  const std::string theirs = paper ? pair_cell(format_a(a(*paper)), format_b(b(*paper))) : "-";
+  return theirs == "-" ? ours : ours + " (" + theirs + ")";
+}
+
+// The caption's words for what `beside` adds.
+std::string beside_caption(const Beside& beside) {
+  std::string text;
+  if (!beside.paper.empty()) text += "; in brackets the paper's figure (SPEC section 11)";
+  if (!beside.marks.empty())
+    text +=
+        "; Relations: the verdicts of the paper's relations quoting the method (numbered as in the "
+        "relations table), in the mean (of k of K seeds)";
+  return text;
+}
+
+std::string marks_cell(const Beside& beside, size_t k, const std::string& name, const std::string& variant) {
+  if (k >= beside.marks.size() || variant == "reference") return "-";
+  const auto it = beside.marks[k].find(name);
+  return it == beside.marks[k].end() ? "-" : it->second;
+}
+
+// The rows of `runs` and of the paper's runs beside them.
+std::vector<RowKey> rows_with_paper(std::vector<const BenchRun*> runs, const Beside& beside) {
+  const std::string case_name = runs.front()->case_name;
+  runs.insert(runs.end(), beside.paper.begin(), beside.paper.end());
+  return row_order(runs, case_name);
+}
+
+// One run's table: a row per method, Model then `cells` (of ours and the paper's figures), then WhenToCom
+// and Grouping where the run reports them, then the relations' verdicts where given.
+Table one_run_table(
+    const BenchRun& run, const std::string& title, const std::string& caption,
+    std::vector<std::string> header, const Beside& beside,
+    const std::function<std::vector<std::string>(const MethodFigures&, const MethodFigures*)>& cells) {
   Table t{title, caption + "; " + source(run), std::move(header), {}};
   const bool selection = reports_selection(run);
   if (selection) {
     t.header.insert(t.header.end(), {"WhenToCom", "Grouping"});
     t.caption += "; WhenToCom and Grouping accuracy %";
   }
-  for (const auto& [name, variant] : row_order({&run}, run.case_name)) {
-    const MethodFigures& m = *run.method(name, variant);
+  if (!beside.marks.empty()) t.header.push_back("Relations");
+  t.caption += beside_caption(beside);
+  for (const auto& [name, variant] : rows_with_paper({&run}, beside)) {
+    MethodFigures absent;
+    absent.name = name;
+    absent.variant = variant;
+    const MethodFigures* ours = run.method(name, variant);
+    const MethodFigures& m = ours ? *ours : absent;
+    const MethodFigures* paper = paper_row(beside, 0, name, variant);
     std::vector<std::string> row = {row_name(m)};
-    for (std::string& c : cells(m)) row.push_back(std::move(c));
+    for (std::string& c : cells(m, paper)) row.push_back(std::move(c));
     if (selection)
       row.insert(row.end(), {seed_cell(m, &MethodFigures::when2com_acc, percent_cell),
                              seed_cell(m, &MethodFigures::grouping_acc, percent_cell)});
+    if (!beside.marks.empty()) row.push_back(marks_cell(beside, 0, name, variant));
     t.rows.push_back(std::move(row));
   }
   return t;
@@ -116,7 +175,8 @@ std::string source(const BenchRun& run) {
   return text;
 }
 
-Table segmentation_table(const std::vector<const BenchRun*>& runs, const std::string& title) {
+Table segmentation_table(const std::vector<const BenchRun*>& runs, const std::string& title,
+                         const Beside& beside) {
   Table t;
   t.title = title;
   t.caption = fmt::format(
@@ -125,7 +185,8 @@ Table segmentation_table(const std::vector<const BenchRun*>& runs, const std::st
       scored_split(runs));
   t.header = {"Model"};
   std::vector<bool> selection;
-  for (const BenchRun* r : runs) {
+  for (size_t k = 0; k < runs.size(); ++k) {
+    const BenchRun* r = runs[k];
     const std::string c = case_label(r->case_name);
     for (const char* h : {" MBpf / links", " Noisy", " Normal", " Avg"}) t.header.push_back(c + h);
     selection.push_back(reports_selection(*r));
@@ -133,61 +194,69 @@ Table segmentation_table(const std::vector<const BenchRun*>& runs, const std::st
       t.header.push_back(c + " WhenToCom");
       t.header.push_back(c + " Grouping");
     }
+    if (k < beside.marks.size()) t.header.push_back(c + " Relations");
     t.caption += "; " + case_label(r->case_name) + " " + source(*r);
   }
   if (std::find(selection.begin(), selection.end(), true) != selection.end())
     t.caption += "; WhenToCom and Grouping accuracy %";
-  for (const auto& [name, variant] : row_order(runs, runs.front()->case_name)) {
+  t.caption += beside_caption(beside);
+  for (const auto& [name, variant] : rows_with_paper(runs, beside)) {
     MethodFigures absent;
     absent.name = name;
     absent.variant = variant;
-    const MethodFigures* named = &absent;  // the row is named by the first run that has the method
+    const MethodFigures* named = nullptr;  // the row is named by the first run that has the method
     for (const BenchRun* r : runs)
-      if (const MethodFigures* m = r->method(name, variant); m && named == &absent) named = m;
-    std::vector<std::string>& row = t.rows.emplace_back(std::vector<std::string>{row_name(*named)});
+      if (const MethodFigures* m = r->method(name, variant); m && !named) named = m;
+    for (size_t k = 0; k < beside.paper.size() && !named; ++k) named = paper_row(beside, k, name, variant);
+    std::vector<std::string>& row =
+        t.rows.emplace_back(std::vector<std::string>{row_name(named ? *named : absent)});
     for (size_t k = 0; k < runs.size(); ++k) {
       const MethodFigures* m = runs[k]->method(name, variant);
       if (!m) m = &absent;
-      row.push_back(pair_cell(seed_cell(*m, &MethodFigures::mbpf, mbpf_cell),
-                              seed_cell(*m, &MethodFigures::links, links_cell)));
+      const MethodFigures* paper = paper_row(beside, k, name, variant);
+      row.push_back(pair_with_paper(*m, paper, field(&MethodFigures::mbpf), mbpf_cell,
+                                    field(&MethodFigures::links), links_cell));
       for (auto f : {&MethodFigures::miou_noisy, &MethodFigures::miou_normal, &MethodFigures::miou_avg})
-        row.push_back(seed_cell(*m, f, percent_cell));
+        row.push_back(with_paper(*m, paper, field(f), percent_cell));
       if (selection[k])
         for (auto f : {&MethodFigures::when2com_acc, &MethodFigures::grouping_acc})
           row.push_back(seed_cell(*m, f, percent_cell));
+      if (k < beside.marks.size()) row.push_back(marks_cell(beside, k, name, variant));
     }
   }
   return t;
 }
 
-Table shapes_table(const BenchRun& run, const std::string& title) {
+Table shapes_table(const BenchRun& run, const std::string& title, const Beside& beside) {
+  const Figure fraction = [n = run.num_agents](const MethodFigures& x) {
+    return std::isnan(x.link_fraction) && n > 1 ? x.links / (n - 1) : x.link_fraction;
+  };
   return one_run_table(
       run, title,
       fmt::format("Accuracy % on the {} split's degraded agents and on its normal ones; bandwidth as links "
                   "per agent over full connectivity (N - 1) / MB per agent per frame",
                   run.test_split),
-      {"Model", "Bandwidth (links / MBpf)", "Degraded", "Normal"}, [&](const MethodFigures& m) {
-        const auto fraction = [n = run.num_agents](const MethodFigures& x) {
-          return std::isnan(x.link_fraction) && n > 1 ? x.links / (n - 1) : x.link_fraction;
-        };
+      {"Model", "Bandwidth (links / MBpf)", "Degraded", "Normal"}, beside,
+      [&](const MethodFigures& m, const MethodFigures* paper) {
         return std::vector<std::string>{
-            pair_cell(seed_cell(m, fraction, fraction_cell), seed_cell(m, &MethodFigures::mbpf, mbpf_cell)),
-            seed_cell(m, &MethodFigures::accuracy, percent_cell),
-            seed_cell(m, &MethodFigures::accuracy_normal, percent_cell)};
+            pair_with_paper(m, paper, fraction, fraction_cell, field(&MethodFigures::mbpf), mbpf_cell),
+            with_paper(m, paper, field(&MethodFigures::accuracy), percent_cell),
+            with_paper(m, paper, field(&MethodFigures::accuracy_normal), percent_cell)};
       });
 }
 
-Table srms_table(const BenchRun& run, const std::string& title) {
+Table srms_table(const BenchRun& run, const std::string& title, const Beside& beside) {
   return one_run_table(
       run, title,
       fmt::format("mIoU % of the target agent on the {} split (Noisy: degraded, Normal: the others, Avg: "
                   "their mean); MB per agent per frame",
                   run.test_split),
-      {"Model", "MBpf", "Noisy", "Normal", "Avg"}, [](const MethodFigures& m) {
-        return std::vector<std::string>{seed_cell(m, &MethodFigures::mbpf, mbpf_cell),
-                                        seed_cell(m, &MethodFigures::miou_noisy, percent_cell),
-                                        seed_cell(m, &MethodFigures::miou_normal, percent_cell),
-                                        seed_cell(m, &MethodFigures::miou_avg, percent_cell)};
+      {"Model", "MBpf", "Noisy", "Normal", "Avg"}, beside,
+      [](const MethodFigures& m, const MethodFigures* paper) {
+        std::vector<std::string> cells = {with_paper(m, paper, field(&MethodFigures::mbpf), mbpf_cell)};
+        for (auto f : {&MethodFigures::miou_noisy, &MethodFigures::miou_normal, &MethodFigures::miou_avg})
+          cells.push_back(with_paper(m, paper, field(f), percent_cell));
+        return cells;
       });
 }
 
@@ -309,10 +378,11 @@ Table sweep_table(const std::vector<BenchRun>& runs, const Sweep& sweep) {
 namespace {
 
 // The table of `runs`, all of cases tabulated as `kind`: side by side, or one run's alone.
-Table case_table(CaseTable kind, const std::vector<const BenchRun*>& runs, const std::string& title) {
-  if (kind == CaseTable::kSegmentation) return segmentation_table(runs, title);
-  return kind == CaseTable::kClassification ? shapes_table(*runs.front(), title)
-                                            : srms_table(*runs.front(), title);
+Table case_table(CaseTable kind, const std::vector<const BenchRun*>& runs, const std::string& title,
+                 const Beside& beside = {}) {
+  if (kind == CaseTable::kSegmentation) return segmentation_table(runs, title, beside);
+  return kind == CaseTable::kClassification ? shapes_table(*runs.front(), title, beside)
+                                            : srms_table(*runs.front(), title, beside);
 }
 
 // "MRMS", "MRMS and MRMPS".
@@ -325,10 +395,11 @@ std::string titles(const std::vector<const BenchRun*>& runs) {
 
 }  // namespace
 
-std::vector<Table> result_tables(const std::vector<BenchRun>& runs) {
+std::vector<Table> result_tables(const std::vector<BenchRun>& runs,
+                                 const std::map<std::string, RelationMarks>& marks) {
   const std::vector<size_t> primary = primary_runs(runs);
-  // The first run of each case beside the paper's figures: the segmentation cases side by side in one
-  // table (the paper's tables 1 and 2), each other case alone.
+  // The first run of each case with the paper's figures beside ours: the segmentation cases side by side
+  // in one table (the paper's tables 1 and 2), each other case alone.
   std::vector<Table> tables;
   for (CaseTable kind : {CaseTable::kSegmentation, CaseTable::kClassification, CaseTable::kTarget}) {
     std::vector<size_t> of_kind;
@@ -340,15 +411,17 @@ std::vector<Table> result_tables(const std::vector<BenchRun>& runs) {
     else
       for (size_t i : of_kind) groups.push_back({i});
     for (const std::vector<size_t>& group : groups) {
-      std::vector<const BenchRun*> ours, theirs;
+      std::vector<const BenchRun*> ours;
       std::vector<BenchRun> paper;
+      Beside beside;
       for (size_t i : group) {
         ours.push_back(&runs[i]);
         paper.push_back(paper_run(runs[i].case_name));
+        if (const auto it = marks.find(runs[i].case_name); !marks.empty())
+          beside.marks.push_back(it == marks.end() ? RelationMarks{} : it->second);
       }
-      for (const BenchRun& p : paper) theirs.push_back(&p);
-      tables.push_back(case_table(kind, ours, titles(ours)));
-      tables.push_back(case_table(kind, theirs, titles(ours) + ": the paper"));
+      for (const BenchRun& p : paper) beside.paper.push_back(&p);
+      tables.push_back(case_table(kind, ours, titles(ours), beside));
     }
   }
   for (size_t i : primary)

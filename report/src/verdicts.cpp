@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <set>
 
 #include "mapsim/report/paper.hpp"
 #include "mapsim/report/relations.hpp"
@@ -100,6 +101,8 @@ CaseVerdicts evaluate_case(const std::vector<BenchRun>& runs, const BenchRun& ru
   return out;
 }
 
+std::string relation_id(size_t k) { return fmt::format("R{}", k + 1); }
+
 std::string verdict_cell(Verdict v) {
   return v == Verdict::kHolds ? "yes" : v == Verdict::kFails ? "no" : "not measured";
 }
@@ -173,7 +176,7 @@ std::vector<Table> relation_tables(const std::vector<BenchRun>& runs,
                     "seeds, and in how many seeds it holds, of those that measure it{}; {}",
                     paper->seeds, reference ? "; and with the reference code's rows in their place" : "",
                     source(run)),
-        {"Relation", "The paper", "Ours (mean)", "Holds in the mean", "Holds in seeds"},
+        {"#", "Relation", "The paper", "Ours (mean)", "Holds in the mean", "Holds in seeds"},
         {}};
     if (reference)
       t.header.insert(t.header.end(), {"Reference code: in the mean", "Reference code: in seeds"});
@@ -183,8 +186,12 @@ std::vector<Table> relation_tables(const std::vector<BenchRun>& runs,
       std::string text = v.relation->text;
       if (!v.failing.empty()) text += fmt::format("; moved more: {}", fmt::join(v.failing, ", "));
       std::vector<std::string> row = {
-          text, v.relation->quotes.empty() ? "(figure)" : quotes_cell(*v.relation, paper_figures),
-          quotes_cell(*v.relation, run), verdict_cell(v.mean), seeds_cell(v)};
+          relation_id(k),
+          text,
+          v.relation->quotes.empty() ? "(figure)" : quotes_cell(*v.relation, paper_figures),
+          quotes_cell(*v.relation, run),
+          verdict_cell(v.mean),
+          seeds_cell(v)};
       if (reference)
         row.insert(row.end(),
                    {verdict_cell(reference->relations[k].mean), seeds_cell(reference->relations[k])});
@@ -193,6 +200,25 @@ std::vector<Table> relation_tables(const std::vector<BenchRun>& runs,
     tables.push_back(std::move(t));
   }
   return tables;
+}
+
+std::map<std::string, RelationMarks> relation_marks(const std::vector<CaseVerdicts>& verdicts) {
+  std::map<std::string, RelationMarks> marks;
+  for (const CaseVerdicts& c : verdicts) {
+    if (c.variant != "paper") continue;
+    RelationMarks& of_case = marks[c.case_name];
+    for (size_t k = 0; k < c.relations.size(); ++k) {
+      const RelationVerdict& v = c.relations[k];
+      std::set<std::string> quoted;
+      for (const Quote& q : v.relation->quotes) quoted.insert(q.method);
+      for (const std::string& method : quoted) {
+        std::string& cell = of_case[method];
+        cell += fmt::format("{}{} {}{}", cell.empty() ? "" : ", ", relation_id(k), verdict_cell(v.mean),
+                            v.measured == 0 ? "" : fmt::format(" ({} of {})", v.holds, v.measured));
+      }
+    }
+  }
+  return marks;
 }
 
 std::vector<std::string> relation_lines(const std::vector<CaseVerdicts>& verdicts) {

@@ -82,10 +82,13 @@ TEST(Report, PageCountsItsImagesAndShowsTablesAsHtml) {
   EXPECT_EQ(count(html, "<img "), 3u);
   EXPECT_NE(html.find("<body data-images=\"3\" data-loaded=\"0\">"), std::string::npos);
   EXPECT_NE(html.find("setAttribute('data-loaded'"), std::string::npos);
-  EXPECT_NE(html.find("<td>When2com</td><td>0.385 / 0.77</td>"), std::string::npos);
-  EXPECT_NE(read_text(dir / "out/tables.md")
-                .find("| When2com | 0.385 / 0.77 | 56.52 | 58.04 | 57.28 | 90.00 | 80.00 |"),
-            std::string::npos);
+  EXPECT_NE(html.find("<td>When2com</td><td>0.385 / 0.77 (0.385 / 0.77)</td>"), std::string::npos);
+  // Ours, the paper's figure in brackets, and the verdicts of the relations quoting When2com.
+  EXPECT_NE(
+      read_text(dir / "out/tables.md")
+          .find("| When2com | 0.385 / 0.77 (0.385 / 0.77) | 56.52 (56.52) | 58.04 (58.04) | 57.28 (57.28) | "
+                "90.00 | 80.00 | R"),
+      std::string::npos);
 }
 
 TEST(Report, OneRunSaysThereIsNoSweepInsteadOfAnEmptyPlot) {

@@ -59,9 +59,10 @@ TEST(ReportSeeds, TablesShowMeanAndSpreadAndReportJsonEachSeed) {
   const fs::path a = seed_run(dir, "s1337", 1337, 0.5652), b = seed_run(dir, "s1", 1, 0.5452);
   write_report({{a, b}, dir / "out"});
   const std::string tables = read_text(dir / "out/tables.md");
-  EXPECT_NE(tables.find("| When2com | 0.385 ± 0 / 0.77 ± 0.00 | 55.52 ± 1.41 | 58.04 ± 0.00 | 57.28 ± 0.00 | "
-                        "90.00 ± 0.00 |"),
-            std::string::npos)
+  EXPECT_NE(
+      tables.find("| When2com | 0.385 ± 0 / 0.77 ± 0.00 (0.385 / 0.77) | 55.52 ± 1.41 (56.52) | 58.04 ± "
+                  "0.00 (58.04) | 57.28 ± 0.00 (57.28) | 90.00 ± 0.00 |"),
+      std::string::npos)
       << tables;
   EXPECT_NE(tables.find("mean ± sample standard deviation over K = 2 seeds (1337, 1)"), std::string::npos);
   EXPECT_NE(tables.find("| 1337, 1 |"), std::string::npos) << "the runs table's seeds";
@@ -106,7 +107,7 @@ TEST(ReportSeeds, AReferenceRunIsItsOwnRowAfterThePaperRow) {
   fixtures::write_selections(dir / "runs/ref", "when2com");
   const ReportSummary summary = write_report({{paper, dir / "runs/ref"}, dir / "out"});
   const std::string tables = read_text(dir / "out/tables.md");
-  const size_t row = tables.find("| When2com | 0.385 / 0.77 | 56.52 |");
+  const size_t row = tables.find("| When2com | 0.385 / 0.77 (0.385 / 0.77) | 56.52 (56.52) |");
   ASSERT_NE(row, std::string::npos) << tables;
   EXPECT_EQ(tables.find("| When2com (reference code) | 0.385 / 0.77 | 40.00 |"), tables.find('\n', row) + 1)
       << tables;

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "mapsim/report/paper.hpp"
+#include "mapsim/report/plots.hpp"
 #include "mapsim/report/run.hpp"
 #include "report_fixtures.hpp"
 #include "test_support.hpp"
@@ -65,17 +66,49 @@ TEST(ReportTables, MrmsAndMrmpsSideBySideWithDashesWhereAMethodIsAbsent) {
                             "-", "-"}));
 }
 
-TEST(ReportTables, PaperTableFollowsOursWithTheSameLayout) {
+// One table per case: the paper's figure in brackets after ours in the paper method's row (not in the
+// reference code's), the paper's rows we did not run, and the relations' verdicts in the last column.
+TEST(ReportTables, ThePapersFiguresStandBesideOursWithTheVerdicts) {
   test::TempDir dir;
-  const std::vector<BenchRun> runs = {load(dir, "run", fixtures::mrms_results())};
-  const std::vector<Table> tables = result_tables(runs);
-  ASSERT_EQ(tables.size(), 2u);
-  EXPECT_EQ(tables[1].title, "MRMS: the paper");
-  EXPECT_EQ(tables[1].header, (Row{"Model", "MRMS MBpf / links", "MRMS Noisy", "MRMS Normal", "MRMS Avg"}));
-  ASSERT_EQ(tables[1].rows.size(), 9u);
-  EXPECT_EQ(tables[1].rows.front(), (Row{"AllNorm", "-", "57.85", "57.74", "57.80"}));
-  EXPECT_EQ(tables[1].rows[1], (Row{"OccDeg", "-", "30.06", "56.31", "43.19"}));
-  EXPECT_EQ(tables[1].rows.back(), (Row{"When2com", "0.385 / 0.77", "56.52", "58.04", "57.28"}));
+  json results = fixtures::mrms_results();
+  results["methods"]["when2com"]["miou_noisy"] = 0.5;
+  std::vector<BenchRun> runs = {load(dir, "run", results)};
+  MethodFigures reference = *runs[0].method("when2com");
+  reference.variant = "reference";
+  runs[0].methods.push_back(reference);
+  const std::vector<Table> tables = result_tables(runs, {{"mrms", {{"when2com", "R5 no (0 of 1)"}}}});
+  ASSERT_EQ(tables.size(), 1u) << "no separate table of the paper";
+  EXPECT_EQ(tables[0].title, "MRMS");
+  EXPECT_EQ(tables[0].header, (Row{"Model", "MRMS MBpf / links", "MRMS Noisy", "MRMS Normal", "MRMS Avg",
+                                   "MRMS WhenToCom", "MRMS Grouping", "MRMS Relations"}));
+  EXPECT_NE(tables[0].caption.find("in brackets the paper's figure"), std::string::npos);
+  ASSERT_EQ(tables[0].rows.size(), 10u);  // the paper's 9 methods and the reference code's When2com
+  EXPECT_EQ(tables[0].rows[0],
+            (Row{"AllNorm", "0 / 0.00", "57.85 (57.85)", "57.74 (57.74)", "57.80 (57.80)", "-", "-", "-"}));
+  EXPECT_EQ(tables[0].rows[5],
+            (Row{"TarMac", "- (2.5 / 5.00)", "- (51.09)", "- (56.74)", "- (53.92)", "-", "-", "-"}));
+  EXPECT_EQ(tables[0].rows[8], (Row{"When2com", "0.385 / 0.77 (0.385 / 0.77)", "50.00 (56.52)",
+                                    "58.04 (58.04)", "57.28 (57.28)", "90.00", "80.00", "R5 no (0 of 1)"}));
+  EXPECT_EQ(tables[0].rows[9], (Row{"When2com (reference code)", "0.385 / 0.77", "50.00", "58.04", "57.28",
+                                    "90.00", "80.00", "-"}));
+}
+
+size_t count(const std::string& text, const std::string& what) {
+  size_t n = 0;
+  for (size_t p = text.find(what); p != std::string::npos; p = text.find(what, p + 1)) ++n;
+  return n;
+}
+
+// The paper's figure of accuracy against bandwidth, drawn with ours: our CatAll and When2com, and the
+// paper's six methods with a bandwidth, each at two measures.
+TEST(ReportPlots, BandwidthDrawsThePapersFiguresBesideOurs) {
+  test::TempDir dir;
+  const BenchRun run = load(dir, "run", fixtures::mrms_results());
+  std::string note;
+  const std::string svg = bandwidth_plot(run, note);
+  EXPECT_EQ(count(svg, "class=\"point\""), 2u * 2u + 6u * 2u) << svg;
+  EXPECT_NE(svg.find("the paper: mIoU avg"), std::string::npos);
+  EXPECT_NE(svg.find("ours and the paper&#39;s"), std::string::npos);
 }
 
 TEST(ReportTables, ShapesGivesLinksAsAFractionOfFullConnectivity) {
@@ -100,8 +133,10 @@ TEST(ReportTables, ShapesGivesLinksAsAFractionOfFullConnectivity) {
   EXPECT_EQ(t.rows[0], (Row{"OccDeg", "0.000 / 0", "55.02", "91.00", "-", "-"}));
   EXPECT_EQ(t.rows[1], (Row{"CatAll", "1.000 / 8", "73.82", "-", "-", "-"}));
   EXPECT_EQ(t.rows[2], (Row{"When2com", "0.176 / 1.32", "80.72", "90.00", "75.00", "-"}));
-  const Table paper = shapes_table(paper_run("shapes"), "paper");
-  EXPECT_EQ(paper.rows.back(), (Row{"When2com", "0.176 / 1.32", "80.72", "-"}));
+  const BenchRun paper = paper_run("shapes");
+  const Table beside = shapes_table(run, "3D shapes", {{&paper}, {}});
+  EXPECT_EQ(beside.rows.back(),
+            (Row{"When2com", "0.176 / 1.32 (0.176 / 1.32)", "80.72 (80.72)", "90.00", "75.00", "-"}));
 }
 
 TEST(ReportTables, SrmsHasWhenToComAndGroupingColumns) {
@@ -112,9 +147,10 @@ TEST(ReportTables, SrmsHasWhenToComAndGroupingColumns) {
   const Table t = srms_table(run, "SRMS");
   EXPECT_EQ(t.header, (Row{"Model", "MBpf", "Noisy", "Normal", "Avg", "WhenToCom", "Grouping"}));
   EXPECT_EQ(t.rows.back(), (Row{"When2com", "0.385", "56.52", "58.04", "57.28", "90.00", "80.00"}));
-  const Table paper = srms_table(paper_run("srms"), "paper");
-  EXPECT_EQ(paper.rows,
-            (std::vector<Row>{{"Who2com", "2", "-", "-", "-"}, {"When2com", "0.98", "-", "-", "-"}}));
+  const BenchRun paper = paper_run("srms");
+  const Table beside = srms_table(run, "SRMS", {{&paper}, {}});
+  EXPECT_EQ(beside.rows.back(),
+            (Row{"When2com", "0.385 (0.98)", "56.52", "58.04", "57.28", "90.00", "80.00"}));
 }
 
 TEST(ReportTables, OlderResultsWithoutQueryAndKeySizeReadAsUnknown) {

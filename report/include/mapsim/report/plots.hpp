@@ -11,7 +11,8 @@
 namespace mapsim::report {
 
 // MBpf (log x) against mIoU avg and noisy (accuracy degraded and normal for shapes), one labelled point
-// per method; methods with no bandwidth (AllNorm, OccDeg) as horizontal reference lines.
+// per method; methods with no bandwidth (AllNorm, OccDeg) as horizontal reference lines; the paper's
+// figures beside ours in series of their own.
 std::string bandwidth_plot(const BenchRun& run, std::string& note);
 // When2com's mIoU noisy and avg (accuracy for shapes) and grouping accuracy against the swept setting,
 // log2 x axis.

@@ -56,8 +56,12 @@ struct CaseVerdicts {
 // with the reference rows too where the run has any.
 std::vector<CaseVerdicts> evaluate_relations(const std::vector<BenchRun>& runs);
 
-// One table per case: relation, the paper's figures, ours (the means), its verdicts, and the reference
-// code's beside them where evaluated.
+// Per case name, the marks of the paper variant's relations for the case tables (R1, R2, ... in the order
+// of relation_tables), each method's the relations that quote it.
+std::map<std::string, RelationMarks> relation_marks(const std::vector<CaseVerdicts>& verdicts);
+
+// One table per case: its number (R1, ...), relation, the paper's figures, ours (the means), its verdicts,
+// and the reference code's beside them where evaluated.
 std::vector<Table> relation_tables(const std::vector<BenchRun>& runs,
                                    const std::vector<CaseVerdicts>& verdicts);
 
