@@ -1,84 +1,29 @@
 #!/usr/bin/python3
-"""Read a MAPSim dataset (docs/dataset-format.md) with numpy alone.
+"""Read a MAPSim dataset (docs/dataset-format.md) with Debian's numpy and Pillow.
 
     from read_dataset import load_frame
     agents = load_frame("out/ds", 0)   # one dict per agent: rgb, depth, labels, instances, K, world_from_camera
 
     /usr/bin/python3 scripts/read_dataset.py out/ds --frame 0    # prints a JSON summary of the frame
 
-Images are decoded by the small PNG reader below (zlib + numpy), so nothing beyond numpy is needed.
+Nothing of MAPSim needs to be installed; for training, `mapsim.Dataset` (python/, README "Python") gives
+the frames as the reference loader prepares them.
 """
 import argparse
 import json
 import os
-import struct
 import sys
-import zlib
 
 import numpy as np
-
-_CHANNELS = {0: 1, 2: 3, 4: 2, 6: 4}  # PNG colour type -> samples per pixel
-
-
-def _unfilter(raw, height, stride, bpp):
-    """Undo the per-row PNG filters; rows are (filter byte, stride bytes)."""
-    out = np.zeros((height, stride), dtype=np.uint8)
-    prev = np.zeros(stride, dtype=np.int32)
-    pos = 0
-    for y in range(height):
-        kind = raw[pos]
-        row = np.frombuffer(raw, dtype=np.uint8, count=stride, offset=pos + 1).astype(np.int32)
-        pos += stride + 1
-        if kind == 0:
-            cur = row
-        elif kind == 2:  # Up
-            cur = (row + prev) & 0xFF
-        elif kind == 1:  # Sub: a running sum per byte lane
-            cur = row.copy()
-            for lane in range(bpp):
-                cur[lane::bpp] = np.cumsum(row[lane::bpp]) & 0xFF
-        else:  # Average (3) and Paeth (4) depend on the left neighbour: byte by byte
-            cur = row.copy()
-            for i in range(stride):
-                a = int(cur[i - bpp]) if i >= bpp else 0
-                b = int(prev[i])
-                if kind == 3:
-                    cur[i] = (row[i] + ((a + b) >> 1)) & 0xFF
-                else:
-                    c = int(prev[i - bpp]) if i >= bpp else 0
-                    p = a + b - c
-                    pa, pb, pc = abs(p - a), abs(p - b), abs(p - c)
-                    pred = a if pa <= pb and pa <= pc else (b if pb <= pc else c)
-                    cur[i] = (row[i] + pred) & 0xFF
-        out[y] = cur
-        prev = cur
-    return out
+from PIL import Image
 
 
 def read_png(path):
-    """A non-interlaced 8- or 16-bit grey, RGB or RGBA PNG as (H, W) or (H, W, C) uint8 / uint16."""
-    with open(path, "rb") as f:
-        data = f.read()
-    if data[:8] != b"\x89PNG\r\n\x1a\n":
-        raise ValueError(f"{path}: not a PNG")
-    pos, idat, header = 8, [], None
-    while pos < len(data):
-        length, kind = struct.unpack(">I4s", data[pos:pos + 8])
-        body = data[pos + 8:pos + 8 + length]
-        if kind == b"IHDR":
-            header = struct.unpack(">IIBBBBB", body)
-        elif kind == b"IDAT":
-            idat.append(body)
-        pos += 12 + length
-    width, height, depth, colour, _, _, interlace = header
-    if interlace or depth not in (8, 16) or colour not in _CHANNELS:
-        raise ValueError(f"{path}: unsupported PNG (depth {depth}, colour type {colour}, interlace {interlace})")
-    channels = _CHANNELS[colour]
-    bpp = channels * depth // 8
-    rows = _unfilter(zlib.decompress(b"".join(idat)), height, width * bpp, bpp)
-    image = rows.view(">u2").astype(np.uint16) if depth == 16 else rows
-    image = image.reshape(height, width, channels)
-    return image[:, :, 0] if channels == 1 else image
+    """A PNG as (H, W) or (H, W, C) uint8, or (H, W) uint16 for 16-bit grey, decoded by Pillow."""
+    with Image.open(path) as image:
+        values = np.asarray(image)
+        # Pillow opens 16-bit grey as 32-bit integers.
+        return values.astype(np.uint16) if image.mode in ("I", "I;16") else values
 
 
 def read_meta(dataset):

@@ -10,6 +10,8 @@ build_dir=${MAPSIM_BUILD_DIR:-build}
 ctest --test-dir "$build_dir" --output-on-failure -j "$(nproc)" --timeout 900
 # Installed as a user installs it: an outside project against find_package(MAPSim), and the .deb.
 ./scripts/check_install.sh "$build_dir"
+# `import mapsim`: the Python package installed as the README says, and its pytest suite.
+./scripts/check_python.sh "$build_dir"
 
 # The fast part again under AddressSanitizer and UndefinedBehaviorSanitizer (findings are fatal): the
 # library suites that do not run the mapsim binary, at -O1 (ASan's advice; half the compile time of -O3),

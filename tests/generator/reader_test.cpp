@@ -1,4 +1,4 @@
-// scripts/read_dataset.py, run with Debian's /usr/bin/python3 and numpy, reads what generate wrote.
+// scripts/read_dataset.py, run with Debian's /usr/bin/python3, numpy and Pillow, reads what generate wrote.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -13,8 +13,8 @@ using test::TempDir;
 constexpr const char* kPython = "/usr/bin/python3";
 
 TEST(PythonReader, LoadsEveryAgentOfAFrameWithItsImagesPoseAndK) {
-  if (test::run_program({kPython, "-c", "import numpy"}).exit_code != 0)
-    GTEST_SKIP() << kPython << " lacks numpy";
+  if (test::run_program({kPython, "-c", "import numpy, PIL"}).exit_code != 0)
+    GTEST_SKIP() << kPython << " lacks numpy or Pillow";
   TempDir dir;
   test::generate(dir / "ds");
   const auto result = test::run_program({kPython, (test::source_dir() / "scripts/read_dataset.py").string(),
@@ -32,7 +32,7 @@ TEST(PythonReader, LoadsEveryAgentOfAFrameWithItsImagesPoseAndK) {
     EXPECT_EQ(got["depth_shape"], nlohmann::json({96, 96}));
     EXPECT_EQ(got["world_from_camera"], agent["world_from_camera"]);
     EXPECT_EQ(got["K"], meta["K"]);
-    // The Python PNG decoder agrees with the C++ one, pixel sums and label histogram.
+    // Pillow's PNG decoder agrees with MAPSim's, pixel sums and label histogram.
     const Image<Rgb8> rgb = read_png_rgb(dir / "ds" / agent["rgb"].get<std::string>());
     int64_t rgb_sum = 0;
     for (const Rgb8& p : rgb.pixels()) rgb_sum += p[0] + p[1] + p[2];
