@@ -158,9 +158,8 @@ std::string seed_cell(const MethodFigures& m, const Figure& figure, std::string 
   return std::isnan(spread) ? format(figure(m)) : format(figure(m)) + " ± " + format(spread);
 }
 
-std::string seed_cell(const MethodFigures& m, double MethodFigures::*field, std::string (*format)(double)) {
-  return seed_cell(
-      m, [field](const MethodFigures& x) { return x.*field; }, format);
+std::string seed_cell(const MethodFigures& m, double MethodFigures::*f, std::string (*format)(double)) {
+  return seed_cell(m, field(f), format);
 }
 
 std::string source(const BenchRun& run) {
@@ -417,8 +416,10 @@ std::vector<Table> result_tables(const std::vector<BenchRun>& runs,
       for (size_t i : group) {
         ours.push_back(&runs[i]);
         paper.push_back(paper_run(runs[i].case_name));
-        if (const auto it = marks.find(runs[i].case_name); !marks.empty())
+        if (!marks.empty()) {
+          const auto it = marks.find(runs[i].case_name);
           beside.marks.push_back(it == marks.end() ? RelationMarks{} : it->second);
+        }
       }
       for (const BenchRun& p : paper) beside.paper.push_back(&p);
       tables.push_back(case_table(kind, ours, titles(ours), beside));
