@@ -22,39 +22,61 @@ cv::Mat read_image(const fs::path& path, int flags) {
   return image;
 }
 
-// Writes the image's (3, H, W) normalised planes at `out`.
-void load_rgb(const fs::path& path, const LoadOptions& o, float* out) {
+ImageCache::Pixels pixels_of(const cv::Mat& image) {
+  MAPSIM_CHECK(image.isContinuous() && image.depth() == CV_8U);
+  return {image.data, image.data + image.total() * image.elemSize()};
+}
+
+// The BGR image at `path`, area-averaged to the input size.
+ImageCache::Pixels read_rgb(const fs::path& path, const LoadOptions& o) {
   cv::Mat bgr = read_image(path, cv::IMREAD_COLOR);
   if (bgr.cols != o.width || bgr.rows != o.height)
     cv::resize(bgr, bgr, cv::Size(o.width, o.height), 0, 0, cv::INTER_AREA);
-  const size_t plane = static_cast<size_t>(o.width) * static_cast<size_t>(o.height);
-  for (int y = 0; y < o.height; ++y) {
-    const uint8_t* row = bgr.ptr<uint8_t>(y);
-    for (int x = 0; x < o.width; ++x) {
-      const size_t p = static_cast<size_t>(y) * static_cast<size_t>(o.width) + static_cast<size_t>(x);
-      for (int c = 0; c < 3; ++c)
-        out[c * plane + p] = (static_cast<float>(row[3 * x + c]) - kMeanBgr[c]) / 255.0f;
-    }
-  }
+  return pixels_of(bgr);
 }
 
-// Class ids from a grey label PNG or an RGB one with the id in every channel.
-void load_labels(const fs::path& path, const LoadOptions& o, int64_t* out) {
+// Class ids from a grey label PNG or an RGB one with the id in every channel, nearest to the input size.
+ImageCache::Pixels read_labels(const fs::path& path, const LoadOptions& o) {
   cv::Mat labels = read_image(path, cv::IMREAD_UNCHANGED);
   if (labels.depth() != CV_8U) throw_error("{}: labels must be 8-bit", path.string());
   if (labels.channels() > 1) cv::extractChannel(labels, labels, 0);
   if (labels.cols != o.width || labels.rows != o.height)
     cv::resize(labels, labels, cv::Size(o.width, o.height), 0, 0, cv::INTER_NEAREST);
-  for (int y = 0; y < o.height; ++y) {
-    const uint8_t* row = labels.ptr<uint8_t>(y);
-    for (int x = 0; x < o.width; ++x)
-      out[static_cast<size_t>(y) * static_cast<size_t>(o.width) + static_cast<size_t>(x)] = row[x];
-  }
+  return pixels_of(labels);
+}
+
+// `read`'s pixels of `path`, through `cache` when there is one.
+template <typename Read>
+std::shared_ptr<const ImageCache::Pixels> pixels(ImageCache* cache, const char* kind, const fs::path& path,
+                                                 const LoadOptions& o, Read read) {
+  const auto make = [&] { return read(path, o); };
+  if (!cache) return std::make_shared<const ImageCache::Pixels>(make());
+  return cache->get(fmt::format("{} {}x{} {}", kind, o.width, o.height, path.string()), make);
+}
+
+// Writes the image's (3, H, W) normalised planes at `out`.
+void load_rgb(const fs::path& path, const LoadOptions& o, ImageCache* cache, float* out) {
+  const auto bgr = pixels(cache, "rgb", path, o, read_rgb);
+  const size_t plane = static_cast<size_t>(o.width) * static_cast<size_t>(o.height);
+  for (size_t p = 0; p < plane; ++p)
+    for (size_t c = 0; c < 3; ++c)
+      out[c * plane + p] = (static_cast<float>((*bgr)[3 * p + c]) - kMeanBgr[c]) / 255.0f;
+}
+
+void load_labels(const fs::path& path, const LoadOptions& o, ImageCache* cache, int64_t* out) {
+  const auto labels = pixels(cache, "labels", path, o, read_labels);
+  std::copy(labels->begin(), labels->end(), out);
 }
 
 }  // namespace
 
-Batch load_batch(const DatasetIndex& index, const std::vector<size_t>& frames, const LoadOptions& o) {
+size_t ImageCache::bytes() const {
+  std::shared_lock lock(mutex_);
+  return bytes_;
+}
+
+Batch load_batch(const DatasetIndex& index, const std::vector<size_t>& frames, const LoadOptions& o,
+                 ImageCache* cache) {
   MAPSIM_CHECK(!frames.empty());
   const int64_t b = static_cast<int64_t>(frames.size()), n = index.num_agents();
   const bool segmentation = index.task == Task::kSegmentation;
@@ -76,9 +98,10 @@ Batch load_batch(const DatasetIndex& index, const std::vector<size_t>& frames, c
     for (int64_t a = 0; a < n; ++a) {
       const AgentFiles& files = frame.agents[static_cast<size_t>(a)];
       const int64_t slot = i * n + a;
-      load_rgb(o.noisy ? files.noisy_rgb : files.clean_rgb, o, images + slot * image_floats);
+      load_rgb(o.noisy ? files.noisy_rgb : files.clean_rgb, o, cache, images + slot * image_floats);
       if (segmentation)
-        load_labels(o.noisy ? files.noisy_labels : files.clean_labels, o, labels + slot * label_pixels);
+        load_labels(o.noisy ? files.noisy_labels : files.clean_labels, o, cache,
+                    labels + slot * label_pixels);
       else
         labels[slot] = files.class_id;
       degraded[slot] = files.degraded;
@@ -121,8 +144,8 @@ std::vector<std::vector<size_t>> evaluation_plan(const std::vector<size_t>& fram
 }
 
 Prefetcher::Prefetcher(const DatasetIndex& index, std::vector<std::vector<size_t>> plan, LoadOptions options,
-                       size_t depth)
-    : index_(index), plan_(std::move(plan)), options_(options), depth_(depth) {
+                       ImageCache* cache, size_t depth)
+    : index_(index), plan_(std::move(plan)), options_(options), cache_(cache), depth_(depth) {
   // Loading runs beside training on one thread: OpenCV's own worker pool would take LibTorch's cores.
   cv::setNumThreads(1);
   thread_ = std::thread([this] { run(); });
@@ -145,7 +168,7 @@ void Prefetcher::run() {
       if (stop_) return;
     }
     try {
-      Batch batch = load_batch(index_, plan_[k], options_);
+      Batch batch = load_batch(index_, plan_[k], options_, cache_);
       std::lock_guard lock(mutex_);
       ready_.push_back(std::move(batch));
     } catch (...) {

@@ -97,15 +97,15 @@ struct Evaluation {
   }
 };
 
-Evaluation evaluate(Method& model, const DatasetIndex& index, const std::vector<size_t>& frames,
-                    const BenchConfig& c, const torch::Device& device, Selection selection,
-                    size_t samples = 0) {
+Evaluation evaluate(Method& model, const DatasetIndex& index, ImageCache& cache,
+                    const std::vector<size_t>& frames, const BenchConfig& c, const torch::Device& device,
+                    Selection selection, size_t samples = 0) {
   torch::NoGradGuard no_grad;
   model.eval();
   Evaluation e(index.num_classes);
   const std::vector<bool> scored = index.scored_agents();
   Prefetcher batches(index, evaluation_plan(frames, c.eval_batch),
-                     LoadOptions{c.input_width, c.input_height, !model.clean_data()});
+                     LoadOptions{c.input_width, c.input_height, !model.clean_data()}, &cache);
   size_t k = 0;
   while (std::optional<Batch> b = batches.next()) {
     const MethodOutput out = model.forward(b->images.to(device), {selection, eval_seed(c, k++)});
@@ -316,6 +316,7 @@ void keep_freed_tensors_in_the_heap() {
 // What one method's training and testing share.
 struct MethodRun {
   const DatasetIndex& index;
+  ImageCache& cache;  // the images of every split, decoded once
   const std::string& name;
   const BenchConfig& c;
   const TrainControl& control;
@@ -331,7 +332,8 @@ void validate(const MethodRun& run, const std::vector<size_t>& val, Selection se
               double images_per_s) {
   double score = s.best_score;
   if (!val.empty()) {
-    score = evaluate(run.model, run.index, val, run.c, run.device, selection).score(run.index.task);
+    score =
+        evaluate(run.model, run.index, run.cache, val, run.c, run.device, selection).score(run.index.task);
     s.val_steps.push_back(s.step);
     s.val_scores.push_back(score);
   }
@@ -374,7 +376,7 @@ void train_steps(const MethodRun& run, const std::vector<size_t>& train, const s
   const int64_t images_per_step = static_cast<int64_t>(c.batch) * run.index.num_agents();
   run.model.train();
   Prefetcher batches(run.index, training_plan(train, c.batch, s.step, c.iterations, c.seed),
-                     LoadOptions{c.input_width, c.input_height, !run.model.clean_data()});
+                     LoadOptions{c.input_width, c.input_height, !run.model.clean_data()}, &run.cache);
   while (std::optional<Batch> b = batches.next()) {
     const auto start = Clock::now();
     const MethodOutput out = run.model.forward(
@@ -477,7 +479,9 @@ MethodResult train_method(const DatasetIndex& index, const std::string& name, co
   model->to(device);
   torch::optim::Adam optimizer(model->parameters(), torch::optim::AdamOptions(c.learning_rate));
   fs::create_directories(dir);
+  ImageCache cache;
   const MethodRun run{index,
+                      cache,
                       name,
                       c,
                       control,
@@ -495,7 +499,7 @@ MethodResult train_method(const DatasetIndex& index, const std::string& name, co
 
   load_checkpoint(run.best, name, run.config, *model, device, nullptr, nullptr);
   const Evaluation e =
-      evaluate(*model, index, test, c, device, model->inference_selection(), kSelectionSamples);
+      evaluate(*model, index, cache, test, c, device, model->inference_selection(), kSelectionSamples);
   write_selections(dir / "selections.json", index, name, e.samples);
   MethodResult r;
   r.method = name;

@@ -146,6 +146,32 @@ TEST(Loader, BatchShapesNormalisationAndResize) {
   EXPECT_TRUE(torch::allclose(b.images[0][1], clean.images[0][0]));
 }
 
+TEST(Loader, CachedBatchesEqualFreshOnesAndNeedNoFiles) {
+  TempDir dir;
+  test::write_fixture(dir.path());
+  const DatasetIndex index = read_dataset(dir.path());
+  const LoadOptions o{.width = 16, .height = 24, .noisy = true};
+  ImageCache cache;
+  const Batch first = load_batch(index, {1, 2}, o, &cache);
+  // 2 frames x 6 agents, a 16 x 24 BGR image and a label image each.
+  EXPECT_EQ(cache.bytes(), 12u * (16 * 24 * 3 + 16 * 24));
+  for (const size_t f : {1, 2})
+    for (const AgentFiles& a : index.frames[f].agents) {
+      fs::remove(a.noisy_rgb);
+      fs::remove(a.noisy_labels);
+    }
+  const Batch again = load_batch(index, {2, 1}, o, &cache);
+  EXPECT_TRUE(torch::equal(again.images[0], first.images[1]));
+  EXPECT_TRUE(torch::equal(again.labels[1], first.labels[0]));
+  EXPECT_THROW(load_batch(index, {1}, o), Error);  // without the cache the files are gone
+
+  // Past its size the cache keeps nothing more, and loads still work.
+  ImageCache small(16 * 24 * 3);
+  const Batch fresh = load_batch(index, {0}, o, &small);
+  EXPECT_EQ(small.bytes(), 16u * 24 * 3);
+  EXPECT_TRUE(torch::equal(fresh.images, load_batch(index, {0}, o).images));
+}
+
 TEST(Loader, CorruptImageIsNamedWhenLoaded) {
   TempDir dir;
   test::write_fixture(dir.path());
@@ -160,7 +186,7 @@ TEST(Loader, PrefetcherDeliversThePlanInOrderAndRethrows) {
   test::write_fixture(dir.path());
   const DatasetIndex index = read_dataset(dir.path());
   const std::vector<std::vector<size_t>> plan = training_plan(index.split_frames("train"), 2, 0, 7, 5);
-  Prefetcher prefetcher(index, plan, {.width = 32, .height = 32, .noisy = true}, 2);
+  Prefetcher prefetcher(index, plan, {.width = 32, .height = 32, .noisy = true}, nullptr, 2);
   for (const auto& frames : plan) {
     const std::optional<Batch> b = prefetcher.next();
     ASSERT_TRUE(b);
@@ -169,7 +195,7 @@ TEST(Loader, PrefetcherDeliversThePlanInOrderAndRethrows) {
   EXPECT_FALSE(prefetcher.next());
 
   write_text_atomic(index.frames[plan[1][0]].agents[0].noisy_rgb, "broken");
-  Prefetcher failing(index, plan, {}, 2);
+  Prefetcher failing(index, plan, {}, nullptr, 2);
   EXPECT_TRUE(failing.next());
   EXPECT_THROW(failing.next(), Error);
 }
