@@ -29,8 +29,9 @@ test_split: test         # the split the figures are of; val or train for a data
 cases:
   shapes:
     batch: 8             # 72 views a step: at 18 the held-out validation still rose
+    input_size: 48       # the 64 x 64 views area-averaged: the accuracy held in 0.57 of the time
     iterations: 4500
-    output_stride: 16    # a 4 x 4 grid: at 16 x 16 the degraded views lost their object
+    output_stride: 16    # a 3 x 3 grid: at 16 x 16 (64 x 64, stride 4) the degraded views lost their object
   srms:
     query_size: 8        # the paper's Q in SRMS (every preset's)
     self_warmup: 0.5     # its one scored agent's row took itself without it

@@ -65,11 +65,14 @@ BenchConfig preset_config(const std::string& name) {
     // dropout no handshake matches; with it MRMS matches best with no warm-up and SRMS only with one.
     c.own_dropout = 0.5;
     c.cases["srms"].self_warmup = 0.5;
-    c.cases["shapes"].output_stride = 16;  // a 4 x 4 grid: at 16 x 16 the degraded views lost their object
+    c.cases["shapes"].output_stride = 16;  // a 3 x 3 grid: at 16 x 16 the degraded views lost their object
     // 72 views a step: at 18 the held-out validation still rose through the last quarter, and batch 8
     // scored 6 to 8 points higher (docs/results/notes/2026-12-20-shapes-validation.md).
     c.cases["shapes"].batch = 8;
     c.cases["shapes"].iterations = 4500;
+    // The 64 x 64 views area-averaged to 48 x 48 (a 3 x 3 grid): the accuracy of TarMac and When2com
+    // held and TarMac trained in 0.57 of the time (docs/results/notes/2026-12-20-shapes-table-batch8.md).
+    c.cases["shapes"].input_size = 48;
   } else if (name == "paper") {  // SPEC section 9
     c.input_width = c.input_height = 512;
     c.cases["shapes"].input_size = 224;  // the paper dataset's own
