@@ -38,6 +38,8 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 pkg_check_modules(SPNG REQUIRED IMPORTED_TARGET spng)
 pkg_check_modules(TURBOJPEG REQUIRED IMPORTED_TARGET libturbojpeg)
+# PNG writing: libdeflate compresses faster than zlib at the same level (common/src/io.cpp).
+pkg_check_modules(DEFLATE REQUIRED IMPORTED_TARGET libdeflate)
 if(MAPSIM_WITH_BENCHMARK)
   # Debian's CPU LibTorch, or a CUDA one given by CMAKE_PREFIX_PATH (docs/benchmark.md).
   find_package(Torch REQUIRED)

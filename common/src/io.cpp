@@ -1,6 +1,7 @@
 #include "mapsim/common/io.hpp"
 
 #include <fmt/format.h>
+#include <libdeflate.h>
 #include <linux/magic.h>
 #include <spng.h>
 #include <sys/statfs.h>
@@ -125,6 +126,9 @@ void check_can_create_dir(const fs::path& dir) {
 
 namespace {
 
+// Fast, and fixed so that the bytes depend on the pixels alone (docs/dataset-format.md, "Deterministic").
+constexpr int kPngDeflateLevel = 1;
+
 void put_u32(std::vector<uint8_t>& out, uint32_t v) {
   for (int shift = 24; shift >= 0; shift -= 8) out.push_back(static_cast<uint8_t>(v >> shift));
 }
@@ -160,11 +164,14 @@ std::vector<uint8_t> encode_png(const uint8_t* pixels, int width, int height, Pn
     for (size_t i = 0; i < row_bytes; ++i) out[i + 1] = static_cast<uint8_t>(current[i] - previous[i]);
     std::swap(previous, current);
   }
-  uLongf compressed_size = compressBound(static_cast<uLong>(filtered.size()));
-  std::vector<uint8_t> compressed(compressed_size);
-  if (compress2(compressed.data(), &compressed_size, filtered.data(), static_cast<uLong>(filtered.size()),
-                1) != Z_OK)
-    throw_error("could not compress a {}x{} PNG", width, height);
+  // A compressor per thread: making one allocates about half a megabyte.
+  thread_local const std::unique_ptr<libdeflate_compressor, void (*)(libdeflate_compressor*)> compressor(
+      libdeflate_alloc_compressor(kPngDeflateLevel), libdeflate_free_compressor);
+  if (!compressor) throw_error("could not allocate a PNG compressor");
+  std::vector<uint8_t> compressed(libdeflate_zlib_compress_bound(compressor.get(), filtered.size()));
+  const size_t compressed_size = libdeflate_zlib_compress(compressor.get(), filtered.data(), filtered.size(),
+                                                          compressed.data(), compressed.size());
+  if (compressed_size == 0) throw_error("could not compress a {}x{} PNG", width, height);
 
   std::vector<uint8_t> png = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
   std::vector<uint8_t> header;
