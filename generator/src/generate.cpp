@@ -317,7 +317,8 @@ double write_unit(const UnitContext& ctx, const RoadEdge& edge, const CapturedFr
   const Degraded degraded = degrade_agents(*ctx.config, plan, outputs, unit);
   std::vector<const Image<float>*> depths;
   for (const RenderOutput& o : outputs) depths.push_back(&o.depth_planar);
-  const Eigen::MatrixXd overlap = view_overlap(cameras, depths);
+  Eigen::MatrixXd overlap;
+  ctx.arena->execute([&] { overlap = view_overlap(cameras, depths); });
   const UnitFrame u{ctx,  edge,    capture,  DatasetLayout::frame_id(capture.frame),
                     plan, outputs, degraded, best_supporters(overlap)};
 

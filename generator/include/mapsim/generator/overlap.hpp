@@ -13,7 +13,8 @@ namespace mapsim {
 // seen from camera j, lands inside j's image, in front of it, and on j's own surface there (j's planar
 // depth at that pixel within `relative_tolerance` of the point's, so occluded points do not count).
 // The diagonal is 1 (0 for an agent that sees only sky, whose row is all 0). Row i need not equal
-// column i: a wide view can contain a narrow one.
+// column i: a wide view can contain a narrow one. Rows are counted in parallel in the caller's TBB arena;
+// the result does not depend on the thread count.
 Eigen::MatrixXd view_overlap(const std::vector<Camera>& cameras,
                              const std::vector<const Image<float>*>& depth_planar,
                              double relative_tolerance = 0.01);
