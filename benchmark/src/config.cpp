@@ -155,6 +155,7 @@ void apply_config_file(BenchConfig& c, const fs::path& path) {
   check_stride(path, "output_stride", c.output_stride, false, c.backbone);
   m.get("key_query_stride", c.key_query_stride, 0, 32);
   check_stride(path, "key_query_stride", c.key_query_stride, true, c.backbone);
+  m.get("key_query_width", c.key_query_width, 0.0, 4.0);
   m.get("batch", c.batch, 1, 1024);
   m.get("iterations", c.iterations, int64_t{1}, int64_t{100000000});
   m.get("learning_rate", c.learning_rate, 1e-9, 1.0);
@@ -192,6 +193,10 @@ int resolved_key_query_stride(const BenchConfig& c) {
   return c.key_query_stride == 0 ? c.output_stride : c.key_query_stride;
 }
 
+double resolved_key_query_width(const BenchConfig& c) {
+  return c.key_query_width == 0 ? c.width : c.key_query_width;
+}
+
 BenchConfig resolve_config(const std::string& preset, const fs::path& path) {
   BenchConfig c = preset_config(preset);
   if (!path.empty()) apply_config_file(c, path);
@@ -207,6 +212,7 @@ std::string to_yaml(const BenchConfig& c) {
   out << YAML::Key << "width" << YAML::Value << c.width;
   out << YAML::Key << "output_stride" << YAML::Value << c.output_stride;
   out << YAML::Key << "key_query_stride" << YAML::Value << c.key_query_stride;
+  out << YAML::Key << "key_query_width" << YAML::Value << c.key_query_width;
   out << YAML::Key << "batch" << YAML::Value << c.batch;
   out << YAML::Key << "iterations" << YAML::Value << c.iterations;
   out << YAML::Key << "learning_rate" << YAML::Value << c.learning_rate;

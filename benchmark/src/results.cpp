@@ -160,6 +160,7 @@ void write_results(const fs::path& dir, const DatasetIndex& index, const BenchCo
               {"width", config.width},
               {"output_stride", config.output_stride},
               {"key_query_stride", resolved_key_query_stride(config)},
+              {"key_query_width", resolved_key_query_width(config)},
               {"variant", config.variant},
               {"test_split", config.test_split},
               {"query_size", config.query_size},

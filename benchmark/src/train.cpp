@@ -43,6 +43,7 @@ NetworkOptions network_options(const DatasetIndex& index, const BenchConfig& c, 
   o.width = c.width;
   o.output_stride = c.output_stride;
   o.key_query_stride = resolved_key_query_stride(c);
+  o.key_query_width = resolved_key_query_width(c);
   o.query_size = c.query_size;
   o.key_size = c.key_size;
   o.delta = c.delta;

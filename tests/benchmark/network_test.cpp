@@ -128,8 +128,8 @@ TEST(KeyQuery, FlattensTheGridOfTheEncodersStride) {
   }
 }
 
-// When2com's key/query trunk may run at a stride of its own; the encoder's is unchanged by it.
-TEST(KeyQuery, When2comTakesTheKeyQueryStride) {
+// When2com's key/query trunk may run at a stride and width of its own; the encoder's is unchanged by them.
+TEST(KeyQuery, When2comTakesTheKeyQueryStrideAndWidth) {
   NetworkOptions o;
   o.input_height = o.input_width = 128;
   o.width = 0.125;
@@ -142,6 +142,11 @@ TEST(KeyQuery, When2comTakesTheKeyQueryStride) {
     const auto parameters = make_method("when2com", o)->named_parameters();
     EXPECT_EQ(parameters["key_query.query.0.weight"].size(1), half * grid * grid) << stride;
   }
+  // And a width of its own (0 = the encoder's).
+  o.key_query_width = 0.0625;
+  const auto parameters = make_method("when2com", o)->named_parameters();
+  EXPECT_EQ(parameters["key_query.query.0.weight"].size(1), scaled(512, 0.0625) / 2);
+  EXPECT_EQ(parameters["encoder.squeezer.conv.weight"].size(0), scaled(512, 0.125));
 }
 
 // Features fused over many views (an element-wise max, a concatenation) share a large offset and vary

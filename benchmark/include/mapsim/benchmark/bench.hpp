@@ -35,6 +35,7 @@ struct BenchConfig {
   // The encoder's output stride: resnet18 32 (the paper's), 16 or 8 (dilated); convnet 4 to 32.
   int output_stride = 32;
   int key_query_stride = 0;     // When2com's key/query trunk's, as output_stride, or 0 = output_stride
+  double key_query_width = 0;   // When2com's key/query trunk's channel multiplier, or 0 = width
   int batch = 2;                // frames per step, each with all N agents
   int64_t iterations = 1000;    // training steps per method
   double learning_rate = 1e-3;  // Adam
@@ -72,8 +73,9 @@ bool self_candidate_at(const BenchConfig& config, int64_t step);
 // The learning rate of training step `step` (counted from 0) under lr_schedule.
 double learning_rate_at(const BenchConfig& config, int64_t step);
 
-// key_query_stride with 0 resolved to output_stride.
+// key_query_stride with 0 resolved to output_stride, key_query_width with 0 to width.
 int resolved_key_query_stride(const BenchConfig& config);
+double resolved_key_query_width(const BenchConfig& config);
 
 // What `--methods all` runs on a case of `task`: every registered method, MVCNN on 3D shapes only;
 // with `reference_only`, those of them that the reference variant changes.
