@@ -165,9 +165,17 @@ for c in "${cases[@]}"; do
     for m in $paper_methods; do
       chosen "$only_methods" "$m" && grid+=("$c-$m-s$seed|${weight[$m]:-$most}|$c|$m|seed: $seed\n")
     done
+    # The released code's AuxAttend is its Who2com tested with soft attention (MethodInfo::trains_as in
+    # benchmark/src/methods/auxattend.cpp): where both are chosen, Who2com's run trains once and tests both.
+    shared=
+    if grep -qx who2com <<< "$reference" && grep -qx auxattend <<< "$reference" &&
+      chosen "$only_methods" who2com && chosen "$only_methods" auxattend; then shared=auxattend; fi
     for m in $reference; do
+      [ "$m" != "$shared" ] || continue
+      methods=$m
+      [ "$m" != who2com ] || methods=who2com${shared:+,$shared}
       chosen "$only_methods" "$m" &&
-        grid+=("$c-$m-ref-s$seed|${weight[$m]:-$most}|$c|$m|seed: $seed\nvariant: reference\n")
+        grid+=("$c-$m-ref-s$seed|${weight[$m]:-$most}|$c|$methods|seed: $seed\nvariant: reference\n")
     done
   done
   unset weight

@@ -47,7 +47,8 @@ json to_json(const MethodResult& r, bool segmentation) {
             {"last_loss", number(r.last_loss)},
             {"train_images_per_s", number(r.train_images_per_s)},
             {"train_seconds", number(r.train_seconds)},
-            {"best_step", r.best_step}};
+            {"best_step", r.best_step},
+            {"trained_as", r.trained_as}};
   json val = json::array();
   for (const auto& [step, score] : r.val_scores) val.push_back({step, number(score)});
   j["val_scores"] = val;
@@ -113,6 +114,7 @@ MethodResult read_method_result(const fs::path& path) {
   r.train_images_per_s = number(j, "train_images_per_s");
   r.train_seconds = number(j, "train_seconds");
   r.best_step = j.value("best_step", int64_t{0});
+  r.trained_as = j.value("trained_as", std::string());
   if (j.contains("noisy_by_degradation") && j.at("noisy_by_degradation").is_object())
     for (const auto& [kind, v] : j.at("noisy_by_degradation").items())
       r.noisy_by_degradation[kind] = v.is_number() ? v.get<double>() : std::nan("");

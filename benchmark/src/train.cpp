@@ -476,34 +476,45 @@ MethodResult train_method(const DatasetIndex& index, const std::string& name, co
 
   const torch::Device device = pick_device();
   torch::manual_seed(c.seed);
-  const std::shared_ptr<Method> model = info.make(network_options(index, c, info));
+  const NetworkOptions options = network_options(index, c, info);
+  const std::shared_ptr<Method> model = info.make(options);
   model->to(device);
   torch::optim::Adam optimizer(model->parameters(), torch::optim::AdamOptions(c.learning_rate));
+  // The trainer's folder when its training is finished there: its result.json is written last.
+  const std::string trainer = info.trains_as ? info.trains_as(options) : "";
+  const bool shared = !trainer.empty() && fs::exists(dir.parent_path() / trainer / "result.json");
+  const fs::path trained = shared ? dir.parent_path() / trainer : dir;
+  const std::string& trained_name = shared ? trainer : name;
   fs::create_directories(dir);
   ImageCache cache;
   const MethodRun run{index,
                       cache,
-                      name,
+                      trained_name,
                       c,
                       control,
                       to_yaml(c) + "case: " + index.case_name + "\n",
-                      dir / "last.pt",
-                      dir / "best.pt",
+                      trained / "last.pt",
+                      trained / "best.pt",
                       device,
                       *model,
                       optimizer};
   TrainState s;
-  if (control.resume && fs::exists(run.last))
-    load_checkpoint(run.last, name, run.config, *model, device, &optimizer, &s);
-  append_log(control, fmt::format("{}: {}; from step {} of {}", name, info.summary, s.step, c.iterations));
+  if (shared || (control.resume && fs::exists(run.last)))
+    load_checkpoint(run.last, trained_name, run.config, *model, device, &optimizer, &s);
+  append_log(control,
+             shared ? fmt::format("{}: {}; trained as {} (the same network, loss and validation), "
+                                  "tested with its own selection",
+                                  name, info.summary, trainer)
+                    : fmt::format("{}: {}; from step {} of {}", name, info.summary, s.step, c.iterations));
   if (s.step < c.iterations) train_steps(run, train, val, s);
 
-  load_checkpoint(run.best, name, run.config, *model, device, nullptr, nullptr);
+  load_checkpoint(run.best, trained_name, run.config, *model, device, nullptr, nullptr);
   const Evaluation e =
       evaluate(*model, index, cache, test, c, device, model->inference_selection(), kSelectionSamples);
   write_selections(dir / "selections.json", index, name, e.samples);
   MethodResult r;
   r.method = name;
+  if (shared) r.trained_as = trainer;
   add_test_figures(r, e, run);
   add_training_figures(r, s, c.iterations);
   append_log(control, fmt::format("{} test: best step {}, {:.1f} training images/s", name, r.best_step,
@@ -578,7 +589,15 @@ std::vector<MethodResult> run_benchmark(const BenchOptions& o) {
   if (o.split != index.case_name)
     throw_error("--split {}: {} holds the '{}' case", o.split, o.data.string(), index.case_name);
   scored_frames(index, c);
-  const std::vector<std::string> methods = chosen_methods(o, index);
+  const std::vector<std::string> chosen = chosen_methods(o, index);
+  // A method that trains as another one of the run goes after it, to test its checkpoint.
+  std::vector<std::string> methods = chosen;
+  std::stable_partition(methods.begin(), methods.end(), [&](const std::string& name) {
+    const MethodInfo& info = find_method(name);
+    if (!info.trains_as) return true;
+    const std::string trainer = info.trains_as(network_options(index, for_case(c, index), info));
+    return std::find(chosen.begin(), chosen.end(), trainer) == chosen.end();
+  });
   const std::string header =
       fmt::format("# mapsim bench --data {} --split {} --methods {} --preset {}{}{}{}\n", o.data.string(),
                   o.split, o.methods, o.preset, o.config.empty() ? "" : " --config " + o.config.string(),

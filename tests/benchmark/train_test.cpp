@@ -160,6 +160,26 @@ TEST_F(BenchCli, ResumedAfterAKillGivesTheSameMetrics) {
   EXPECT_EQ(metrics(dir_ / "resumed/results.json"), metrics(dir_ / "whole/results.json"));
 }
 
+// The released code's AuxAttend is its Who2com tested with soft attention: in a run of both it tests
+// Who2com's checkpoint, with the figures it gets when trained alone, listed after its trainer.
+TEST_F(BenchCli, ReferenceAuxAttendTestsWho2comsCheckpointAsIfTrainedAlone) {
+  std::vector<std::string> both = args("both", "auxattend,who2com"), alone = args("alone", "auxattend");
+  for (auto* a : {&both, &alone}) a->insert(a->end(), {"--variant", "reference"});
+  const auto ran_both = run_mapsim(both), ran_alone = run_mapsim(alone);
+  ASSERT_EQ(ran_both.exit_code, 0) << ran_both.err;
+  ASSERT_EQ(ran_alone.exit_code, 0) << ran_alone.err;
+  nlohmann::json shared = metrics(dir_ / "both/results.json")["auxattend"];
+  EXPECT_EQ(shared["trained_as"], "who2com");
+  EXPECT_FALSE(fs::exists(dir_ / "both/auxattend/best.pt"));
+  shared.erase("trained_as");
+  nlohmann::json own = metrics(dir_ / "alone/results.json")["auxattend"];
+  own.erase("trained_as");
+  EXPECT_EQ(shared, own);
+  const std::string log = read_text(dir_ / "both/log.txt");
+  EXPECT_LT(log.find("who2com: "), log.find("auxattend: ")) << log;
+  EXPECT_NE(log.find("trained as who2com"), std::string::npos) << log;
+}
+
 TEST_F(BenchCli, CtrlCStopsAfterTheStepAndResumesToTheSameMetrics) {
   const auto whole = run_mapsim(args("whole", "when2com,randcom"));
   ASSERT_EQ(whole.exit_code, 0) << whole.err;

@@ -42,11 +42,13 @@ std::shared_ptr<Method> make(const NetworkOptions& options) {
 }  // namespace
 
 MethodInfo auxattend_method() {
-  return {.name = "auxattend",
-          .label = "AuxAttend",
-          .summary = "attention over the others from their keys only, no query",
-          .make = make,
-          .has_reference = true};
+  return {
+      .name = "auxattend",
+      .label = "AuxAttend",
+      .summary = "attention over the others from their keys only, no query",
+      .make = make,
+      .has_reference = true,
+      .trains_as = [](const NetworkOptions& o) { return o.variant == Variant::kReference ? "who2com" : ""; }};
 }
 
 }  // namespace mapsim::bench

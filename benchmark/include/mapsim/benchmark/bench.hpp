@@ -105,6 +105,7 @@ struct MethodResult {
   double first_loss = 0, last_loss = 0;  // mean training loss of the first and last tenth of steps
   double train_images_per_s = 0, train_seconds = 0;
   int64_t best_step = 0;
+  std::string trained_as;  // the method whose checkpoint was tested (MethodInfo::trains_as); "" = its own
 };
 
 struct TrainControl {
@@ -115,7 +116,8 @@ struct TrainControl {
 };
 
 // Trains `method` on the train split, keeps the best checkpoint by validation, evaluates it on the test
-// split. Writes last.pt, best.pt and result.json into `dir`.
+// split. Writes last.pt, best.pt and result.json into `dir`. A method that trains as another
+// (MethodInfo::trains_as) whose folder beside `dir` holds its finished training tests that checkpoint.
 MethodResult train_method(const DatasetIndex& index, const std::string& method, const BenchConfig& config,
                           const fs::path& dir, const TrainControl& control);
 

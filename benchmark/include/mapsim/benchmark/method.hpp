@@ -115,6 +115,10 @@ struct MethodInfo {
   // The released code has this method and it differs from the paper's formula: Variant::kReference
   // changes it. Every other method is the paper's in both variants.
   bool has_reference = false;
+  // The method whose training this one's is, step for step, under these options (the same network,
+  // loss and validation; only the test's selection differs), or "" for its own. In a run of both, the
+  // one named trains and this one tests its checkpoint.
+  const char* (*trains_as)(const NetworkOptions&) = nullptr;
 };
 
 // MethodInfo::make for a method whose constructor takes the options alone.
