@@ -130,15 +130,14 @@ for c in "${cases[@]}"; do
 done
 
 # 2. The grid: name|weight|case|methods|config keys, one run per case and method, then the sweep points.
-# A weight is the seconds the method trained in the cpu grid on one core (its results.json's
-# train_seconds; MRMS's twice its 4,000-step seconds, now that it trains 8,000; 3D shapes' three times
-# their 6,000 steps of 2 frames, now that they train 4,500 of 8): only their ratios matter, for the
-# deal. A method without one (a new one) weighs its case's most.
+# A weight is the method's wall seconds in one seed of the cpu grid on one core (timings.tsv of
+# docs/results/notes/2026-12-21-grid-48.md, before the steps were cut; every case's by the same factor):
+# only their ratios matter, for the deal. A method without one (a new one) weighs its case's most.
 declare -A seconds=(
-  [srms]="allnorm=269 auxattend=309 catall=284 commnet=312 nocom=256 randcom=244 tarmac=246 vain=296 when2com=331 when2com_no_hcom=341 who2com=336"
-  [mrms]="allnorm=626 auxattend=776 catall=801 commnet=778 nocom=674 randcom=687 tarmac=669 vain=666 when2com=917 when2com_no_hcom=1034 who2com=1063"
-  [mrmps]="allnorm=278 auxattend=314 catall=304 commnet=349 nocom=277 randcom=282 tarmac=276 vain=315 when2com=454 when2com_no_hcom=429 who2com=383"
-  [shapes]="allnorm=324 auxattend=357 catall=378 commnet=369 mvcnn=351 nocom=303 randcom=324 tarmac=351 vain=348 when2com=570 when2com_no_hcom=492 who2com=543"
+  [srms]="allnorm=121 auxattend=135 catall=145 commnet=153 nocom=113 randcom=123 tarmac=142 vain=127 when2com=180 when2com_no_hcom=178 who2com=166"
+  [mrms]="allnorm=154 auxattend=137 catall=171 commnet=165 nocom=101 randcom=115 tarmac=140 vain=162 when2com=218 when2com_no_hcom=210 who2com=190"
+  [mrmps]="allnorm=126 auxattend=155 catall=157 commnet=126 nocom=131 randcom=131 tarmac=139 vain=144 when2com=172 when2com_no_hcom=159 who2com=186"
+  [shapes]="allnorm=156 auxattend=184 catall=128 commnet=146 mvcnn=149 nocom=121 randcom=148 tarmac=130 vain=157 when2com=288 when2com_no_hcom=312 who2com=308"
 )
 resolved=$("$mapsim" bench --preset "$preset" --print-config)
 # The preset's own seed first, so that --seeds 1 is the grid of one seed as before.
@@ -185,19 +184,18 @@ done
 # the key-size sweep at Q = 32 (its K = 16 point is the other's). The point of the preset's own Q and
 # K is the shapes table's When2com run (shapes-when2com-s<seed>), so it is not trained again (the
 # report takes it from there). Paper variant only, When2com only.
-# At the cpu preset the sweep points train two thirds of the table's steps at the run's batch (the
-# table's 3D shapes train 4,500 steps of 8 frames, a sweep point 3,000 of 2), so that a seed of the
-# whole grid stays near an hour on 2 cores
-# (docs/results/notes/2026-12-18-convnet-cpu-preset.md, 2026-12-20-shapes-validation.md); the preset's
-# point is then a sweep run of its own.
+# At the cpu preset the sweep points train a third of the table's steps at its batch (the table's 3D
+# shapes train 3,000 steps of 8 frames, a sweep point 1,000), so that a seed of the whole grid stays
+# near an hour on 2 cores (docs/results/notes/2026-12-21-hour-levers.md); the preset's point is then a
+# sweep run of its own.
 preset_point=q$(sed -n 's/^query_size: //p' <<< "$resolved")-k$(sed -n 's/^key_size: //p' <<< "$resolved")
 sweep_keys=
-sweep_weight=190  # the shapes table's When2com's: the same steps
+sweep_weight=288  # the shapes table's When2com's: the same steps
 if [ "$preset" = cpu ]; then
-  sweep_weight=80
+  sweep_weight=96  # a third of the table's steps
   shapes_steps=$(awk '/^  shapes:/ { in_shapes = 1; next } /^  [a-z]/ { in_shapes = 0 }
     in_shapes && $1 == "iterations:" { print $2 }' <<< "$resolved")
-  sweep_keys="cases:\n  shapes:\n    iterations: $((shapes_steps * 2 / 3))\n    batch: $(sed -n 's/^batch: //p' <<< "$resolved")\n"
+  sweep_keys="cases:\n  shapes:\n    iterations: $((shapes_steps / 3))\n"
   preset_point=
 fi
 sweep=(q1-k16 q128-k16 q32-k16 q32-k1024 q8-k16 q32-k64 q2-k16 q32-k256 q64-k16 q4-k16 q16-k16)

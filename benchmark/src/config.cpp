@@ -53,13 +53,19 @@ BenchConfig preset_config(const std::string& name) {
     c.width = 0.125;          // 32 channels
     c.output_stride = 4;      // a 16 x 16 feature grid, the paper's at 512 x 512
     c.key_query_stride = 16;  // 4 x 4 before the key/query convs, one descriptor (1 x 1) after them
+    // 16 channels: the selection methods trained 1.25x faster on 3D shapes (docs/results/notes/
+    // 2026-12-21-hour-levers.md); the trunk's cost there is per layer more than per channel.
+    c.key_query_width = 0.0625;
     c.batch = 2;
-    c.iterations = 3000;
+    // One seed of the grid in the hour on 2 cores (docs/results/notes/2026-12-21-hour-levers.md); at
+    // 3,000 steps the segmentation scores rose 0.6 points on average after step 2,000, at most 2.1.
+    c.iterations = 2000;
     c.learning_rate = 1e-3;
     c.lr_schedule = "cosine";  // the last quarter's validation scores settle (the convergence check)
     c.eval_every = 250;
     c.checkpoint_every = 250;
-    c.val_frames = 0;  // the whole validation split chooses the best checkpoint
+    c.val_frames = 0;   // the whole validation split chooses the best checkpoint
+    c.eval_batch = 16;  // a validation plus a test of MRMS in 0.86 of the time at 4
     c.key_size = 256;
     // Measured on the grid's data (docs/results/notes/2026-12-18-own-dropout.md): without the own-feature
     // dropout no handshake matches; with it MRMS matches best with no warm-up and SRMS only with one.
@@ -69,7 +75,7 @@ BenchConfig preset_config(const std::string& name) {
     // 72 views a step: at 18 the held-out validation still rose through the last quarter, and batch 8
     // scored 6 to 8 points higher (docs/results/notes/2026-12-20-shapes-validation.md).
     c.cases["shapes"].batch = 8;
-    c.cases["shapes"].iterations = 4500;
+    c.cases["shapes"].iterations = 3000;
     // The 64 x 64 views area-averaged to 48 x 48 (a 3 x 3 grid): the accuracy of TarMac and When2com
     // held and TarMac trained in 0.57 of the time (docs/results/notes/2026-12-20-shapes-table-batch8.md).
     c.cases["shapes"].input_size = 48;
