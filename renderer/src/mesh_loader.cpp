@@ -128,36 +128,44 @@ Image<Rgb8> to_rgb8(const DecodedPng& png) {
   return image;
 }
 
+// Throws mapsim::Error naming `what` unless the image is 1 to kMaxImageSide pixels a side.
+void check_image_size(int64_t width, int64_t height, const char* format, const std::string& what) {
+  if (width <= 0 || height <= 0 || width > kMaxImageSide || height > kMaxImageSide)
+    throw_error("{}: a {}x{} {} image (at most {} pixels a side)", what, width, height, format,
+                kMaxImageSide);
+}
+
 // An image file's bytes: PNG by libspng, JPEG by libjpeg-turbo, anything else stb_image reads (TGA, BMP,
-// PSD, GIF, HDR, PIC, PNM: TGA is what Collada and OBJ models often name). Empty when stb_image cannot
-// read it; a broken PNG or JPEG throws mapsim::Error.
-std::optional<Image<Rgb8>> decode_image(const uint8_t* bytes, size_t size) {
-  if (size == 0 || size > static_cast<size_t>(std::numeric_limits<int>::max())) return std::nullopt;
+// PSD, GIF, HDR, PIC, PNM: TGA is what Collada and OBJ models often name). Throws mapsim::Error naming
+// `what` and the problem when none of them reads it.
+Image<Rgb8> decode_image(const uint8_t* bytes, size_t size, const std::string& what) {
+  if (size == 0 || size > static_cast<size_t>(std::numeric_limits<int>::max()))
+    throw_error("{}: {} bytes, not an image", what, size);
   const std::span<const uint8_t> file(bytes, size);
   constexpr uint8_t kPngMagic[] = {0x89, 'P', 'N', 'G'}, kJpegMagic[] = {0xFF, 0xD8, 0xFF};
   const auto starts_with = [&](std::span<const uint8_t> magic) {
     return size >= magic.size() && std::equal(magic.begin(), magic.end(), bytes);
   };
-  if (starts_with(kPngMagic)) return to_rgb8(decode_png(file, "texture"));
-  if (starts_with(kJpegMagic)) return decode_jpeg(file, "texture");
+  if (starts_with(kPngMagic)) return to_rgb8(decode_png(file, what));
+  if (starts_with(kJpegMagic)) return decode_jpeg(file, what);
   int width = 0, height = 0, channels = 0;
-  if (!stbi_info_from_memory(bytes, static_cast<int>(size), &width, &height, &channels) || width <= 0 ||
-      height <= 0 || static_cast<uint32_t>(width) > kMaxImageSide ||
-      static_cast<uint32_t>(height) > kMaxImageSide)
-    return std::nullopt;
+  if (!stbi_info_from_memory(bytes, static_cast<int>(size), &width, &height, &channels))
+    throw_error("{}: not an image MAPSim reads (PNG, JPEG, TGA, BMP, PSD, GIF, HDR, PIC, PNM)", what);
+  check_image_size(width, height, "texture", what);
   std::unique_ptr<stbi_uc, void (*)(void*)> rgb(
       stbi_load_from_memory(bytes, static_cast<int>(size), &width, &height, &channels, 3), stbi_image_free);
-  if (!rgb) return std::nullopt;
+  if (!rgb) throw_error("{}: not a readable image ({})", what, stbi_failure_reason());
   static_assert(sizeof(Rgb8) == 3, "stb_image's rows are tightly packed RGB");
   Image<Rgb8> image(width, height);
   std::memcpy(image.data(), rgb.get(), image.size() * sizeof(Rgb8));
   return image;
 }
 
-std::optional<Image<Rgb8>> decode_embedded(const aiTexture& texture) {
+Image<Rgb8> decode_embedded(const aiTexture& texture, const std::string& what) {
   // Compressed (PNG, JPEG, ...): mWidth is the byte count.
   if (texture.mHeight == 0)
-    return decode_image(reinterpret_cast<const uint8_t*>(texture.pcData), texture.mWidth);
+    return decode_image(reinterpret_cast<const uint8_t*>(texture.pcData), texture.mWidth, what);
+  check_image_size(texture.mWidth, texture.mHeight, "embedded", what);
   Image<Rgb8> image(static_cast<int>(texture.mWidth), static_cast<int>(texture.mHeight));
   for (size_t i = 0; i < image.size(); ++i) {
     const aiTexel& t = texture.pcData[i];
@@ -221,36 +229,32 @@ class MaterialTable {
     return material;
   }
 
-  // Null, with one warning per path, when the texture cannot be found or decoded.
+  // Null, with one warning per path saying what is wrong, when the texture cannot be found or decoded:
+  // models often name textures they do not ship, so the mesh still renders.
   std::shared_ptr<const Image<Rgb8>> texture(const std::string& path) {
     const auto [it, inserted] = textures_.try_emplace(path);
     if (!inserted) return it->second;
-    std::optional<Image<Rgb8>> image = load_texture(path);
-    if (image && !image->empty()) {
-      it->second = std::make_shared<const Image<Rgb8>>(std::move(*image));
-    } else {
-      fmt::print(stderr,
-                 "warning: {}: texture '{}' is missing or unreadable; using the material colour only\n",
-                 mesh_path_.string(), path);
+    try {
+      it->second = std::make_shared<const Image<Rgb8>>(load_texture(path));
+    } catch (const Error& e) {
+      fmt::print(stderr, "warning: {}: texture '{}' not used ({}); using the material colour only\n",
+                 mesh_path_.string(), path, e.what());
     }
     return it->second;
   }
 
-  std::optional<Image<Rgb8>> load_texture(const std::string& path) const {
-    try {
-      if (const aiTexture* embedded = ai_scene_.GetEmbeddedTexture(path.c_str()))
-        return decode_embedded(*embedded);
-      if (path.starts_with('*')) return std::nullopt;  // an embedded reference whose texture is absent
-      std::string portable = path;
-      std::replace(portable.begin(), portable.end(), '\\', '/');  // files written on Windows
-      // Absolute paths stay absolute.
-      const fs::path file = find_ignoring_case(mesh_path_.parent_path() / fs::path(portable));
-      if (file.empty()) return std::nullopt;
-      const std::vector<uint8_t> bytes = read_file(file);
-      return decode_image(bytes.data(), bytes.size());
-    } catch (const Error&) {
-      return std::nullopt;  // a corrupt or unreadable image: the same as a missing one
-    }
+  Image<Rgb8> load_texture(const std::string& path) const {
+    if (const aiTexture* embedded = ai_scene_.GetEmbeddedTexture(path.c_str()))
+      return decode_embedded(*embedded, "embedded texture " + path);
+    if (path.starts_with('*')) throw_error("no embedded texture {} in the file", path);
+    std::string portable = path;
+    std::replace(portable.begin(), portable.end(), '\\', '/');  // files written on Windows
+    // Absolute paths stay absolute.
+    const fs::path wanted = mesh_path_.parent_path() / fs::path(portable);
+    const fs::path file = find_ignoring_case(wanted);
+    if (file.empty()) throw_error("{}: no such file", wanted.string());
+    const std::vector<uint8_t> bytes = read_file(file);
+    return decode_image(bytes.data(), bytes.size(), file.string());
   }
 
   const aiScene& ai_scene_;

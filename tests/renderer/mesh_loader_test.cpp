@@ -559,13 +559,45 @@ TEST(MeshLoader, TgaTextureIsRead) {
   EXPECT_EQ((*texture)(1, 0), (Rgb8{0, 255, 0}));
 }
 
+// A texture that cannot be used is named with what is wrong, and the mesh renders in its material colour.
+TEST(MeshLoader, UnusableTexturesAreNamedWithTheirProblem) {
+  TempDir dir;
+  // tests/fuzz/corpus/image/small.jpg (8 x 8) with its frame header saying 40000 x 40000 (6.4 GB of RGB).
+  std::ifstream small(mapsim::test::source_dir() / "tests/fuzz/corpus/image/small.jpg", std::ios::binary);
+  std::string jpeg((std::istreambuf_iterator<char>(small)), std::istreambuf_iterator<char>());
+  const size_t sof = jpeg.find("\xFF\xC0");
+  ASSERT_NE(sof, std::string::npos);
+  jpeg.replace(sof + 5, 4, "\x9C\x40\x9C\x40");
+  write_file(dir / "huge.jpg", jpeg);
+  write_file(dir / "notes.txt", "not an image");
+  write_file(dir / "m.mtl",
+             "newmtl a\nmap_Kd huge.jpg\nnewmtl b\nmap_Kd notes.txt\nnewmtl c\nmap_Kd gone.png\n");
+  write_file(dir / "t.obj",
+             "mtllib m.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nusemtl a\nf 1/1 2/1 3/1\n"
+             "usemtl b\nf 1/1 2/1 3/1\nusemtl c\nf 1/1 2/1 3/1\n");
+  testing::internal::CaptureStderr();
+  const Scene scene = load(dir / "t.obj");
+  const std::string err = testing::internal::GetCapturedStderr();
+  for (const TriangleMesh& mesh : scene.meshes) EXPECT_EQ(scene.materials[mesh.material].texture, nullptr);
+  EXPECT_NE(err.find("texture 'huge.jpg' not used (" + (dir / "huge.jpg").string() +
+                     ": a 40000x40000 JPEG is larger than 32768 pixels a side)"),
+            std::string::npos)
+      << err;
+  EXPECT_NE(err.find("texture 'notes.txt' not used (" + (dir / "notes.txt").string() + ": not an image"),
+            std::string::npos)
+      << err;
+  EXPECT_NE(err.find("texture 'gone.png' not used (" + (dir / "gone.png").string() + ": no such file)"),
+            std::string::npos)
+      << err;
+}
+
 TEST(MeshLoader, ColladaDuckFindsItsTgaTexture) {
   if (!fs::is_directory(kTestModels))
     GTEST_SKIP() << kTestModels << " is absent (apt-get install assimp-testmodels)";
   testing::internal::CaptureStderr();
   const Scene scene = load(kTestModels / "Collada" / "duck.dae");
   const std::string err = testing::internal::GetCapturedStderr();
-  EXPECT_EQ(err.find("missing or unreadable"), std::string::npos) << err;
+  EXPECT_EQ(err.find("not used"), std::string::npos) << err;
   ASSERT_FALSE(scene.meshes.empty());
   const auto& texture = scene.materials[scene.meshes[0].material].texture;
   ASSERT_NE(texture, nullptr);
@@ -603,9 +635,9 @@ TEST(MeshLoader, MissingTextureWarnsOnceAndFallsBackToTheColour) {
     EXPECT_TRUE(mesh.uvs.empty());
   }
   EXPECT_NEAR(scene.materials[scene.meshes[0].material].albedo.x(), 1.0f, 1e-6f);
-  const size_t first = err.find("gone.png");
+  const size_t first = err.find("texture 'gone.png'");
   ASSERT_NE(first, std::string::npos) << err;
-  EXPECT_EQ(err.find("gone.png", first + 1), std::string::npos) << err;
+  EXPECT_EQ(err.find("texture 'gone.png'", first + 1), std::string::npos) << err;
 }
 
 TEST(MeshLoader, TextureNameInTheWrongCaseIsFound) {
