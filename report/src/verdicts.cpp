@@ -19,18 +19,33 @@ using M = MethodFigures;
 // The last quarter of training moves a converged method's validation score by less than this (issue 22).
 constexpr double kConvergedRange = 0.01;
 
-const Relation kConverged{"",
-                          "converged: every method's validation score moved < 1 point over the last quarter",
-                          {},
-                          [](const CaseFigures& f) {
-                            if (f.methods.empty()) return Verdict::kNotMeasured;
-                            bool holds = true;
-                            for (const auto& [name, m] : f.methods) {
-                              if (std::isnan(m->val_last_quarter_range)) return Verdict::kNotMeasured;
-                              holds = holds && m->val_last_quarter_range < kConvergedRange;
-                            }
-                            return holds ? Verdict::kHolds : Verdict::kFails;
-                          }};
+// What the convergence line covers: the case's methods, then its sweep points (When2com at a Q or K),
+// each run once.
+std::vector<std::pair<std::string, const M*>> trained_rows(const CaseFigures& f) {
+  std::vector<std::pair<std::string, const M*>> rows;
+  std::set<const M*> seen;
+  const auto add = [&](std::string label, const M* m) {
+    if (seen.insert(m).second) rows.emplace_back(std::move(label), m);
+  };
+  for (const auto& [name, m] : f.methods) add(row_name(*m), m);
+  for (const auto& [q, m] : f.query_sweep) add(fmt::format("When2com Q = {}", q), m);
+  for (const auto& [k, m] : f.key_sweep) add(fmt::format("When2com K = {}", k), m);
+  return rows;
+}
+
+const Relation kConverged{
+    "",
+    "converged: every method's (and sweep point's) validation score moved < 1 point over the last quarter",
+    {},
+    [](const CaseFigures& f) {
+      if (f.methods.empty()) return Verdict::kNotMeasured;
+      bool holds = true;
+      for (const auto& [label, m] : trained_rows(f)) {
+        if (std::isnan(m->val_last_quarter_range)) return Verdict::kNotMeasured;
+        holds = holds && m->val_last_quarter_range < kConvergedRange;
+      }
+      return holds ? Verdict::kHolds : Verdict::kFails;
+    }};
 
 // A run's methods by name: the paper rows, or the reference rows in place of the paper rows they have.
 std::map<std::string, const M*> rows_of(const BenchRun& run, bool reference) {
@@ -67,12 +82,12 @@ const Sweep* sweep_of(const std::vector<Sweep>& sweeps, const std::string& case_
   return nullptr;
 }
 
-// The methods that moved by a point or more in a seed's last quarter, as "When2com (seed 1: 1.52)".
+// The methods and sweep points that moved by a point or more in a seed's last quarter, as "When2com
+// (seed 1: 1.52)".
 void add_unconverged(const CaseFigures& f, const std::string& seed, std::vector<std::string>& failing) {
-  for (const auto& [name, m] : f.methods)
+  for (const auto& [label, m] : trained_rows(f))
     if (m->val_last_quarter_range >= kConvergedRange)
-      failing.push_back(
-          fmt::format("{} (seed {}: {:.2f})", row_name(*m), seed, 100 * m->val_last_quarter_range));
+      failing.push_back(fmt::format("{} (seed {}: {:.2f})", label, seed, 100 * m->val_last_quarter_range));
 }
 
 CaseVerdicts evaluate_case(const std::vector<BenchRun>& runs, const BenchRun& run, bool reference,

@@ -87,19 +87,46 @@ TEST(ReportRelations, ReferenceRowsReplaceThePaperRowsInTheirOwnVerdict) {
             Verdict::kHolds);
 }
 
+const std::string kConvergedText =
+    "converged: every method's (and sweep point's) validation score moved < 1 point over the last quarter";
+
 TEST(ReportRelations, ConvergenceNamesTheMethodsThatMovedAndIsNotMeasuredWithoutTheFigure) {
+  const std::string& text = kConvergedText;
   test::TempDir dir;
   json results = fixtures::mrms_results();
   for (auto& [name, m] : results["methods"].items())
     m["val_last_quarter_range"] = name == "when2com" ? 0.02 : 0.004;
   fixtures::write_run(dir / "runs/a", results, fixtures::config_yaml(8, 32));
-  const std::string text = "converged: every method's validation score moved < 1 point over the last quarter";
   const std::vector<CaseVerdicts> verdicts = verdicts_of({dir / "runs/a"});
   const RelationVerdict& moved = find(verdicts, "paper", text);
   EXPECT_EQ(moved.mean, Verdict::kFails);
   EXPECT_EQ(moved.failing, (std::vector<std::string>{"When2com (seed 1337: 2.00)"}));
   const std::vector<CaseVerdicts> without = verdicts_of({mrms_run(dir, "b", 1337, json::object())});
   EXPECT_EQ(find(without, "paper", text).mean, Verdict::kNotMeasured);
+}
+
+// The sweep points are trained runs too: one that moved fails the case's convergence and is named.
+TEST(ReportRelations, ConvergenceCoversTheSweepPoints) {
+  test::TempDir dir;
+  json table = fixtures::mrms_results();
+  for (auto& [name, m] : table["methods"].items()) m["val_last_quarter_range"] = 0.004;
+  fixtures::write_run(dir / "runs/table", table, fixtures::config_yaml(8, 32));
+  std::vector<fs::path> runs = {dir / "runs/table"};
+  for (const auto& [q, range] : {std::pair<int, double>{2, 0.03}, {4, 0.004}}) {
+    json point = table;
+    point["query_size"] = q;
+    point["methods"] = {{"when2com", table["methods"]["when2com"]}};
+    point["methods"]["when2com"]["val_last_quarter_range"] = range;
+    runs.push_back(dir / "runs" / ("q" + std::to_string(q)));
+    fixtures::write_run(runs.back(), point, fixtures::config_yaml(q, 32));
+  }
+  const std::vector<CaseVerdicts> verdicts = verdicts_of(runs);
+  const RelationVerdict& v = find(verdicts, "paper", kConvergedText);
+  EXPECT_EQ(v.mean, Verdict::kFails);
+  EXPECT_EQ(v.failing, (std::vector<std::string>{"When2com Q = 2 (seed 1337: 3.00)"}));
+  runs.erase(runs.begin() + 1);  // without the point that moved
+  const std::vector<CaseVerdicts> without = verdicts_of(runs);
+  EXPECT_EQ(find(without, "paper", kConvergedText).mean, Verdict::kHolds);
 }
 
 TEST(ReportRelations, GroupingAgainstChanceNeedsTheChanceFromTheData) {
