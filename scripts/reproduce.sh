@@ -131,8 +131,8 @@ done
 
 # 2. The grid: name|weight|case|methods|config keys, one run per case and method, then the sweep points.
 # A weight is the method's wall seconds in one seed of the cpu grid on one core (timings.tsv of
-# docs/results/notes/2026-12-21-grid-48.md, before the steps were cut; every case's by the same factor):
-# only their ratios matter, for the deal. A method without one (a new one) weighs its case's most.
+# docs/results/notes/2026-12-21-grid-48.md; the 3D shapes' at 4,500 steps, so their ratios to the
+# others' are high): only their ratios matter, for the deal. A method without one (a new one) weighs its case's most.
 declare -A seconds=(
   [srms]="allnorm=121 auxattend=135 catall=145 commnet=153 nocom=113 randcom=123 tarmac=142 vain=127 when2com=180 when2com_no_hcom=178 who2com=166"
   [mrms]="allnorm=154 auxattend=137 catall=171 commnet=165 nocom=101 randcom=115 tarmac=140 vain=162 when2com=218 when2com_no_hcom=210 who2com=190"

@@ -6,9 +6,9 @@ input_height: 64
 width: 0.125             # channel multiplier of every layer (1 = the paper's ResNet18, 512 channels out)
 output_stride: 4         # the encoder's: resnet18 32 (the paper's), 16 or 8 (last stages dilated); convnet 4 to 32
 key_query_stride: 16     # When2com's key/query trunk's, as output_stride; 0 = output_stride
-key_query_width: 0.0625  # When2com's key/query trunk's channel multiplier (16 channels); 0 = width
+key_query_width: 0        # When2com's key/query trunk's channel multiplier; 0 = width
 batch: 2                 # frames per step, each with all N agents
-iterations: 2000         # training steps per method
+iterations: 3000         # training steps per method
 learning_rate: 0.001     # Adam
 lr_schedule: cosine      # constant, or cosine from learning_rate down to 0 at the last step
 seed: 1337
@@ -26,12 +26,13 @@ variant: paper           # paper: the paper's formulas; reference: the released 
 test_split: test         # the split the figures are of; val or train for a dataset without test frames (--test-split)
 # A case's own settings in place of the ones above, by case (srms, mrms, mrmps, shapes); a key left out
 # is the run's. Keys: input_size (a square input), batch, iterations, output_stride, query_size,
-# self_warmup.
+# self_warmup, key_query_width.
 cases:
   shapes:
     batch: 8             # 72 views a step: at 18 the held-out validation still rose
     input_size: 48       # the 64 x 64 views area-averaged: the accuracy held in 0.57 of the time
     iterations: 3000
+    key_query_width: 0.0625  # 16 channels: this trunk runs at the encoder's stride, so costs as much
     output_stride: 16    # a 3 x 3 grid: at 16 x 16 (64 x 64, stride 4) the degraded views lost their object
   srms:
     query_size: 8        # the paper's Q in SRMS (every preset's)

@@ -30,6 +30,7 @@ BenchConfig for_case(const BenchConfig& config, const DatasetIndex& index) {
   if (s.output_stride) c.output_stride = *s.output_stride;
   if (s.query_size) c.query_size = *s.query_size;
   if (s.self_warmup) c.self_warmup = *s.self_warmup;
+  if (s.key_query_width) c.key_query_width = *s.key_query_width;
   return c;
 }
 
@@ -53,13 +54,8 @@ BenchConfig preset_config(const std::string& name) {
     c.width = 0.125;          // 32 channels
     c.output_stride = 4;      // a 16 x 16 feature grid, the paper's at 512 x 512
     c.key_query_stride = 16;  // 4 x 4 before the key/query convs, one descriptor (1 x 1) after them
-    // 16 channels: the selection methods trained 1.25x faster on 3D shapes (docs/results/notes/
-    // 2026-12-21-hour-levers.md); the trunk's cost there is per layer more than per channel.
-    c.key_query_width = 0.0625;
     c.batch = 2;
-    // One seed of the grid in the hour on 2 cores (docs/results/notes/2026-12-21-hour-levers.md); at
-    // 3,000 steps the segmentation scores rose 0.6 points on average after step 2,000, at most 2.1.
-    c.iterations = 2000;
+    c.iterations = 3000;  // at 2,000 MRMS's handshake did not form (2026-12-21-hour-levers.md)
     c.learning_rate = 1e-3;
     c.lr_schedule = "cosine";  // the last quarter's validation scores settle (the convergence check)
     c.eval_every = 250;
@@ -76,6 +72,9 @@ BenchConfig preset_config(const std::string& name) {
     // scored 6 to 8 points higher (docs/results/notes/2026-12-20-shapes-validation.md).
     c.cases["shapes"].batch = 8;
     c.cases["shapes"].iterations = 3000;
+    // Its key/query trunk runs at the encoder's stride and cost as much: at 16 channels the selection
+    // methods trained 1.25x faster and the handshake still formed (2026-12-21-hour-levers.md).
+    c.cases["shapes"].key_query_width = 0.0625;
     // The 64 x 64 views area-averaged to 48 x 48 (a 3 x 3 grid): the accuracy of TarMac and When2com
     // held and TarMac trained in 0.57 of the time (docs/results/notes/2026-12-20-shapes-table-batch8.md).
     c.cases["shapes"].input_size = 48;
@@ -134,6 +133,7 @@ void apply_cases(BenchConfig& c, ConfigMap cases, const fs::path& path) {
       check_stride(path, "cases." + info.name + ".output_stride", *s.output_stride, false, c.backbone);
     get_optional(e, "query_size", s.query_size, int64_t{1}, int64_t{65536});
     get_optional(e, "self_warmup", s.self_warmup, 0.0, 0.99);
+    get_optional(e, "key_query_width", s.key_query_width, 0.0, 4.0);
     e.finish();
   }
   cases.finish();
@@ -245,6 +245,7 @@ std::string to_yaml(const BenchConfig& c) {
     if (s.output_stride) out << YAML::Key << "output_stride" << YAML::Value << *s.output_stride;
     if (s.query_size) out << YAML::Key << "query_size" << YAML::Value << *s.query_size;
     if (s.self_warmup) out << YAML::Key << "self_warmup" << YAML::Value << *s.self_warmup;
+    if (s.key_query_width) out << YAML::Key << "key_query_width" << YAML::Value << *s.key_query_width;
     out << YAML::EndMap;
   }
   out << YAML::EndMap;

@@ -79,14 +79,16 @@ TEST(BenchConfig, CasesSectionGivesACaseItsOwnSettingsAndTheOthersTrainWithTheRu
 
 TEST(BenchConfig, CasesSectionOfAFileKeepsThePresetsOtherKeysOfThatCase) {
   mapsim::test::TempDir dir;
-  write_text_atomic(dir / "c.yaml", "cases:\n  shapes:\n    iterations: 3000\n");
+  write_text_atomic(dir / "c.yaml", "cases:\n  shapes:\n    iterations: 2500\n");
   BenchConfig c = preset_config("cpu");
   apply_config_file(c, dir / "c.yaml");
   const BenchConfig shapes = for_case(c, index_of("shapes"));
-  EXPECT_EQ(shapes.iterations, 3000);
+  EXPECT_EQ(shapes.iterations, 2500);
   EXPECT_EQ(shapes.output_stride, 16);
   EXPECT_EQ(shapes.batch, 8);
+  EXPECT_EQ(resolved_key_query_width(shapes), 0.0625);
   EXPECT_EQ(for_case(c, index_of("mrms")).batch, 2);
+  EXPECT_EQ(resolved_key_query_width(for_case(c, index_of("mrms"))), c.width);
   EXPECT_EQ(c.cases.at("srms").self_warmup, 0.5);
   // What the run writes reads back to the same settings.
   write_text_atomic(dir / "resolved.yaml", to_yaml(c));

@@ -22,6 +22,7 @@ struct CaseSettings {
   std::optional<int> output_stride;  // where a whole object needs a coarser grid than a street
   std::optional<int64_t> query_size;
   std::optional<double> self_warmup;
+  std::optional<double> key_query_width;
 };
 
 // The cases' own settings that every preset keeps: the paper's query size where a case has its own.
