@@ -248,6 +248,12 @@ Image<uint16_t> read_png_u16(const fs::path& path) {
   return to_image<uint16_t>(read_png(path, 1, 16, "16-bit grey"));
 }
 
+void check_image_sides(int64_t width, int64_t height, std::string_view kind, const std::string& what) {
+  if (width <= 0 || height <= 0) throw_error("{}: a {}x{} {} has no pixels", what, width, height, kind);
+  if (width > kMaxImageSide || height > kMaxImageSide)
+    throw_error("{}: a {}x{} {} is larger than {} pixels a side", what, width, height, kind, kMaxImageSide);
+}
+
 std::vector<uint8_t> encode_npy(const float* data, std::span<const size_t> shape) {
   std::string shape_text;
   size_t count = 1;

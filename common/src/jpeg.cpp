@@ -40,8 +40,7 @@ Image<Rgb8> decode_jpeg(std::span<const uint8_t> bytes, const std::string& what)
                           &colorspace) != 0 ||
       width <= 0 || height <= 0)
     throw_error("{}: not a readable JPEG image ({})", what, tjGetErrorStr2(handle.get()));
-  if (static_cast<uint32_t>(width) > kMaxImageSide || static_cast<uint32_t>(height) > kMaxImageSide)
-    throw_error("{}: a {}x{} JPEG is larger than {} pixels a side", what, width, height, kMaxImageSide);
+  check_image_sides(width, height, "JPEG", what);
   Image<Rgb8> image(width, height);
   if (tjDecompress2(handle.get(), bytes.data(), bytes.size(), reinterpret_cast<unsigned char*>(image.data()),
                     width, 0, height, TJPF_RGB, TJFLAG_ACCURATEDCT) != 0)

@@ -128,13 +128,6 @@ Image<Rgb8> to_rgb8(const DecodedPng& png) {
   return image;
 }
 
-// Throws mapsim::Error naming `what` unless the image is 1 to kMaxImageSide pixels a side.
-void check_image_size(int64_t width, int64_t height, const char* format, const std::string& what) {
-  if (width <= 0 || height <= 0 || width > kMaxImageSide || height > kMaxImageSide)
-    throw_error("{}: a {}x{} {} image (at most {} pixels a side)", what, width, height, format,
-                kMaxImageSide);
-}
-
 // An image file's bytes: PNG by libspng, JPEG by libjpeg-turbo, anything else stb_image reads (TGA, BMP,
 // PSD, GIF, HDR, PIC, PNM: TGA is what Collada and OBJ models often name). Throws mapsim::Error naming
 // `what` and the problem when none of them reads it.
@@ -151,7 +144,7 @@ Image<Rgb8> decode_image(const uint8_t* bytes, size_t size, const std::string& w
   int width = 0, height = 0, channels = 0;
   if (!stbi_info_from_memory(bytes, static_cast<int>(size), &width, &height, &channels))
     throw_error("{}: not an image MAPSim reads (PNG, JPEG, TGA, BMP, PSD, GIF, HDR, PIC, PNM)", what);
-  check_image_size(width, height, "texture", what);
+  check_image_sides(width, height, "texture", what);
   std::unique_ptr<stbi_uc, void (*)(void*)> rgb(
       stbi_load_from_memory(bytes, static_cast<int>(size), &width, &height, &channels, 3), stbi_image_free);
   if (!rgb) throw_error("{}: not a readable image ({})", what, stbi_failure_reason());
@@ -165,7 +158,7 @@ Image<Rgb8> decode_embedded(const aiTexture& texture, const std::string& what) {
   // Compressed (PNG, JPEG, ...): mWidth is the byte count.
   if (texture.mHeight == 0)
     return decode_image(reinterpret_cast<const uint8_t*>(texture.pcData), texture.mWidth, what);
-  check_image_size(texture.mWidth, texture.mHeight, "embedded", what);
+  check_image_sides(texture.mWidth, texture.mHeight, "embedded texture", what);
   Image<Rgb8> image(static_cast<int>(texture.mWidth), static_cast<int>(texture.mHeight));
   for (size_t i = 0; i < image.size(); ++i) {
     const aiTexel& t = texture.pcData[i];

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "mapsim/common/image.hpp"
@@ -38,6 +39,10 @@ std::vector<uint8_t> encode_png(const Image<uint16_t>& image);
 // Images MAPSim reads (PNG, JPEG, textures) are refused beyond these, before their pixels are allocated.
 inline constexpr uint32_t kMaxImageSide = 1u << 15;
 inline constexpr size_t kMaxImageBytes = size_t{1} << 30;
+
+// Throws mapsim::Error naming `what` unless the image is 1 to kMaxImageSide pixels a side; `kind` names
+// it in the message ("JPEG", "texture").
+void check_image_sides(int64_t width, int64_t height, std::string_view kind, const std::string& what);
 
 // A decoded PNG: rows tightly packed, `channels` samples a pixel (grey, grey+alpha, RGB, RGBA; palettes
 // become RGB), 16-bit samples in host order. Throws mapsim::Error naming `what` for a broken file.
