@@ -149,6 +149,20 @@ reference_methods() {  # CASE
   "$mapsim" bench --split "$1" --print-methods --variant reference 2>/dev/null ||
     log "$1: this mapsim has no bench --variant; no reference-variant runs" >&2
 }
+# add_runs CASE SEED LINES SUFFIX KEYS: a run per line of --print-methods, which is a method and then
+# those that test its checkpoint (the released code's AuxAttend is its Who2com tested with soft
+# attention: "who2com,auxattend"). Named after its first chosen method; without its trainer a method
+# trains itself.
+add_runs() {
+  local line m methods
+  for line in $3; do
+    methods=
+    for m in ${line//,/ }; do chosen "$only_methods" "$m" && methods+=${methods:+,}$m; done
+    [ -n "$methods" ] || continue
+    m=${methods%%,*}
+    grid+=("$1-$m$4-s$2|${weight[$m]:-$most}|$1|$methods|seed: $2\n$5")
+  done
+}
 grid=()
 for c in "${cases[@]}"; do
   declare -A weight=()
@@ -161,21 +175,8 @@ for c in "${cases[@]}"; do
   chosen "$variants" paper && paper_methods=$("$mapsim" bench --split "$c" --print-methods)
   reference=$(reference_methods "$c")
   for seed in "${seed_list[@]}"; do
-    for m in $paper_methods; do
-      chosen "$only_methods" "$m" && grid+=("$c-$m-s$seed|${weight[$m]:-$most}|$c|$m|seed: $seed\n")
-    done
-    # The released code's AuxAttend is its Who2com tested with soft attention (MethodInfo::trains_as in
-    # benchmark/src/methods/auxattend.cpp): where both are chosen, Who2com's run trains once and tests both.
-    shared=
-    if grep -qx who2com <<< "$reference" && grep -qx auxattend <<< "$reference" &&
-      chosen "$only_methods" who2com && chosen "$only_methods" auxattend; then shared=auxattend; fi
-    for m in $reference; do
-      [ "$m" != "$shared" ] || continue
-      methods=$m
-      [ "$m" != who2com ] || methods=who2com${shared:+,$shared}
-      chosen "$only_methods" "$m" &&
-        grid+=("$c-$m-ref-s$seed|${weight[$m]:-$most}|$c|$methods|seed: $seed\nvariant: reference\n")
-    done
+    add_runs "$c" "$seed" "$paper_methods" "" ""
+    add_runs "$c" "$seed" "$reference" -ref "variant: reference\n"
   done
   unset weight
 done

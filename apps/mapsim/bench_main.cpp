@@ -1,5 +1,8 @@
 // mapsim-bench, which `mapsim bench` runs: train and evaluate When2com and the baselines on a dataset
 // (SPEC sections 9-12, docs/benchmark.md). The one executable that links Torch.
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
 #include <cstdio>
 #include <memory>
 
@@ -33,8 +36,9 @@ void run_bench(BenchFlags& f) {
     const CaseInfo* info = find_case(f.options.split);
     if (!info)
       throw_error("bench: --print-methods needs --split {} (got '{}')", case_names(), f.options.split);
-    for (const std::string& name : bench::all_methods(info->task, f.options.variant == "reference"))
-      std::printf("%s\n", name.c_str());
+    for (const std::vector<std::string>& run :
+         bench::method_runs(info->task, f.options.variant == "reference"))
+      std::printf("%s\n", fmt::format("{}", fmt::join(run, ",")).c_str());
     return;
   }
   for (const auto& [flag, value] :
@@ -94,7 +98,8 @@ void add_bench_options(CLI::App* cmd, const std::shared_ptr<BenchFlags>& flags) 
       "--print-config", flags->print_config,
       "Print the resolved configuration (the preset, then --config) as config.yaml holds it, and exit");
   cmd->add_flag("--print-methods", flags->print_methods,
-                "Print the methods --methods all runs on --split's case, one per line, and exit");
+                "Print the methods --methods all runs on --split's case, one run per line (a method, then "
+                "those that test its checkpoint: who2com,auxattend), and exit");
   cmd->callback([flags] { run_bench(*flags); });
 }
 

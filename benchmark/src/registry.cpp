@@ -1,5 +1,7 @@
 #include <fmt/format.h>
 
+#include <algorithm>
+
 #include "mapsim/benchmark/bench.hpp"
 #include "mapsim/benchmark/method.hpp"
 #include "mapsim/common/error.hpp"
@@ -37,6 +39,24 @@ std::vector<std::string> all_methods(Task task, bool reference_only) {
     if ((!m.shapes_only || task == Task::kClassification) && (m.has_reference || !reference_only))
       names.push_back(m.name);
   return names;
+}
+
+std::vector<std::vector<std::string>> method_runs(Task task, bool reference) {
+  const std::vector<std::string> names = all_methods(task, reference);
+  NetworkOptions options;
+  options.variant = reference ? Variant::kReference : Variant::kPaper;
+  const auto trainer_of = [&](const std::string& name) -> std::string {
+    const MethodInfo& info = find_method(name);
+    return info.trains_as ? info.trains_as(options) : "";
+  };
+  std::vector<std::vector<std::string>> runs;
+  for (const std::string& name : names) {
+    if (std::find(names.begin(), names.end(), trainer_of(name)) != names.end()) continue;  // in its trainer's
+    runs.push_back({name});
+    for (const std::string& other : names)
+      if (trainer_of(other) == name) runs.back().push_back(other);
+  }
+  return runs;
 }
 
 const MethodInfo& find_method(const std::string& name) {

@@ -280,11 +280,12 @@ TEST(BenchCommand, PrintMethodsGivesWhatAllRunsOnTheCase) {
     // Every method once, MVCNN on 3D shapes only.
     EXPECT_EQ(all_methods(task).size(), method_registry().size() - (task == Task::kSegmentation)) << split;
   }
-  // With --variant reference only the methods the released code has and changes, for reproduce.sh.
+  // With --variant reference only the methods the released code has and changes, for reproduce.sh, one
+  // run per line: AuxAttend tests Who2com's checkpoint.
   const auto reference =
       mapsim::test::run_mapsim({"bench", "--split", "mrms", "--print-methods", "--variant", "reference"});
   ASSERT_EQ(reference.exit_code, 0) << reference.err;
-  EXPECT_EQ(reference.out, "auxattend\ncommnet\nrandcom\nwho2com\nwhen2com\n");
+  EXPECT_EQ(reference.out, "commnet\nrandcom\nwho2com,auxattend\nwhen2com\n");
   const auto config =
       mapsim::test::run_mapsim({"bench", "--preset", "cpu", "--print-config", "--variant", "reference"});
   ASSERT_EQ(config.exit_code, 0) << config.err;

@@ -46,6 +46,13 @@ std::string reproduce(const fs::path& dir, const std::string& out, const std::st
   return shell(command) == 0 ? std::string() : read_text(log);  // the log where it failed
 }
 
+// Run folders by name.
+std::set<std::string> run_names(const fs::path& runs) {
+  std::set<std::string> names;
+  for (const auto& run : fs::directory_iterator(runs)) names.insert(run.path().filename().string());
+  return names;
+}
+
 TEST(Reproduce, TwoSharesGiveTheFiguresOfOneRun) {
   if (!MAPSIM_WITH_BENCHMARK) GTEST_SKIP() << "built with MAPSIM_WITH_BENCHMARK=OFF: no mapsim bench";
   TempDir dir;
@@ -101,16 +108,29 @@ TEST(Reproduce, EverySeedAndVariantGetsItsOwnRun) {
   } else {
     EXPECT_NE(read_text(dir / "cut.log").find("no reference-variant runs"), std::string::npos);
   }
-  std::set<std::string> made;
-  for (const auto& run : fs::directory_iterator(dir / "cut/runs"))
-    made.insert(run.path().filename().string());
-  EXPECT_EQ(made, expected);
+  EXPECT_EQ(run_names(dir / "cut/runs"), expected);
   EXPECT_EQ(read_text(dir / "cut/configs/mrms-when2com-s1.yaml"), "seed: 1\n");
   if (expected.count("mrms-when2com-ref-s1")) {
     EXPECT_EQ(read_text(dir / "cut/configs/mrms-when2com-ref-s1.yaml"), "seed: 1\nvariant: reference\n");
   }
   const nlohmann::json runs = figures(dir / "cut/runs");
   EXPECT_NE(runs["mrms-when2com-s1"], runs["mrms-when2com-s1337"]) << "the seed changes the figures";
+}
+
+TEST(Reproduce, ALineOfPrintMethodsIsOneRun) {
+  if (!MAPSIM_WITH_BENCHMARK) GTEST_SKIP() << "built with MAPSIM_WITH_BENCHMARK=OFF: no mapsim bench";
+  TempDir dir;
+  // The reference AuxAttend tests the reference Who2com's checkpoint in Who2com's run ...
+  const std::string cut = "--cases mrms --variants reference --seeds 1 --jobs 1 --methods ";
+  ASSERT_EQ(reproduce(dir.path(), "both", cut + "who2com,auxattend"), "");
+  EXPECT_EQ(run_names(dir / "both/runs"), std::set<std::string>{"mrms-who2com-ref-s1337"});
+  const nlohmann::json both = figures(dir / "both/runs")["mrms-who2com-ref-s1337"];
+  EXPECT_EQ(both["auxattend"]["trained_as"], "who2com") << both.dump();
+  EXPECT_EQ(both["who2com"]["trained_as"], "");
+  // ... and without it trains itself.
+  ASSERT_EQ(reproduce(dir.path(), "alone", cut + "auxattend"), "");
+  EXPECT_EQ(run_names(dir / "alone/runs"), std::set<std::string>{"mrms-auxattend-ref-s1337"});
+  EXPECT_EQ(figures(dir / "alone/runs")["mrms-auxattend-ref-s1337"]["auxattend"]["trained_as"], "");
 }
 
 }  // namespace

@@ -81,6 +81,9 @@ double resolved_key_query_width(const BenchConfig& config);
 // What `--methods all` runs on a case of `task`: every registered method, MVCNN on 3D shapes only;
 // with `reference_only`, those of them that the reference variant changes.
 std::vector<std::string> all_methods(Task task, bool reference_only = false);
+// all_methods(task, reference) as runs: a method, then those of them that test its checkpoint
+// (MethodInfo::trains_as), as `mapsim bench --print-methods` prints them for reproduce.sh.
+std::vector<std::vector<std::string>> method_runs(Task task, bool reference);
 
 BenchConfig preset_config(const std::string& name);  // smoke | cpu | paper; throws naming --preset
 void apply_config_file(BenchConfig& config, const fs::path& path);  // strict: unknown keys are errors
