@@ -155,7 +155,7 @@ class Builder {
         for (const SelectionFrame& frame : s.frames) {
           if (frame.attention.empty()) continue;
           const GraphFigure figure = draw_graph_figure(
-              frame, s.agents, run.dataset.empty() ? fs::path() : out_ / run.dataset,
+              frame, s.agents, run.dataset.empty() ? fs::path() : dataset_of(run),
               fmt::format("{} {}, test frame {}", case_label(run.case_name), row_name(*m), frame.frame));
           if (!figure.images_read && missing_image.empty())
             missing_image = (run.dataset / figure.missing).string();
@@ -253,6 +253,11 @@ class Builder {
   void add_figure(const std::string& path, const std::string& text, const std::string& caption) {
     add_figure(path, bytes_of(text), caption);
   }
+  // The run's dataset, resolved without the file system: the report folder does not exist yet.
+  fs::path dataset_of(const BenchRun& run) const {
+    return (fs::absolute(out_) / run.dataset).lexically_normal();
+  }
+
   void add_figure(const std::string& path, std::vector<uint8_t> bytes, const std::string& caption) {
     files_.push_back({path, std::move(bytes)});
     html_ += html_figure(path, caption);

@@ -138,6 +138,18 @@ TEST(Report, MethodWithoutSelectionsGetsANoteAndNoPicture) {
       std::string::npos);
 }
 
+// The dataset's path is relative to the report folder, which does not exist until the report is in
+// place: the pictures must still find its images (every grid's first report drew the matrix only).
+TEST(Report, GraphPicturesReadTheDatasetBeforeTheReportFolderExists) {
+  test::TempDir dir;
+  ASSERT_FALSE(fs::exists(dir / "out"));
+  const ReportSummary s = report({run_with_selections(dir)}, dir / "out");
+  EXPECT_TRUE(fs::exists(dir / "out/graphs/mrms-when2com-1.png"));
+  EXPECT_EQ(read_text(dir / "out/index.html").find("could not be read"), std::string::npos);
+  for (const std::string& note : s.notes)
+    EXPECT_EQ(note.find("could not be read"), std::string::npos) << note;
+}
+
 TEST(Report, MovedDatasetDrawsTheMatrixOnlyAndSaysSo) {
   test::TempDir dir;
   report({run_with_selections(dir, false)}, dir / "out");
