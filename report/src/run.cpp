@@ -219,9 +219,16 @@ std::string canonical(const std::string& value) {
   return value;
 }
 
+// Where a dataset's path leads (through symlinks), or the path itself where it leads nowhere.
+fs::path resolved_dataset(const fs::path& dataset) {
+  std::error_code ec;
+  const fs::path resolved = fs::weakly_canonical(dataset, ec);
+  return ec ? dataset.lexically_normal() : resolved;
+}
+
 // Whether two runs are of one table but for their seeds and methods.
 bool same_table(const BenchRun& a, const BenchRun& b) {
-  if (a.case_name != b.case_name || a.dataset.lexically_normal() != b.dataset.lexically_normal() ||
+  if (a.case_name != b.case_name || resolved_dataset(a.dataset) != resolved_dataset(b.dataset) ||
       a.settings != b.settings || a.classes != b.classes)
     return false;
   return a.num_agents == 0 || b.num_agents == 0 || a.num_agents == b.num_agents;

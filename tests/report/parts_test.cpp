@@ -13,10 +13,11 @@ namespace {
 
 using fixtures::json;
 
-// dir/name: an MRMS run of the fixture's methods listed, at `iterations` steps.
+// dir/name: an MRMS run of the fixture's methods listed, at `iterations` steps, of `dataset` if given.
 fs::path part(const test::TempDir& dir, const std::string& name, const std::vector<std::string>& methods,
-              int iterations = 4) {
+              int iterations = 4, const fs::path& dataset = {}) {
   json results = fixtures::mrms_results();
+  if (!dataset.empty()) results["dataset"] = dataset.string();
   json kept = json::object();
   for (const std::string& m : methods) kept[m] = results["methods"][m];
   results["methods"] = kept;
@@ -55,6 +56,20 @@ TEST(ReportParts, RunsThatShareAMethodOrDifferInASettingStayApart) {
   EXPECT_EQ(runs[0].label(), a.string());
   EXPECT_EQ(names(runs[1]), (std::vector<std::string>{"catall", "nocom"}));
   EXPECT_EQ(runs[2].parts.size(), 1u);
+}
+
+TEST(ReportParts, ADatasetReachedThroughASymlinkIsTheSameDataset) {
+  test::TempDir dir;
+  fs::create_directories(dir / "data");
+  fs::create_directories(dir / "other");
+  fs::create_directory_symlink(dir / "data", dir / "link");
+  const fs::path a = part(dir, "a", {"when2com"}, 4, dir / "data"),
+                 b = part(dir, "b", {"nocom"}, 4, dir / "link");
+  const fs::path c = part(dir, "c", {"catall"}, 4, dir / "other");
+  const std::vector<BenchRun> runs = merge_parts({load_run(a), load_run(b), load_run(c)});
+  ASSERT_EQ(runs.size(), 2u);
+  EXPECT_EQ(runs[0].parts, (std::vector<fs::path>{a, b}));
+  EXPECT_EQ(runs[1].label(), c.string());
 }
 
 TEST(ReportParts, TheReportShowsThePartsAsOneTableAndListsThem) {
