@@ -19,8 +19,9 @@ set(CPACK_PACKAGE_NAME mapsim)
 set(CPACK_PACKAGE_CONTACT "MAPSim developers")
 set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "Multi-agent perception datasets and benchmarks, rendered headlessly on the CPU")
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
-# Dependencies: the Debian packages of the libraries the executables link (dpkg-shlibdeps), and
-# libosmesa6, which the renderer loads at run time rather than links.
+# Dependencies: the Debian packages of the libraries the executables link (dpkg-shlibdeps, which CPack
+# runs through `file`: install_deps.sh installs it), and libosmesa6, which the renderer loads at run time
+# rather than links.
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 set(CPACK_DEBIAN_PACKAGE_DEPENDS "libosmesa6")
 include(CPack)

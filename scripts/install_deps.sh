@@ -3,7 +3,7 @@
 set -euo pipefail
 
 packages=(
-  build-essential cmake ninja-build pkg-config git
+  build-essential cmake ninja-build pkg-config git file
   libembree-dev libassimp-dev assimp-testmodels libopencv-dev libstb-dev libspng-dev libdeflate-dev libturbojpeg0-dev libeigen3-dev libosmesa6-dev
   libtorch-dev libtbb-dev libcli11-dev nlohmann-json3-dev libyaml-cpp-dev libfmt-dev libspdlog-dev
   libgtest-dev libgmock-dev libbenchmark-dev libopenmpi-dev openmpi-bin libopenblas0-openmp
