@@ -31,6 +31,42 @@ TEST(Io, NpyHeaderIsPaddedToSixtyFourBytes) {
   EXPECT_EQ(bytes.size(), 10 + header + 5 * 7 * sizeof(float));
 }
 
+// A header that disagrees with the file's bytes is refused before anything is read past them, with a
+// message naming the file and the fault.
+TEST(Io, NpyWhoseHeaderDisagreesWithItsBytesNamesTheFault) {
+  TempDir dir;
+  const std::vector<uint8_t> good = encode_npy(Image<float>(5, 7));
+  const auto replaced = [&](const std::string& from, const std::string& to) {  // same length
+    std::string bytes(good.begin(), good.end());
+    const size_t at = bytes.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    bytes.replace(at, from.size(), to);
+    return std::vector<uint8_t>(bytes.begin(), bytes.end());
+  };
+  std::vector<uint8_t> cut_payload = good, cut_header = good;
+  cut_payload.resize(good.size() - 4);
+  cut_header.resize(20);
+  const std::vector<std::pair<std::vector<uint8_t>, std::string>> cases = {
+      {replaced("(7, 5)", "(9, 5)"), "payload size does not match the shape"},
+      {cut_payload, "payload size does not match the shape"},
+      {cut_header, "truncated header"},
+      {replaced("(7, 5)", "(7,  )"), "shape is not (H, W)"},
+      {replaced("(7, 5)", "(-7, 5"), "shape is not (H, W)"},
+      {replaced("<f4", "<f8"), "dtype is not '<f4'"},
+      {replaced("NUMPY", "NUMPX"), "bad magic"}};
+  for (const auto& [bytes, fault] : cases) {
+    write_file_atomic(dir / "d.npy", bytes);
+    try {
+      read_npy_f32(dir / "d.npy");
+      ADD_FAILURE() << "expected an error: " << fault;
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find((dir / "d.npy").string() + ": not a float32 .npy image: " + fault),
+                std::string::npos)
+          << e.what();
+    }
+  }
+}
+
 TEST(Io, PngRoundTripsEachPixelType) {
   TempDir dir;
   Image<Rgb8> rgb(4, 3);
