@@ -1,6 +1,5 @@
 // mapsim-bench, which `mapsim bench` runs: train and evaluate When2com and the baselines on a dataset
 // (SPEC sections 9-12, docs/benchmark.md). The one executable that links Torch.
-#include <fmt/format.h>
 #include <fmt/ranges.h>
 
 #include <cstdio>
@@ -38,7 +37,7 @@ void run_bench(BenchFlags& f) {
       throw_error("bench: --print-methods needs --split {} (got '{}')", case_names(), f.options.split);
     for (const std::vector<std::string>& run :
          bench::method_runs(info->task, f.options.variant == "reference"))
-      std::printf("%s\n", fmt::format("{}", fmt::join(run, ",")).c_str());
+      fmt::print("{}\n", fmt::join(run, ","));
     return;
   }
   for (const auto& [flag, value] :

@@ -155,7 +155,7 @@ class Builder {
         for (const SelectionFrame& frame : s.frames) {
           if (frame.attention.empty()) continue;
           const GraphFigure figure = draw_graph_figure(
-              frame, s.agents, run.dataset.empty() ? fs::path() : dataset_of(run),
+              frame, s.agents, dataset_of(run),
               fmt::format("{} {}, test frame {}", case_label(run.case_name), row_name(*m), frame.frame));
           if (!figure.images_read && missing_image.empty())
             missing_image = (run.dataset / figure.missing).string();
@@ -228,6 +228,12 @@ class Builder {
   }
 
  private:
+  // The run's dataset (empty if unknown), resolved without the file system: the report folder, which
+  // the run's paths are relative to, does not exist until the report is in place.
+  fs::path dataset_of(const BenchRun& run) const {
+    return run.dataset.empty() ? fs::path() : (fs::absolute(out_) / run.dataset).lexically_normal();
+  }
+
   // One plot per case, of its first run: `plot` gives the SVG, or "" and a note.
   void case_plots(const char* heading, const char* file, std::string (*plot)(const BenchRun&, std::string&),
                   const std::function<std::string(const BenchRun&)>& caption) {
@@ -253,11 +259,6 @@ class Builder {
   void add_figure(const std::string& path, const std::string& text, const std::string& caption) {
     add_figure(path, bytes_of(text), caption);
   }
-  // The run's dataset, resolved without the file system: the report folder does not exist yet.
-  fs::path dataset_of(const BenchRun& run) const {
-    return (fs::absolute(out_) / run.dataset).lexically_normal();
-  }
-
   void add_figure(const std::string& path, std::vector<uint8_t> bytes, const std::string& caption) {
     files_.push_back({path, std::move(bytes)});
     html_ += html_figure(path, caption);
