@@ -1,4 +1,5 @@
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_invoke.h>
 #include <tbb/task_arena.h>
 
 #include <charconv>
@@ -165,12 +166,13 @@ Degraded degrade_agents(const GenerateConfig& config, const CommunicationPlan& p
                         const std::vector<RenderOutput>& outputs, size_t unit) {
   const size_t n = outputs.size();
   Degraded d{std::vector<Image<Rgb8>>(n), std::vector<const DegradationSpec*>(n, nullptr)};
-  for (size_t a = 0; a < n; ++a) {
-    if (!plan.degraded[a]) continue;
+  // Each agent's own seed: the images are the same in any order, so agents are degraded in parallel.
+  tbb::parallel_for(size_t{0}, n, [&](size_t a) {
+    if (!plan.degraded[a]) return;
     const uint64_t seed = mix_seed(config.seed, unit, agent_stream(a));
     d.specs[a] = &config.degradation.pick(seed);
     d.rgb[a] = degrade(outputs[a].rgb, outputs[a].depth_planar, *d.specs[a], seed);
-  }
+  });
   return d;
 }
 
@@ -314,11 +316,14 @@ double write_unit(const UnitContext& ctx, const RoadEdge& edge, const CapturedFr
 
   std::mt19937_64 plan_rng = seeded_rng(mix_seed(ctx.config->seed, unit, kPlanStream));
   const CommunicationPlan plan = ctx.swarm->plan(n, ctx.config->degraded_fraction, plan_rng);
-  const Degraded degraded = degrade_agents(*ctx.config, plan, outputs, unit);
   std::vector<const Image<float>*> depths;
   for (const RenderOutput& o : outputs) depths.push_back(&o.depth_planar);
+  Degraded degraded;
   Eigen::MatrixXd overlap;
-  ctx.arena->execute([&] { overlap = view_overlap(cameras, depths); });
+  ctx.arena->execute([&] {
+    tbb::parallel_invoke([&] { degraded = degrade_agents(*ctx.config, plan, outputs, unit); },
+                         [&] { overlap = view_overlap(cameras, depths); });
+  });
   const UnitFrame u{ctx,  edge,    capture,  DatasetLayout::frame_id(capture.frame),
                     plan, outputs, degraded, best_supporters(overlap)};
 
