@@ -1,11 +1,13 @@
 // Render throughput on the default city (the reference road graph, ~390,000 triangles) at 512 x 512:
 //  - PrimaryCast: the bare coherent primary-ray cast (4 x 4 packets, hit records stored, no shading);
 //  - FullRender: RGB with sun shadows and sky light, planar and range depth, class and instance.
-// Reports Mrays/s (total and per thread) and frames/s, then the ratio FullRender / PrimaryCast.
+// Reports Mrays/s (total and per thread) and frames/s of each; FullOverCast renders the two alternately,
+// each timed on its own, and reports full / cast: the shared machine's drift then falls on both alike
+// (run one after the other, their ratio moved from 2.3x to 3.6x between runs of one binary).
 #include <benchmark/benchmark.h>
 
+#include <chrono>
 #include <cstdio>
-#include <map>
 
 #include "mapsim/renderer/render.hpp"
 #include "mapsim/scenes/city.hpp"
@@ -38,12 +40,15 @@ Camera drone_camera() {
   return camera;
 }
 
-std::map<std::string, double> g_seconds_per_frame;
-
-void run(benchmark::State& state, const char* name, bool shading) {
+RenderOptions render_options(bool shading, int threads) {
   RenderOptions options;
   options.shading = shading;
-  options.threads = static_cast<int>(state.range(0));
+  options.threads = threads;
+  return options;
+}
+
+void run(benchmark::State& state, const char* name, bool shading) {
+  const RenderOptions options = render_options(shading, static_cast<int>(state.range(0)));
   const Camera camera = drone_camera();
   for (auto _ : state) benchmark::DoNotOptimize(embree().render(camera, options));
   const double rays = double(kSize) * kSize;
@@ -58,19 +63,30 @@ void run(benchmark::State& state, const char* name, bool shading) {
 void BM_PrimaryCast(benchmark::State& state) { run(state, "primary cast", false); }
 void BM_FullRender(benchmark::State& state) { run(state, "full render", true); }
 
+void BM_FullOverCast(benchmark::State& state) {
+  const int threads = static_cast<int>(state.range(0));
+  const RenderOptions cast = render_options(false, threads), full = render_options(true, threads);
+  const Camera camera = drone_camera();
+  double cast_s = 0, full_s = 0;
+  for (auto _ : state) {
+    const auto t0 = std::chrono::steady_clock::now();
+    benchmark::DoNotOptimize(embree().render(camera, cast));
+    const auto t1 = std::chrono::steady_clock::now();
+    benchmark::DoNotOptimize(embree().render(camera, full));
+    const auto t2 = std::chrono::steady_clock::now();
+    cast_s += std::chrono::duration<double>(t1 - t0).count();
+    full_s += std::chrono::duration<double>(t2 - t1).count();
+  }
+  const double n = static_cast<double>(state.iterations());
+  state.counters["cast_ms"] = 1e3 * cast_s / n;
+  state.counters["full_ms"] = 1e3 * full_s / n;
+  state.counters["full/cast"] = full_s / cast_s;
+  state.SetLabel("full render / primary cast, alternately");
+}
+
 BENCHMARK(BM_PrimaryCast)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
 BENCHMARK(BM_FullRender)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
-
-// Collects the real time per iteration of each run so the ratio comes from this one process.
-class RatioReporter : public benchmark::ConsoleReporter {
- public:
-  void ReportRuns(const std::vector<Run>& runs) override {
-    for (const auto& run : runs)
-      if (run.run_type == Run::RT_Iteration)
-        g_seconds_per_frame[run.benchmark_name()] = run.GetAdjustedRealTime() / 1e3;  // ms -> s
-    ConsoleReporter::ReportRuns(runs);
-  }
-};
+BENCHMARK(BM_FullOverCast)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(4.0);
 
 }  // namespace
 
@@ -78,19 +94,6 @@ int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
   std::printf("scene: the default reference city, %zu triangles, %zu objects\n", city().triangle_count(),
               city().meshes.size());
-  RatioReporter reporter;
-  benchmark::RunSpecifiedBenchmarks(&reporter);
-  const auto seconds = [](const std::string& prefix) {
-    for (const auto& [name, s] : g_seconds_per_frame)
-      if (name.starts_with(prefix)) return s;
-    return 0.0;
-  };
-  for (const char* threads : {"1", "2"}) {
-    const double cast = seconds(std::string("BM_PrimaryCast/") + threads + "/");
-    const double full = seconds(std::string("BM_FullRender/") + threads + "/");
-    if (cast > 0 && full > 0)
-      std::printf("threads %s: full render %.2f ms / primary cast %.2f ms = %.2f x\n", threads, 1e3 * full,
-                  1e3 * cast, full / cast);
-  }
+  benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
 }
