@@ -222,6 +222,7 @@ class EmbreeRenderer final : public Renderer {
     if (any_shadow_ray) {
       RTCIntersectContext context;
       rtcInitIntersectContext(&context);
+      context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;  // one direction, origins of a 4 x 4 block
       rtcOccluded16(shadow_valid, rtc_scene_, &context, &shadow);
     }
     const Vec3f sun = scene_.sun.intensity * scene_.sun.color;
