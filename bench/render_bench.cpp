@@ -3,7 +3,7 @@
 //  - FullRender: RGB with sun shadows and sky light, planar and range depth, class and instance.
 // Reports Mrays/s (total and per thread) and frames/s of each; FullOverCast renders the two alternately,
 // each timed on its own, and reports full / cast: the shared machine's drift then falls on both alike
-// (run one after the other, their ratio moved from 2.3x to 3.6x between runs of one binary).
+// (run one after the other, their ratio moved from 2.4x to 3.6x between runs of one binary).
 #include <benchmark/benchmark.h>
 
 #include <chrono>
