@@ -17,7 +17,7 @@ NetworkOptions tiny(int64_t agents, Task task) {
   o.classes = task == Task::kSegmentation ? 11 : 40;
   o.input_height = 32;
   o.input_width = 64;
-  o.width = 0.0625;
+  o.width = o.key_query_width = 0.0625;
   o.query_size = 4;
   o.key_size = 16;
   return o;

@@ -51,7 +51,7 @@ TEST_P(OutputStride, EveryMethodRunsOnTheGrid) {
   o.agents = 5;
   o.input_height = o.input_width = 64;
   o.backbone = GetParam().backbone;
-  o.width = 0.0625;
+  o.width = o.key_query_width = 0.0625;
   o.output_stride = o.key_query_stride = GetParam().stride;
   o.query_size = 4;
   o.key_size = 16;
@@ -132,7 +132,7 @@ TEST(KeyQuery, FlattensTheGridOfTheEncodersStride) {
 TEST(KeyQuery, When2comTakesTheKeyQueryStrideAndWidth) {
   NetworkOptions o;
   o.input_height = o.input_width = 128;
-  o.width = 0.125;
+  o.width = o.key_query_width = 0.125;
   o.output_stride = 8;
   o.query_size = 4;
   o.key_size = 16;
@@ -142,7 +142,7 @@ TEST(KeyQuery, When2comTakesTheKeyQueryStrideAndWidth) {
     const auto parameters = make_method("when2com", o)->named_parameters();
     EXPECT_EQ(parameters["key_query.query.0.weight"].size(1), half * grid * grid) << stride;
   }
-  // And a width of its own (0 = the encoder's).
+  // And a width of its own.
   o.key_query_width = 0.0625;
   const auto parameters = make_method("when2com", o)->named_parameters();
   EXPECT_EQ(parameters["key_query.query.0.weight"].size(1), scaled(512, 0.0625) / 2);

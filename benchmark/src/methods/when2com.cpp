@@ -30,10 +30,9 @@ std::shared_ptr<Method> make(const NetworkOptions& options) {
 When2com::When2com(const NetworkOptions& o, HandshakeVariant variant)
     : Method(o, reads_own(o, variant) ? 2 : 1),
       variant_(variant),
-      key_query_(register_module(
-          "key_query",
-          KeyQuery(o.backbone, o.key_query_width > 0 ? o.key_query_width : o.width, o.key_query_stride,
-                   o.input_height, o.input_width, o.query_size, o.key_size))),
+      key_query_(
+          register_module("key_query", KeyQuery(o.backbone, o.key_query_width, o.key_query_stride,
+                                                o.input_height, o.input_width, o.query_size, o.key_size))),
       match_(register_module(
           "match", torch::nn::Linear(torch::nn::LinearOptions(variant.local_only ? o.key_size : o.query_size,
                                                               variant.local_only ? o.agents : o.key_size)

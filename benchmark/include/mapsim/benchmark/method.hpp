@@ -35,7 +35,7 @@ struct NetworkOptions {
   double width = 1.0;                           // channel multiplier of every layer
   int64_t output_stride = 32;                   // the encoder's: ResNet18 32 (itself), 16 or 8 (dilated)
   int64_t key_query_stride = 32;                // When2com's key/query trunk's, as output_stride
-  double key_query_width = 0;                   // When2com's key/query trunk's multiplier; 0 = width
+  double key_query_width = 1.0;                 // When2com's key/query trunk's, as width
   int64_t query_size = 32, key_size = 1024;     // When2com's Q and K
   double delta = 0;  // activation threshold; 0: the variant's (1/N paper, 0.2 reference)
   Variant variant = Variant::kPaper;
