@@ -43,15 +43,15 @@ Counts count_rows(int i, const tbb::blocked_range<int>& rows, const std::vector<
                   const std::vector<const Image<float>*>& depth_planar, double relative_tolerance) {
   const size_t n = cameras.size();
   const Image<float>& depth_i = *depth_planar[static_cast<size_t>(i)];
-  const Intrinsics& k_i = cameras[static_cast<size_t>(i)].intrinsics;
+  const Camera& camera_i = cameras[static_cast<size_t>(i)];
   const int width = depth_i.width();
   std::vector<double> ray_x(static_cast<size_t>(width));
-  for (int x = 0; x < width; ++x) ray_x[static_cast<size_t>(x)] = (x + 0.5 - k_i.cx) / k_i.fx;
+  for (int x = 0; x < width; ++x) ray_x[static_cast<size_t>(x)] = camera_i.ray_camera(x + 0.5, 0.5).x();
   Counts c{0, std::vector<size_t>(n, 0)};
   for (int y = rows.begin(); y < rows.end(); ++y) {
     const float* row = &depth_i(0, y);
     for (int x = 0; x < width; ++x) c.hits += std::isfinite(row[x]) ? 1 : 0;
-    const double ray_y = (y + 0.5 - k_i.cy) / k_i.fy;
+    const double ray_y = camera_i.ray_camera(0.5, y + 0.5).y();
     for (size_t j = 0; j < n; ++j) {
       if (j == static_cast<size_t>(i)) continue;
       const PixelFromCamera& p = pixel_from_camera_i[j];
