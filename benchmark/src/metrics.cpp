@@ -94,10 +94,11 @@ void SelectionStats::add(const torch::Tensor& attention, const torch::Tensor& ke
   for (int64_t i = 0; i < b; ++i)
     for (int64_t a = 0; a < n; ++a) {
       if (!scored[static_cast<size_t>(a)]) continue;
-      ++agents_;
-      links_ += link_counts[i][a].item<int64_t>();
+      const bool needs = deg[i][a].item<bool>();
+      ++agents_[needs];
+      links_[needs] += link_counts[i][a].item<int64_t>();
       if (!communicate.defined()) continue;
-      const bool needs = deg[i][a].item<bool>(), talks = communicate[i][a].item<bool>();
+      const bool talks = communicate[i][a].item<bool>();
       ++when_total_;
       when_correct_ += needs == talks;
       if (needs && talks) {
@@ -108,7 +109,9 @@ void SelectionStats::add(const torch::Tensor& attention, const torch::Tensor& ke
     }
 }
 
-double SelectionStats::links() const { return ratio(links_, agents_); }
+double SelectionStats::links() const { return ratio(links_[0] + links_[1], agents_[0] + agents_[1]); }
+double SelectionStats::links_noisy() const { return ratio(links_[1], agents_[1]); }
+double SelectionStats::links_normal() const { return ratio(links_[0], agents_[0]); }
 double SelectionStats::when2com_acc() const { return ratio(when_correct_, when_total_); }
 double SelectionStats::grouping_acc() const { return ratio(group_correct_, group_total_); }
 double SelectionStats::grouping_chance() const {
@@ -116,6 +119,16 @@ double SelectionStats::grouping_chance() const {
 }
 double SelectionStats::row_spread() const {
   return spread_pairs_ > 0 ? spread_sum_ / static_cast<double>(spread_pairs_) : kNan;
+}
+
+torch::Tensor truth_links(const torch::Tensor& degraded, const torch::Tensor& supporters) {
+  const int64_t b = supporters.size(0), n = supporters.size(1);
+  MAPSIM_CHECK(degraded.sizes() == supporters.sizes().slice(0, 2));
+  const torch::Tensor others =
+      supporters.to(torch::kFloat).masked_fill(self_mask(n, supporters.device()), 0);  // (B, N, N)
+  const torch::Tensor count = others.sum(2, true);                                     // (B, N, 1)
+  const torch::Tensor asks = degraded.to(torch::kBool).unsqueeze(2) & (count > 0);     // (B, N, 1)
+  return torch::where(asks, others / count.clamp_min(1), no_links(b, n, supporters.device()));
 }
 
 double megabytes_per_frame(double links, int64_t feature_floats, const MessageCost& cost, int64_t agents) {

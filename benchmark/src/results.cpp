@@ -37,6 +37,8 @@ std::vector<double> numbers(const json& j, const char* key) {
 
 json to_json(const MethodResult& r, bool segmentation) {
   json j = {{"links", number(r.links)},
+            {"links_noisy", number(r.links_noisy)},
+            {"links_normal", number(r.links_normal)},
             {"mbpf", number(r.mbpf)},
             {"when2com_acc", number(r.when2com_acc)},
             {"grouping_acc", number(r.grouping_acc)},
@@ -55,6 +57,11 @@ json to_json(const MethodResult& r, bool segmentation) {
   json kinds = json::object();
   for (const auto& [kind, v] : r.noisy_by_degradation) kinds[kind] = number(v);
   j["noisy_by_degradation"] = kinds;
+  for (const auto& [name, d] : {std::pair{"soft", &r.soft}, std::pair{"oracle", &r.oracle}}) {
+    j[fmt::format("{}_noisy", name)] = number(d->noisy);
+    j[fmt::format("{}_normal", name)] = number(d->normal);
+    j[fmt::format("{}_links", name)] = number(d->links);
+  }
   if (segmentation) {
     j["miou_noisy"] = number(r.miou_noisy);
     j["miou_normal"] = number(r.miou_normal);
@@ -99,6 +106,8 @@ MethodResult read_method_result(const fs::path& path) {
   r.accuracy = number(j, "accuracy");
   r.accuracy_normal = number(j, "accuracy_normal");
   r.links = number(j, "links");
+  r.links_noisy = number(j, "links_noisy");
+  r.links_normal = number(j, "links_normal");
   r.mbpf = number(j, "mbpf");
   r.when2com_acc = number(j, "when2com_acc");
   r.grouping_acc = number(j, "grouping_acc");
@@ -118,6 +127,8 @@ MethodResult read_method_result(const fs::path& path) {
   if (j.contains("noisy_by_degradation") && j.at("noisy_by_degradation").is_object())
     for (const auto& [kind, v] : j.at("noisy_by_degradation").items())
       r.noisy_by_degradation[kind] = v.is_number() ? v.get<double>() : std::nan("");
+  r.soft = {number(j, "soft_noisy"), number(j, "soft_normal"), number(j, "soft_links")};
+  r.oracle = {number(j, "oracle_noisy"), number(j, "oracle_normal"), number(j, "oracle_links")};
   return r;
 }
 

@@ -109,7 +109,9 @@ Evaluation evaluate(Method& model, const DatasetIndex& index, ImageCache& cache,
                      LoadOptions{c.input_width, c.input_height, !model.clean_data()}, &cache);
   size_t k = 0;
   while (std::optional<Batch> b = batches.next()) {
-    const MethodOutput out = model.forward(b->images.to(device), {selection, eval_seed(c, k++)});
+    ForwardOptions forward{selection, eval_seed(c, k++)};
+    if (selection == Selection::kGiven) forward.given = truth_links(b->degraded, b->supporters);
+    const MethodOutput out = model.forward(b->images.to(device), forward);
     const torch::Tensor predicted = out.logits.argmax(2).cpu();  // (B, N, H, W) or (B, N)
     const int64_t batch = predicted.size(0), agents = predicted.size(1);
     for (int64_t i = 0; i < batch; ++i)
@@ -428,6 +430,8 @@ void add_test_figures(MethodResult& r, const Evaluation& e, const MethodRun& run
   else
     r.miou_noisy = r.miou_normal = r.miou_avg = std::nan("");
   r.links = e.selection.links();
+  r.links_noisy = e.selection.links_noisy();
+  r.links_normal = e.selection.links_normal();
   const int64_t feature_floats = run.model.feature_channels() *
                                  feature_size(run.c.input_height, run.c.output_stride) *
                                  feature_size(run.c.input_width, run.c.output_stride);
@@ -516,6 +520,14 @@ MethodResult train_method(const DatasetIndex& index, const std::string& name, co
   r.method = name;
   if (shared) r.trained_as = trainer;
   add_test_figures(r, e, run);
+  // What the links cost: the same checkpoint with every link M weights, and with the ground truth's.
+  if (model->selects_links())
+    for (auto [diagnostic, selection] :
+         {std::pair{&r.soft, Selection::kSoft}, {&r.oracle, Selection::kGiven}}) {
+      const Evaluation other = evaluate(*model, index, cache, test, c, device, selection);
+      *diagnostic = {figure(other.noisy, index.task), figure(other.normal, index.task),
+                     other.selection.links()};
+    }
   add_training_figures(r, s, c.iterations);
   append_log(control, fmt::format("{} test: best step {}, {:.1f} training images/s", name, r.best_step,
                                   r.train_images_per_s));

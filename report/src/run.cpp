@@ -314,6 +314,8 @@ const std::vector<FigureField>& figure_fields() {
       {"accuracy", &MethodFigures::accuracy},
       {"accuracy_normal", &MethodFigures::accuracy_normal},
       {"links", &MethodFigures::links},
+      {"links_noisy", &MethodFigures::links_noisy},
+      {"links_normal", &MethodFigures::links_normal},
       {"mbpf", &MethodFigures::mbpf},
       {"when2com_acc", &MethodFigures::when2com_acc},
       {"grouping_acc", &MethodFigures::grouping_acc},
@@ -321,7 +323,13 @@ const std::vector<FigureField>& figure_fields() {
       {"row_spread", &MethodFigures::row_spread},
       {"val_last_quarter_range", &MethodFigures::val_last_quarter_range},
       {"train_images_per_s", &MethodFigures::train_images_per_s},
-      {"train_seconds", &MethodFigures::train_seconds}};
+      {"train_seconds", &MethodFigures::train_seconds},
+      {"soft_noisy", &MethodFigures::soft_noisy},
+      {"soft_normal", &MethodFigures::soft_normal},
+      {"soft_links", &MethodFigures::soft_links},
+      {"oracle_noisy", &MethodFigures::oracle_noisy},
+      {"oracle_normal", &MethodFigures::oracle_normal},
+      {"oracle_links", &MethodFigures::oracle_links}};
   return kFields;
 }
 

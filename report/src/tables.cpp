@@ -314,6 +314,33 @@ Table degradation_table(const BenchRun& run, const std::string& title) {
   return t;
 }
 
+Table selection_diagnostics_table(const BenchRun& run, const std::string& title) {
+  const bool segmentation = run.segmentation();
+  Table t;
+  t.title = title;
+  t.caption = fmt::format(
+      "Links per degraded and per normal agent, then {} % noisy / normal of the same checkpoint tested with "
+      "its own links, with every link M weights (soft) and with the ground truth's (oracle: a degraded agent "
+      "its supporters, every other agent itself); {}",
+      segmentation ? "mIoU" : "accuracy", source(run));
+  t.header = {"Model", "Links noisy / normal", "Own links", "Soft", "Oracle", "Oracle links"};
+  const auto pair = [](const MethodFigures& m, double MethodFigures::*a, double MethodFigures::*b,
+                       std::string (*format)(double)) {
+    return pair_cell(seed_cell(m, a, format), seed_cell(m, b, format));
+  };
+  for (const MethodFigures* m : methods_in_paper_order(run)) {
+    if (std::isnan(m->soft_links)) continue;
+    t.rows.push_back(
+        {row_name(*m), pair(*m, &MethodFigures::links_noisy, &MethodFigures::links_normal, links_cell),
+         segmentation ? pair(*m, &MethodFigures::miou_noisy, &MethodFigures::miou_normal, percent_cell)
+                      : pair(*m, &MethodFigures::accuracy, &MethodFigures::accuracy_normal, percent_cell),
+         pair(*m, &MethodFigures::soft_noisy, &MethodFigures::soft_normal, percent_cell),
+         pair(*m, &MethodFigures::oracle_noisy, &MethodFigures::oracle_normal, percent_cell),
+         seed_cell(*m, &MethodFigures::oracle_links, links_cell)});
+  }
+  return t;
+}
+
 Table runs_table(const std::vector<BenchRun>& runs) {
   Table t;
   t.title = "Runs";
@@ -431,6 +458,11 @@ std::vector<Table> result_tables(const std::vector<BenchRun>& runs,
       tables.push_back(std::move(t));
   for (size_t i : primary)
     if (Table t = degradation_table(runs[i], case_label(runs[i].case_name) + ": by degradation");
+        !t.rows.empty())
+      tables.push_back(std::move(t));
+  for (size_t i : primary)
+    if (Table t =
+            selection_diagnostics_table(runs[i], case_label(runs[i].case_name) + ": the selection's links");
         !t.rows.empty())
       tables.push_back(std::move(t));
   // Every further run of a case, in its own table.

@@ -148,6 +148,31 @@ TEST_P(When2comSelection, ArgmaxKeepsExactlyOneOtherAgent) {
   }
 }
 
+TEST_P(When2comSelection, GivenLinksReplaceTheSelection) {
+  const int64_t n = GetParam();
+  // Agent 0 takes agent 1 alone, the others keep themselves: the given matrix, whatever M says.
+  const torch::Tensor given = torch::eye(n).expand({3, n, n}).contiguous();
+  given.select(1, 0).zero_();
+  given.select(1, 0).select(1, 1).fill_(1);
+  NetworkOptions o = tiny(n, Task::kSegmentation);
+  torch::manual_seed(11);
+  const std::shared_ptr<Method> m = make_method("when2com", o);
+  m->eval();
+  torch::NoGradGuard no_grad;
+  ForwardOptions options;
+  options.selection = Selection::kGiven;
+  options.given = given;
+  const torch::Tensor x = strong_images(3, n);
+  const MethodOutput out = m->forward(x, options);
+  EXPECT_TRUE(torch::equal(out.kept, given));
+  EXPECT_TRUE(out.attention.defined());
+  // Against every agent keeping itself, only agent 0's prediction changes.
+  options.given = torch::eye(n).expand({3, n, n}).contiguous();
+  const torch::Tensor alone = m->forward(x, options).logits;  // (B, N, classes, H, W)
+  EXPECT_FALSE(torch::allclose(out.logits.select(1, 0), alone.select(1, 0)));
+  EXPECT_TRUE(torch::allclose(out.logits.narrow(1, 1, n - 1), alone.narrow(1, 1, n - 1)));
+}
+
 TEST_P(When2comSelection, Who2comNeverChoosesItself) {
   const MethodOutput out = run("who2com", Selection::kSoft);
   EXPECT_LT(out.attention.diagonal(0, 1, 2).max().item<double>(), 1e-6);

@@ -97,6 +97,8 @@ TEST(SelectionStats, WhenToComAndGroupingOnAHandMadeMatrix) {
   EXPECT_DOUBLE_EQ(s.grouping_acc(), 1.0 / 2.0);       // of the degraded that talk (0, 3), row 0 picks right
   EXPECT_DOUBLE_EQ(s.grouping_chance(), 1.0 / 3.0);    // one supporter among 3 others, for both
   EXPECT_DOUBLE_EQ(s.links(), (1 + 0 + 1 + 1) / 4.0);  // off-diagonal entries above 0.25
+  EXPECT_DOUBLE_EQ(s.links_noisy(), (1 + 1) / 2.0);    // rows 0 and 3
+  EXPECT_DOUBLE_EQ(s.links_normal(), (0 + 1) / 2.0);   // rows 1 and 2
   // Half the L1 distance of each pair of rows: (01) 0.8, (02) 0.5, (03) 0.7, (12) 0.9, (13) 0.8, (23) 0.5.
   EXPECT_NEAR(s.row_spread(), 4.2 / 6, 1e-6);
 }
@@ -137,6 +139,21 @@ TEST(SelectionStats, OnlyScoredAgentsCount) {
   EXPECT_DOUBLE_EQ(s.grouping_acc(), 1.0);
   EXPECT_DOUBLE_EQ(s.links(), 3.0);
   EXPECT_TRUE(std::isnan(s.row_spread()));  // one requester: no pair of rows
+}
+
+// The oracle's links: each degraded agent shares its row among its supporters, the others keep themselves.
+TEST(TruthLinks, DegradedAgentsWeightTheirSupportersAlike) {
+  SelectionCase c;
+  c.supporters[0][3][2] = true;  // agent 3: agents 1 and 2
+  c.supporters[0][1][0] = true;  // agent 1 is normal: its supporter is not asked for
+  const torch::Tensor expected = torch::tensor({{{0.0f, 0.0f, 1.0f, 0.0f},
+                                                 {0.0f, 1.0f, 0.0f, 0.0f},
+                                                 {0.0f, 0.0f, 1.0f, 0.0f},
+                                                 {0.0f, 0.5f, 0.5f, 0.0f}}});
+  EXPECT_TRUE(torch::equal(truth_links(c.degraded, c.supporters), expected));
+  // A degraded agent with no supporter keeps itself.
+  c.supporters[0][0][2] = false;
+  EXPECT_EQ(truth_links(c.degraded, c.supporters)[0][0][0].item<float>(), 1.0f);
 }
 
 TEST(SelectionStats, WithoutALearnedMatrixOnlyLinksApply) {

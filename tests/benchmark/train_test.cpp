@@ -85,6 +85,36 @@ TEST(Training, NoisyFigureIsSplitByDegradationKind) {
             two.noisy_by_degradation.at("occlusion"));
 }
 
+// A learned selection is tested again with soft and with the ground truth's links; the oracle's are one
+// per degraded agent with a supporter, none for the others.
+TEST(Training, LearnedSelectionGetsSoftAndOracleDiagnostics) {
+  TempDir dir;
+  test::write_fixture(dir / "data");
+  const DatasetIndex index = read_dataset(dir / "data");
+  const MethodResult r =
+      train_method(index, "when2com", tiny_config(), dir / "run", {.quiet = true, .log = {}});
+  const std::vector<bool> scored = index.scored_agents();
+  int64_t agents = 0, asking = 0;
+  for (size_t f : index.split_frames("test"))
+    for (size_t a = 0; a < scored.size(); ++a) {
+      if (!scored[a]) continue;
+      const AgentFiles& agent = index.frames[f].agents[a];
+      ++agents;
+      asking += agent.degraded && !agent.supporters.empty();
+    }
+  ASSERT_GT(asking, 0);
+  EXPECT_DOUBLE_EQ(r.oracle.links, static_cast<double>(asking) / static_cast<double>(agents));
+  EXPECT_GE(r.soft.links, r.links);  // soft keeps every nonzero weight
+  EXPECT_GT(r.oracle.noisy, 0.0);
+  const nlohmann::json written = nlohmann::json::parse(read_text(dir / "run/result.json"));
+  EXPECT_EQ(written["oracle_links"].get<double>(), r.oracle.links);
+  EXPECT_EQ(written["soft_noisy"].get<double>(), r.soft.noisy);
+  const MethodResult catall =
+      train_method(index, "catall", tiny_config(), dir / "catall", {.quiet = true, .log = {}});
+  EXPECT_TRUE(std::isnan(catall.soft.noisy) && std::isnan(catall.oracle.links));
+  EXPECT_DOUBLE_EQ(catall.links_noisy, 5.0);
+}
+
 TEST(Training, SameSeedGivesTheSameResult) {
   TempDir dir;
   test::write_fixture(dir / "data");

@@ -192,6 +192,27 @@ TEST(ReportTables, ByDegradationOfAnOlderRunHasNoRows) {
   EXPECT_TRUE(degradation_table(load(dir, "run", fixtures::mrms_results()), "by degradation").rows.empty());
 }
 
+// Only a learned selection has the soft and oracle figures; its row reads them beside its own.
+TEST(ReportTables, SelectionDiagnosticsOfTheMethodsThatLearnOne) {
+  test::TempDir dir;
+  json results = fixtures::mrms_results();
+  json& w = results["methods"]["when2com"];
+  w.update({{"links_noisy", 1.5},
+            {"links_normal", 0.25},
+            {"soft_noisy", 0.5},
+            {"soft_normal", 0.5625},
+            {"soft_links", 5},
+            {"oracle_noisy", 0.625},
+            {"oracle_normal", 0.59375},
+            {"oracle_links", 0.4}});
+  results["methods"]["catall"].update({{"links_noisy", 5}, {"links_normal", 5}});
+  const Table t = selection_diagnostics_table(load(dir, "run", results), "links");
+  EXPECT_EQ(t.header, (Row{"Model", "Links noisy / normal", "Own links", "Soft", "Oracle", "Oracle links"}));
+  EXPECT_EQ(t.rows, (std::vector<Row>{{"When2com", "1.50 / 0.25", "56.52 / 58.04", "50.00 / 56.25",
+                                       "62.50 / 59.38", "0.40"}}));
+  EXPECT_TRUE(selection_diagnostics_table(load(dir, "old", fixtures::mrms_results()), "links").rows.empty());
+}
+
 TEST(ReportTables, CasesAreNamedAsThePaperNamesThem) {
   EXPECT_EQ(case_label("mrms"), "MRMS");
   EXPECT_EQ(case_label("srms"), "SRMS");

@@ -47,9 +47,9 @@ MessageCost When2com::message_cost() const {
           .reply_floats = 1};
 }
 
-torch::Tensor When2com::kept_of(const torch::Tensor& attention, Selection selection) const {
+torch::Tensor When2com::kept_of(const torch::Tensor& attention, const ForwardOptions& options) const {
   const int64_t n = attention.size(1);
-  switch (selection) {
+  switch (options.selection) {
     case Selection::kSoft:
       return attention;
     case Selection::kActivated: {
@@ -65,6 +65,9 @@ torch::Tensor When2com::kept_of(const torch::Tensor& attention, Selection select
           attention.masked_fill(self_mask(n, attention.device()), -1).argmax(2);  // (B, N)
       return torch::one_hot(best_other, n).to(attention.dtype());
     }
+    case Selection::kGiven:
+      MAPSIM_CHECK(options.given.sizes() == attention.sizes());
+      return options.given.to(attention.device(), attention.scalar_type());
   }
   MAPSIM_CHECK(false);
   return {};
@@ -86,9 +89,9 @@ Method::Fusion When2com::fuse(const torch::Tensor& images, const torch::Tensor& 
   }
   if (variant_.exclude_self || !options.self_candidate)
     scores = scores.masked_fill(self_mask(n, f.device()), -1e9);
-  const torch::Tensor attention = torch::softmax(scores, 2);         // (B, N, N), rows sum to 1
-  const torch::Tensor kept = kept_of(attention, options.selection);  // (B, N, N)
-  const torch::Tensor fused = weighted_sum(kept, f);                 // (B, N, C, h, w)
+  const torch::Tensor attention = torch::softmax(scores, 2);  // (B, N, N), rows sum to 1
+  const torch::Tensor kept = kept_of(attention, options);     // (B, N, N)
+  const torch::Tensor fused = weighted_sum(kept, f);          // (B, N, C, h, w)
   return {reads_own(options_, variant_) ? torch::cat({own_features(f, options), fused}, 2) : fused, attention,
           kept};
 }

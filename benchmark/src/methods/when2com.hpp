@@ -18,13 +18,14 @@ class When2com : public Method {
  public:
   When2com(const NetworkOptions& options, HandshakeVariant variant);
   Selection inference_selection() const override { return variant_.inference; }
+  bool selects_links() const override { return true; }
   MessageCost message_cost() const override;
 
  protected:
   Fusion fuse(const torch::Tensor& images, const torch::Tensor& f, const ForwardOptions& options) override;
 
  private:
-  torch::Tensor kept_of(const torch::Tensor& attention, Selection selection) const;  // (B, N, N)
+  torch::Tensor kept_of(const torch::Tensor& attention, const ForwardOptions& options) const;  // (B, N, N)
 
   HandshakeVariant variant_;
   KeyQuery key_query_{nullptr};

@@ -3,6 +3,7 @@
 // docs/benchmark.md). Torch-free, so the CLI does not compile against Torch.
 #include <cstdint>
 #include <filesystem>
+#include <limits>
 #include <map>
 #include <optional>
 #include <string>
@@ -91,6 +92,14 @@ void apply_config_file(BenchConfig& config, const fs::path& path);  // strict: u
 BenchConfig resolve_config(const std::string& preset, const fs::path& path);
 std::string to_yaml(const BenchConfig& config);
 
+// A learned selection's checkpoint tested again with other links (docs/benchmark.md, "Diagnostics");
+// nan for a method without one (Method::selects_links).
+struct SelectionDiagnostic {
+  static constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
+  double noisy = kNan, normal = kNan;  // mIoU (segmentation) or accuracy (shapes), 0..1
+  double links = kNan;                 // per agent
+};
+
 // One method's test-split figures; nan where a figure does not apply.
 struct MethodResult {
   std::string method;
@@ -100,6 +109,7 @@ struct MethodResult {
   // The noisy figure (mIoU, or accuracy for shapes) over the degraded agents of each degradation kind.
   std::map<std::string, double> noisy_by_degradation;
   double links = 0, mbpf = 0;                          // per agent per frame
+  double links_noisy = 0, links_normal = 0;            // links per degraded and per normal agent
   double when2com_acc = 0, grouping_acc = 0;           // 0..1
   double grouping_chance = 0;                          // SelectionStats::grouping_chance, 0..1
   double row_spread = 0;                               // SelectionStats::row_spread, 0..1
@@ -110,6 +120,7 @@ struct MethodResult {
   double train_images_per_s = 0, train_seconds = 0;
   int64_t best_step = 0;
   std::string trained_as;  // the method whose checkpoint was tested (MethodInfo::trains_as); "" = its own
+  SelectionDiagnostic soft, oracle;  // with M itself, as trained; with the ground truth's (truth_links)
 };
 
 struct TrainControl {

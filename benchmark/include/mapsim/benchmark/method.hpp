@@ -18,6 +18,7 @@ enum class Selection {
   kSoft,       // every agent weighted by its matching score (training)
   kActivated,  // entries of M at most delta are dropped (When2com inference)
   kArgmax,     // exactly one other agent, the best match (Who2com inference)
+  kGiven,      // ForwardOptions::given, chosen outside (the test's oracle: the ground truth's links)
 };
 
 // Whose formulas a method follows where the paper and the authors' released code differ
@@ -46,6 +47,7 @@ struct ForwardOptions {
   uint64_t seed = 0;           // draws of the random methods (RandCom), so a resumed run repeats them
   bool self_candidate = true;  // false: each agent is masked out of its own row of M (self_warmup)
   double own_dropout = 0;      // probability that an agent's own features beside the fused map are zeroed
+  torch::Tensor given{};       // (B, N, N) the links of Selection::kGiven
 };
 
 struct MethodOutput {
@@ -71,6 +73,8 @@ class Method : public torch::nn::Module {
   MethodOutput forward(const torch::Tensor& images, const ForwardOptions& options);  // images (B, N, 3, H, W)
 
   virtual Selection inference_selection() const { return Selection::kActivated; }
+  // Its links are chosen from a learned M (When2com's family), so it can also be tested with others.
+  virtual bool selects_links() const { return false; }
   virtual bool clean_data() const { return false; }  // trained and tested on every agent's clean view
   virtual MessageCost message_cost() const { return {}; }
   int64_t feature_channels() const { return encoder_->channels(); }

@@ -3,6 +3,7 @@
 // links per agent, MB per frame, and the WhenToCom and grouping accuracies of a selection matrix.
 #include <torch/torch.h>
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -39,6 +40,8 @@ class SelectionStats {
   void add(const torch::Tensor& attention, const torch::Tensor& kept, const torch::Tensor& degraded,
            const torch::Tensor& supporters, const std::vector<bool>& scored);
   double links() const;         // off-diagonal nonzero entries of `kept` per agent
+  double links_noisy() const;   // the same per degraded agent
+  double links_normal() const;  // and per normal agent
   double when2com_acc() const;  // how often "argmax_j M_ij != i" equals "agent i is degraded"; nan without M
   // Among degraded agents that communicate, how often argmax_{j != i} M_ij is an agent holding a view
   // they need (any of their supporters); nan without M or without such agents.
@@ -52,13 +55,17 @@ class SelectionStats {
   double row_spread() const;
 
  private:
-  int64_t agents_ = 0, links_ = 0;
+  std::array<int64_t, 2> agents_{}, links_{};  // [0] normal agents, [1] degraded ones
   double spread_sum_ = 0;
   int64_t spread_pairs_ = 0;
   int64_t when_total_ = 0, when_correct_ = 0;
   int64_t group_total_ = 0, group_correct_ = 0;
   double group_chance_sum_ = 0;
 };
+
+// (B, N, N) the links the ground truth asks for: a degraded agent weights its supporters alike, every
+// other agent (and one without supporters) keeps itself. degraded (B, N) bool, supporters (B, N, N) bool.
+torch::Tensor truth_links(const torch::Tensor& degraded, const torch::Tensor& supporters);
 
 // MB (2^20 bytes) per agent per frame: links x rounds x (the feature map + floats_per_link) plus, to and
 // from each of the N - 1 others, the query and the reply; float32 throughout (docs/benchmark.md).

@@ -23,7 +23,8 @@ struct MethodFigures {
   std::string variant = "paper";  // paper | reference: the paper's formulas or the released code's behaviour
   double miou_noisy = kUnknown, miou_normal = kUnknown, miou_avg = kUnknown;  // segmentation, 0..1
   double accuracy = kUnknown, accuracy_normal = kUnknown;                     // 3D shapes, 0..1
-  double links = kUnknown;          // off-diagonal kept entries per agent
+  double links = kUnknown;                                 // off-diagonal kept entries per agent
+  double links_noisy = kUnknown, links_normal = kUnknown;  // the same per degraded and per normal agent
   double link_fraction = kUnknown;  // links / (N - 1), where given instead of N (the paper's shapes table)
   double mbpf = kUnknown;           // MB (2^20 bytes) per agent per frame
   double when2com_acc = kUnknown, grouping_acc = kUnknown;  // 0..1
@@ -31,6 +32,10 @@ struct MethodFigures {
   double grouping_chance = kUnknown;         // the grouping accuracy of a random pick, 0..1
   double val_last_quarter_range = kUnknown;  // max - min validation score over training's last quarter, 0..1
   double train_images_per_s = kUnknown, train_seconds = kUnknown;
+  // A learned selection's checkpoint tested with every link M weights (soft) and with the ground truth's
+  // (oracle): the noisy and normal figures (mIoU or accuracy, 0..1) and links per agent.
+  double soft_noisy = kUnknown, soft_normal = kUnknown, soft_links = kUnknown;
+  double oracle_noisy = kUnknown, oracle_normal = kUnknown, oracle_links = kUnknown;
   std::vector<double> class_iou_noisy, class_iou_normal;  // per class of BenchRun::classes, NaN where absent
   std::map<std::string, double> noisy_by_degradation;     // the noisy figure per degradation kind
   // In a run averaged over seeds (average_seeds), every figure above is the mean over the seeds that

@@ -48,6 +48,11 @@ Table class_iou_table(const BenchRun& run, const std::string& title);
 // degraded agents, for the methods that record it.
 Table degradation_table(const BenchRun& run, const std::string& title);
 
+// Where a learned selection's figures come from: per method with one, its links per degraded and per
+// normal agent, and its noisy and normal figures with its own links, with soft ones and with the ground
+// truth's (docs/benchmark.md, "Diagnostics").
+Table selection_diagnostics_table(const BenchRun& run, const std::string& title);
+
 // The input runs, one row each: folder, case, input size, iterations, width, stride, Q, K, methods.
 Table runs_table(const std::vector<BenchRun>& runs);
 // When2com's figures against the swept setting, one row per run of the sweep.
