@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <limits>
+#include <random>
 #include <opencv2/imgcodecs.hpp>
 
 #include "test_support.hpp"
@@ -83,6 +84,22 @@ TEST(Io, PngRoundTripsEachPixelType) {
   EXPECT_EQ(read_png_rgb(dir / "rgb.png"), rgb);
   EXPECT_EQ(read_png_u8(dir / "grey.png"), grey);
   EXPECT_EQ(read_png_u16(dir / "wide.png"), wide);
+}
+
+// Noise does not compress: the stream falls back to stored blocks inside the output's bound, and a
+// 1x1 image is the smallest stream.
+TEST(Io, IncompressibleAndTinyPngsRoundTrip) {
+  TempDir dir;
+  Image<Rgb8> noise(333, 257);
+  std::mt19937 rng(3);
+  for (int i = 0; i < noise.width() * noise.height(); ++i)
+    noise.data()[i] = {uint8_t(rng()), uint8_t(rng()), uint8_t(rng())};
+  write_file_atomic(dir / "noise.png", encode_png(noise));
+  EXPECT_EQ(read_png_rgb(dir / "noise.png"), noise);
+  Image<uint16_t> one(1, 1);
+  one.data()[0] = 65535;
+  write_file_atomic(dir / "one.png", encode_png(one));
+  EXPECT_EQ(read_png_u16(dir / "one.png"), one);
 }
 
 TEST(Io, ReadingThePngOfAnotherTypeNamesTheFile) {
