@@ -5,8 +5,8 @@
 
 #include <cmath>
 #include <limits>
-#include <random>
 #include <opencv2/imgcodecs.hpp>
+#include <random>
 
 #include "test_support.hpp"
 
