@@ -27,45 +27,47 @@ inline float srgb_to_linear(uint8_t c8) {
   return table[c8];
 }
 
-// The linear values where the 8-bit sRGB byte steps up: steps()[k] is the smallest that rounds to k + 1
-// (lround(255 * linear_to_srgb(c)) > k), found by bisection on the exact curve.
-inline const std::array<float, 255>& srgb8_steps() {
-  static const std::array<float, 255> steps = [] {
-    std::array<float, 255> t{};
+// Buckets of [0, 1) the byte lookup enters by: c * kSrgb8Buckets is exact (a power of two), and the
+// steps lie more than 1 / kSrgb8Buckets apart (tested), so a bucket holds at most one of them.
+inline constexpr int kSrgb8Buckets = 8192;
+
+struct Srgb8Table {
+  // The linear values where the 8-bit sRGB byte steps up: steps[k] is the smallest that rounds to k + 1
+  // (lround(255 * linear_to_srgb(c)) > k), found by bisection on the exact curve.
+  std::array<float, 255> steps;
+  std::array<uint8_t, kSrgb8Buckets> below;  // below[b]: the steps at or below b / kSrgb8Buckets
+};
+
+// One table, so that a pixel's channels pay one initialisation guard, not two each.
+inline const Srgb8Table& srgb8_table() {
+  static const Srgb8Table table = [] {
+    Srgb8Table t{};
     for (int k = 0; k < 255; ++k) {
       float lo = 0.0f, hi = 1.0f;
       for (int it = 0; it < 40; ++it) {
         const float mid = 0.5f * (lo + hi);
         (std::lround(255.0f * linear_to_srgb(mid)) > k ? hi : lo) = mid;
       }
-      t[k] = hi;
+      t.steps[k] = hi;
+    }
+    for (int b = 0, k = 0; b < kSrgb8Buckets; ++b) {
+      while (k < 255 && t.steps[k] <= float(b) / kSrgb8Buckets) ++k;
+      t.below[b] = static_cast<uint8_t>(k);
     }
     return t;
   }();
-  return steps;
+  return table;
 }
-
-// Buckets of [0, 1) the byte lookup enters by: c * kSrgb8Buckets is exact (a power of two), and the
-// steps lie more than 1 / kSrgb8Buckets apart (tested), so a bucket holds at most one of them.
-inline constexpr int kSrgb8Buckets = 8192;
 
 // Linear to 8-bit sRGB, equal to lround(255 * linear_to_srgb(c)): the number of steps at or below c, read
 // from its bucket's count and one comparison (a pow per channel, and then a branchy binary search of
 // the steps, were the shading's main cost).
 inline uint8_t linear_to_srgb8(float c) {
-  static const std::array<uint8_t, kSrgb8Buckets> below = [] {
-    std::array<uint8_t, kSrgb8Buckets> t{};
-    const std::array<float, 255>& steps = srgb8_steps();
-    for (int b = 0, k = 0; b < kSrgb8Buckets; ++b) {
-      while (k < 255 && steps[k] <= float(b) / kSrgb8Buckets) ++k;
-      t[b] = static_cast<uint8_t>(k);
-    }
-    return t;
-  }();
   if (!(c < 1.0f)) return 255;  // NaN too, as the search gave
   if (!(c > 0.0f)) return 0;
-  const int k = below[static_cast<size_t>(c * kSrgb8Buckets)];
-  return static_cast<uint8_t>(k + (k < 255 && srgb8_steps()[k] <= c ? 1 : 0));
+  const Srgb8Table& t = srgb8_table();
+  const int k = t.below[static_cast<size_t>(c * kSrgb8Buckets)];
+  return static_cast<uint8_t>(k + (k < 255 && t.steps[k] <= c ? 1 : 0));
 }
 
 inline Rgb8 to_rgb8(const Vec3f& linear) {

@@ -20,7 +20,7 @@ TEST(Shading, TabulatedSrgbEncodingEqualsTheExactCurveRounded) {
 // The bucketed lookup equals counting the steps at or below c: near every step, where it could be off by
 // one, and on every 4096th float of [0, 1].
 TEST(Shading, BucketedSrgbEncodingCountsTheStepsAtOrBelow) {
-  const std::array<float, 255>& steps = shading::srgb8_steps();
+  const std::array<float, 255>& steps = shading::srgb8_table().steps;
   const auto count = [&](float c) {
     return int(std::upper_bound(steps.begin(), steps.end(), c) - steps.begin());
   };
