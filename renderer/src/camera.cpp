@@ -1,8 +1,12 @@
 #include "mapsim/renderer/camera.hpp"
 
+#include <charconv>
 #include <cmath>
+#include <sstream>
+#include <string>
 
 #include "mapsim/common/error.hpp"
+#include "mapsim/common/io.hpp"
 
 namespace mapsim {
 
@@ -97,6 +101,35 @@ Pose frame_box(const AlignedBox3d& box, const Vec3d& from, const Intrinsics& int
   const double distance = radius / std::sin(half_fov);
   const bool from_above = side.cross(up).norm() < 1e-6 * std::max(1.0, up.norm());
   return look_at(centre + distance * side, centre, from_above ? Vec3d::UnitY() : up);
+}
+
+std::vector<Pose> read_look_at_list(const std::filesystem::path& path, const Vec3d& up) {
+  std::istringstream lines(read_text(path));
+  std::vector<Pose> poses;
+  std::string line;
+  for (int number = 1; std::getline(lines, line); ++number) {
+    std::istringstream words(line.substr(0, line.find('#')));
+    std::vector<double> v;
+    for (std::string word; words >> word;) {
+      double x = 0;
+      const auto [end, ec] = std::from_chars(word.data(), word.data() + word.size(), x);
+      if (ec != std::errc() || end != word.data() + word.size() || !std::isfinite(x))
+        throw_error("{}:{}: '{}' is not a finite number", path.string(), number, word);
+      v.push_back(x);
+    }
+    if (v.empty()) continue;
+    if (v.size() != 6)
+      throw_error(
+          "{}:{}: expected six numbers, EX EY EZ LX LY LZ (the eye and the point it looks at), got {}",
+          path.string(), number, v.size());
+    try {
+      poses.push_back(look_at(Vec3d(v[0], v[1], v[2]), Vec3d(v[3], v[4], v[5]), up));
+    } catch (const Error& e) {
+      throw_error("{}:{}: {}", path.string(), number, e.what());
+    }
+  }
+  if (poses.empty()) throw_error("{}: no cameras (one per line: EX EY EZ LX LY LZ)", path.string());
+  return poses;
 }
 
 }  // namespace mapsim

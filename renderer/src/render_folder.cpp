@@ -1,9 +1,12 @@
 #include "mapsim/renderer/render_folder.hpp"
 
 #include <fmt/format.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <tuple>
@@ -84,21 +87,32 @@ void check_render_folder(const fs::path& dir, bool force) {
 }
 
 void write_render_folder(const fs::path& dir, const Camera& camera, const RenderOutput& output,
-                         const std::string& backend) {
+                         const std::string& backend, int threads) {
   ensure_writable_dir(dir);
-  std::vector<std::pair<std::string, std::vector<uint8_t>>> files;
-  if (!output.rgb.empty()) files.emplace_back("rgb.png", encode_png(output.rgb));
-  files.emplace_back("depth.npy", encode_npy(output.depth_planar));
-  files.emplace_back("labels.png", encode_png(output.labels));
-  files.emplace_back("instances.png", encode_png(output.instances));
-  files.emplace_back("labels_color.png", encode_png(colorize_labels(output.labels)));
-  if (!output.normals.empty()) {
-    const size_t shape[] = {static_cast<size_t>(output.normals.height()),
-                            static_cast<size_t>(output.normals.width()), 3};
-    files.emplace_back("normals.npy", encode_npy(output.normals.data()->data(), shape));
-  }
-  const std::string camera_text = camera_json(camera, backend).dump(2) + "\n";
-  files.emplace_back("camera.json", std::vector<uint8_t>(camera_text.begin(), camera_text.end()));
+  using Encode = std::function<std::vector<uint8_t>()>;
+  std::vector<std::pair<std::string, Encode>> encoders;
+  if (!output.rgb.empty()) encoders.emplace_back("rgb.png", [&] { return encode_png(output.rgb); });
+  encoders.emplace_back("depth.npy", [&] { return encode_npy(output.depth_planar); });
+  encoders.emplace_back("labels.png", [&] { return encode_png(output.labels); });
+  encoders.emplace_back("instances.png", [&] { return encode_png(output.instances); });
+  encoders.emplace_back("labels_color.png", [&] { return encode_png(colorize_labels(output.labels)); });
+  if (!output.normals.empty())
+    encoders.emplace_back("normals.npy", [&] {
+      const size_t shape[] = {static_cast<size_t>(output.normals.height()),
+                              static_cast<size_t>(output.normals.width()), 3};
+      return encode_npy(output.normals.data()->data(), shape);
+    });
+  encoders.emplace_back("camera.json", [&] {
+    const std::string text = camera_json(camera, backend).dump(2) + "\n";
+    return std::vector<uint8_t>(text.begin(), text.end());
+  });
+  std::vector<std::pair<std::string, std::vector<uint8_t>>> files(encoders.size());
+  tbb::task_arena arena(threads > 0 ? threads : tbb::task_arena::automatic);
+  arena.execute([&] {
+    tbb::parallel_for(size_t{0}, encoders.size(), [&](size_t i) {
+      files[i] = {encoders[i].first, encoders[i].second()};
+    });
+  });
   std::vector<fs::path> written;
   try {
     for (const auto& [name, bytes] : files) {

@@ -22,6 +22,11 @@ std::vector<std::string> render_args(const fs::path& dir, const std::string& sce
   return {"render",  "--scene", scene,      "--eye", "0,-60,40", "--look-at",           "0,0,0",
           "--width", "32",      "--height", "24",    "--out",    (dir / "out").string()};
 }
+std::vector<std::string> cameras_args(const fs::path& dir, const std::string& cameras_text) {
+  write(dir / "cams.txt", cameras_text);
+  return {"render", "--scene",  example(kCity), "--cameras", (dir / "cams.txt").string(), "--width",
+          "32",     "--height", "24",           "--out",     (dir / "out").string()};
+}
 std::vector<std::string> generate_args(const fs::path& dir, const std::string& config_text) {
   write(dir / "bad.yaml", config_text);
   return {"generate",
@@ -261,6 +266,26 @@ const BadInput kCases[] = {
        return a;
      },
      {"/proc/mapsim/out"}},
+    {"CamerasLineOfFiveNumbers",
+     [](const fs::path& d) { return cameras_args(d, "# eye, look-at\n0 -60 40 0 0 0\n0 -60 40 0 0\n"); },
+     {"{dir}/cams.txt:3", "six numbers"}},
+    {"CamerasWordNotANumber",
+     [](const fs::path& d) { return cameras_args(d, "0 -60 forty 0 0 0\n"); },
+     {"{dir}/cams.txt:1", "'forty'"}},
+    {"CamerasEyeOnItsLookAt",
+     [](const fs::path& d) { return cameras_args(d, "0 -60 40 0 0 0\n5 5 5 5 5 5\n"); },
+     {"{dir}/cams.txt:2", "look-at"}},
+    {"CamerasFileWithoutCameras",
+     [](const fs::path& d) { return cameras_args(d, "# none yet\n\n"); },
+     {"{dir}/cams.txt", "no cameras"}},
+    {"CamerasForcedOverAPreviousRender",
+     [](const fs::path& d) {
+       write(d / "out" / "0001" / "rgb.png", "x");
+       auto a = cameras_args(d, "0 -60 40 0 0 0\n0 60 40 0 0 0\n");
+       a.push_back("--force");
+       return a;
+     },
+     {"{dir}/out/0001/rgb.png exists"}},
     // Road graphs and the city
     {"GraphNotJson",
      [](const fs::path& d) {

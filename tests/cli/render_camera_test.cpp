@@ -108,11 +108,12 @@ TEST(RenderCamera, KWithFovIsAUsageError) {
   EXPECT_NE(result.err.find("excludes"), std::string::npos) << result.err;
 }
 
-TEST(RenderCamera, NoCameraIsAnErrorNamingBothWays) {
+TEST(RenderCamera, NoCameraIsAnErrorNamingEveryWay) {
   TempDir dir;
   const auto result = run_mapsim({"render", "--out", (dir / "out").string()});
   EXPECT_EQ(result.exit_code, 1);
-  EXPECT_NE(result.err.find("--eye and --look-at, or as --frame-from"), std::string::npos) << result.err;
+  EXPECT_NE(result.err.find("--eye and --look-at, as --frame-from"), std::string::npos) << result.err;
+  EXPECT_NE(result.err.find("--cameras FILE"), std::string::npos) << result.err;
 }
 
 }  // namespace

@@ -101,6 +101,27 @@ TEST(RenderCli, OneAndTwoThreadsGiveByteIdenticalFiles) {
     EXPECT_EQ(read_file(dir / "one" / name), read_file(dir / "two" / name)) << name;
 }
 
+// A list of cameras renders each as its own command would, from one scene load.
+TEST(RenderCli, CamerasFileWritesTheFolderEachCameraAloneWould) {
+  TempDir dir;
+  std::ofstream(dir / "cams.txt") << "# two drones\n-150 -170 90  0 0 0\n\n-150 -160 90 0 0 0  # closer\n";
+  const auto listed = run_mapsim({"render", "--width", "96", "--height", "72", "--cameras",
+                                  (dir / "cams.txt").string(), "--out", (dir / "list").string(), "--stats"});
+  ASSERT_EQ(listed.exit_code, 0) << listed.err;
+  EXPECT_NE(listed.out.find("rendered 2 x 96x72"), std::string::npos) << listed.out;
+  EXPECT_EQ(list_files(dir / "list").size(), 12u);  // 0000/ and 0001/, six files each
+  ASSERT_EQ(run_mapsim(render_args(dir / "a")).exit_code, 0);
+  ASSERT_EQ(run_mapsim({"render", "--width", "96", "--height", "72", "--out", (dir / "b").string(), "--eye",
+                        "-150,-160,90", "--look-at", "0,0,0"})
+                .exit_code,
+            0);
+  for (const auto& [alone, listed_folder] : {std::pair{"a", "0000"}, {"b", "0001"}}) {
+    ASSERT_EQ(list_files(dir / alone), list_files(dir / "list" / listed_folder));
+    for (const auto& name : list_files(dir / alone))
+      EXPECT_EQ(read_file(dir / alone / name), read_file(dir / "list" / listed_folder / name)) << name;
+  }
+}
+
 TEST(RenderCli, CompareOfIdenticalFoldersPasses) {
   TempDir dir;
   ASSERT_EQ(run_mapsim(render_args(dir / "a")).exit_code, 0);

@@ -1,7 +1,9 @@
 #pragma once
 // Pinhole camera with the OpenCV convention: camera frame x right, y down, z forward; pixel (u, v) has
 // its centre at (x + 0.5, y + 0.5); K = [fx 0 cx; 0 fy cy; 0 0 1] in pixels.
+#include <filesystem>
 #include <optional>
+#include <vector>
 
 #include "mapsim/common/math.hpp"
 
@@ -35,6 +37,11 @@ struct Camera {
 // world_from_camera for a camera at `eye` looking at `target`, image up towards `up`.
 // Throws mapsim::Error when eye == target or the view direction is parallel to `up`.
 Pose look_at(const Vec3d& eye, const Vec3d& target, const Vec3d& up = Vec3d::UnitZ());
+
+// The cameras of a text file, one per line: "EX EY EZ LX LY LZ", the eye and the point it looks at (world
+// metres), as look_at with `up`; blank lines and text after '#' are skipped. Throws mapsim::Error naming
+// the file and line of a line that is not six finite numbers or not a camera, or a file with none.
+std::vector<Pose> read_look_at_list(const std::filesystem::path& path, const Vec3d& up = Vec3d::UnitZ());
 
 // world_from_camera for a camera on the side `from` of `box` (a direction from its centre, world frame),
 // looking at the centre, far enough that the box's bounding sphere fits the narrower field of view. A

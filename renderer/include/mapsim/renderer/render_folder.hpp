@@ -12,10 +12,10 @@ namespace mapsim {
 // folder can: one rule with generate and bench (a folder of other files only when told, never over one).
 void check_render_folder(const std::filesystem::path& dir, bool force);
 
-// Writes every file atomically; on failure removes what it wrote and throws mapsim::Error. camera.json
-// names the backend that rendered it.
+// Writes every file atomically, encoding them on `threads` threads (0 = all cores); on failure removes what
+// it wrote and throws mapsim::Error. camera.json names the backend that rendered it.
 void write_render_folder(const std::filesystem::path& dir, const Camera& camera, const RenderOutput& output,
-                         const std::string& backend);
+                         const std::string& backend, int threads = 0);
 
 struct RenderFolder {
   Camera camera;
