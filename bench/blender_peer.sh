@@ -10,9 +10,9 @@
 # Defaults: --out blender-peer, 4 frames, 512 x 512, 2 threads, the city of the reference road graph
 # (--grid: `mapsim city --grid`'s smaller one instead), build/apps/mapsim/mapsim, blender.
 # Blender's frames/s leaves out its glTF import (printed on its own) and its first frame (kernels and the
-# BVH, kept for the next frames). MAPSim runs one whole `mapsim render` command a frame (reading the GLB,
-# building the BVH, rendering and writing); the ratio with both loaded leaves out its load and BVH
-# build as `--stats` prints them, as Blender's does. Needs `apt-get install blender`.
+# BVH, kept for the next frames). MAPSim renders every camera in one `mapsim render --cameras` command;
+# the ratio with both loaded leaves out its load and BVH build as `--stats` prints them, as Blender's
+# does. Needs `apt-get install blender`.
 set -euo pipefail
 
 out=blender-peer frames=4 size=512 threads=2 grid=() mapsim=build/apps/mapsim/mapsim blender=blender
@@ -61,31 +61,31 @@ awk -v n="$frames" -v b="$bounds" 'BEGIN {
   > "$out/blender.log" 2>&1 || { tail -20 "$out/blender.log" >&2; echo "blender_peer: blender failed ($out/blender.log)" >&2; exit 1; }
 version=$("$blender" --version 2>/dev/null | head -1)
 
-# MAPSim: one whole command a frame.
-k=0
-: > "$out/mapsim.tsv"
-while read -r ex ey ez lx ly lz fov; do
-  start=$(date +%s.%N)
-  "$mapsim" render --scene "$out/city.glb" --eye "$ex,$ey,$ez" --look-at "$lx,$ly,$lz" --fov "$fov" \
-    --width "$size" --height "$size" --threads "$threads" --out "$out/mapsim/frame$k" --stats > "$out/mapsim/frame$k.log"
-  end=$(date +%s.%N)
-  log=$out/mapsim/frame$k.log
-  load=$(sed -n 's/^scene: .* loaded in \([0-9.]*\) s$/\1/p' "$log")
-  build=$(sed -n 's/.* built in \([0-9.]*\) s, .*/\1/p' "$log")
-  render=$(sed -n 's/.* in \([0-9.]*\) s = .*/\1/p' "$log")
-  echo "$k $(awk -v a="$start" -v b="$end" 'BEGIN { print b - a }') $render $load $build" >> "$out/mapsim.tsv"
-  k=$((k + 1))
-done < "$out/cameras.txt"
+# MAPSim: one command for every frame (`render --cameras`: one load and BVH build, then a render folder
+# per camera), timed whole and by its --stats.
+awk '{ print $1, $2, $3, $4, $5, $6 }' "$out/cameras.txt" > "$out/mapsim-cameras.txt"
+start=$(date +%s.%N)
+"$mapsim" render --scene "$out/city.glb" --cameras "$out/mapsim-cameras.txt" --fov "$(awk 'NR == 1 { print $7 }' "$out/cameras.txt")" \
+  --width "$size" --height "$size" --threads "$threads" --out "$out/mapsim" --stats > "$out/mapsim.log"
+end=$(date +%s.%N)
+load=$(sed -n 's/^scene: .* loaded in \([0-9.]*\) s$/\1/p' "$out/mapsim.log")
+build=$(sed -n 's/.* built in \([0-9.]*\) s, .*/\1/p' "$out/mapsim.log")
+render=$(sed -n 's/.* in \([0-9.]*\) s = .*/\1/p' "$out/mapsim.log")
+write=$(sed -n 's/^written in \([0-9.]*\) s;.*/\1/p' "$out/mapsim.log")
+[ -n "$load" ] && [ -n "$build" ] && [ -n "$render" ] && [ -n "$write" ] ||
+  { echo "blender_peer: no timings in $out/mapsim.log" >&2; exit 1; }
+echo "$(awk -v a="$start" -v b="$end" 'BEGIN { print b - a }') $load $build $render $write" > "$out/mapsim.tsv"
 
 awk -v version="$version" -v size="$size" -v threads="$threads" -v n="$frames" '
   FNR == 1 { file++ }
   file == 1 && $1 == "import" { import = $2 }
   file == 1 && $1 == "frame" && $2 > 0 { blender += $3; nb++ }
   file == 1 && $1 == "frame" && $2 == 0 { first = $3 }
-  file == 2 { whole += $2; render += $3; loaded += $2 - $4 - $5; load += $4; build += $5; nm++ }
+  file == 2 { whole = $1; load = $2; build = $3; render = $4; write = $5 }
   END {
+    loaded = (render + write) / n
     printf "peer: %s, Cycles on the CPU, 1 sample, no bounces, depth and object index; %d x %d, %d threads\n", version, size, size, threads
     printf "blender: glTF import %.1f s, first frame %.2f s, then %.3f s a frame = %.4f frames/s (%d frames)\n", import, first, blender / nb, nb / blender, nb
-    printf "mapsim:  %.3f s a frame for the whole command = %.2f frames/s: loading the GLB %.3f s, building the BVH %.3f s, then rendering %.4f s, writing and starting %.4f s (%d frames)\n", whole / nm, nm / whole, load / nm, build / nm, render / nm, (loaded - render) / nm, nm
-    printf "ratio:   mapsim is %.0fx blender with both loaded (render and write: Blender without its import and first frame, mapsim without its load and BVH build); %.0fx for the whole command; %.0fx rendering alone\n", blender / nb / (loaded / nm), (nm / whole) / (nb / blender), blender / nb / (render / nm)
+    printf "mapsim:  one command of %.3f s for %d frames: loading the GLB %.3f s, building the BVH %.3f s, then %.4f s a frame = %.2f frames/s (rendering %.4f s, writing %.4f s)\n", whole, n, load, build, loaded, 1 / loaded, render / n, write / n
+    printf "ratio:   mapsim is %.0fx blender with both loaded (a frame rendered and written: Blender without its import and first frame, mapsim without its load and BVH build); %.0fx rendering alone; whole runs: mapsim %.1f s, blender %.1f s\n", blender / nb / loaded, blender / nb / (render / n), whole, import + first + blender
   }' "$out/blender.log" "$out/mapsim.tsv" | tee "$out/summary.txt"
