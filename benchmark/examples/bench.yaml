@@ -5,7 +5,7 @@ input_width: 64          # network input, pixels; the dataset is resized at load
 input_height: 64
 width: 0.125             # channel multiplier of every layer (1 = the paper's ResNet18, 512 channels out)
 output_stride: 4         # the encoder's: resnet18 32 (the paper's), 16 or 8 (last stages dilated); convnet 4 to 32
-key_query_stride: 16     # When2com's key/query trunk's, as output_stride; 0 = output_stride
+key_query_stride: 0      # When2com's key/query trunk's, as output_stride; 0 = output_stride
 key_query_width: 0        # When2com's key/query trunk's channel multiplier; 0 = width
 batch: 2                 # frames per step, each with all N agents
 iterations: 3000         # training steps per method

@@ -51,9 +51,11 @@ BenchConfig preset_config(const std::string& name) {
     // grid is the paper's, and a method trains in about a minute and a half on one core.
     c.backbone = "convnet";
     c.input_width = c.input_height = 64;
-    c.width = 0.125;          // 32 channels
-    c.output_stride = 4;      // a 16 x 16 feature grid, the paper's at 512 x 512
-    c.key_query_stride = 16;  // 4 x 4 before the key/query convs, one descriptor (1 x 1) after them
+    c.width = 0.125;  // 32 channels
+    // A 16 x 16 feature grid, the paper's at 512 x 512, for the encoder and the key/query trunk (4 x 4
+    // after its convs, as the paper's): at stride 16 (1 x 1) M was flatter and MRMS's selection worse
+    // (docs/results/notes/2026-12-21-key-query-stride.md).
+    c.output_stride = 4;
     c.batch = 2;
     c.iterations = 3000;  // at 2,000 MRMS's handshake did not form (2026-12-21-hour-levers.md)
     c.learning_rate = 1e-3;
