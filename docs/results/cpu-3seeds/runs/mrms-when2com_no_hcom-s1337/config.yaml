@@ -1,10 +1,10 @@
-# mapsim bench --data /work/G6/data/mrms --split mrms --methods when2com_no_hcom --preset cpu --config /work/G6/configs/mrms-when2com_no_hcom-s1337.yaml
+# mapsim bench --data /work/K/data/mrms --split mrms --methods when2com_no_hcom --preset cpu --config /work/K/configs/mrms-when2com_no_hcom-s1337.yaml
 input_width: 64
 input_height: 64
 backbone: convnet
 width: 0.125
 output_stride: 4
-key_query_stride: 16
+key_query_stride: 0
 key_query_width: 0
 batch: 2
 iterations: 3000

@@ -1,10 +1,10 @@
-# mapsim bench --data /work/G6/data/srms --split srms --methods when2com --preset cpu --config /work/G6/configs/srms-when2com-ref-s2.yaml
+# mapsim bench --data /work/K/data/srms --split srms --methods when2com --preset cpu --config /work/K/configs/srms-when2com-ref-s2.yaml
 input_width: 64
 input_height: 64
 backbone: convnet
 width: 0.125
 output_stride: 4
-key_query_stride: 16
+key_query_stride: 0
 key_query_width: 0
 batch: 2
 iterations: 3000
