@@ -184,7 +184,6 @@ void add_render_command(CLI::App& app) {
                 "Write into a non-empty folder beside its files (never over a file of a render)");
   set_examples(
       cmd, {"mapsim render --frame-from 1,-1,1 --width 256 --height 256 --out view",
-            "mapsim render --scene city.glb --cameras cameras.txt --stats --out views",
             "mapsim render --backend osmesa --frame-from 1,-1,1 --width 256 --height 256 --out view-osmesa"});
   cmd->callback([flags] { run_render(*flags); });
 }
