@@ -1,2 +1,4 @@
 add_executable(mapsim_bench_render render_bench.cpp)
 target_link_libraries(mapsim_bench_render PRIVATE mapsim_scenes mapsim_options benchmark::benchmark TBB::tbb)
+add_executable(mapsim_bench_write write_bench.cpp)
+target_link_libraries(mapsim_bench_write PRIVATE mapsim_generator mapsim_scenes benchmark::benchmark)

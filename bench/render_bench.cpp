@@ -6,46 +6,14 @@
 // (run one after the other, their ratio moved from 2.4x to 3.6x between runs of one binary).
 #include <benchmark/benchmark.h>
 
-#include <chrono>
 #include <cstdio>
 
-#include "mapsim/renderer/render.hpp"
-#include "mapsim/scenes/city.hpp"
+#include "drone_frame.hpp"
 
 namespace {
 
 using namespace mapsim;
-
-constexpr int kSize = 512;
-
-const Scene& city() {
-  static const Scene scene = [] {
-    Scene s;
-    add_city(s, reference_road_graph(), CityOptions{});
-    return s;
-  }();
-  return scene;
-}
-
-const Renderer& embree() {
-  static const auto renderer = make_renderer("embree", city());
-  return *renderer;
-}
-
-Camera drone_camera() {
-  Camera camera;
-  camera.intrinsics = Intrinsics::from_hfov(kSize, kSize, 90.0);
-  // A drone over the first reference edge, 45 m up, looking down the street (skyscraper district).
-  camera.world_from_camera = look_at(Vec3d(-20, -90, 45), Vec3d(8, -37, 0));
-  return camera;
-}
-
-RenderOptions render_options(bool shading, int threads) {
-  RenderOptions options;
-  options.shading = shading;
-  options.threads = threads;
-  return options;
-}
+using namespace mapsim::bench;
 
 void run(benchmark::State& state, const char* name, bool shading) {
   const RenderOptions options = render_options(shading, static_cast<int>(state.range(0)));
@@ -67,20 +35,9 @@ void BM_FullOverCast(benchmark::State& state) {
   const int threads = static_cast<int>(state.range(0));
   const RenderOptions cast = render_options(false, threads), full = render_options(true, threads);
   const Camera camera = drone_camera();
-  double cast_s = 0, full_s = 0;
-  for (auto _ : state) {
-    const auto t0 = std::chrono::steady_clock::now();
-    benchmark::DoNotOptimize(embree().render(camera, cast));
-    const auto t1 = std::chrono::steady_clock::now();
-    benchmark::DoNotOptimize(embree().render(camera, full));
-    const auto t2 = std::chrono::steady_clock::now();
-    cast_s += std::chrono::duration<double>(t1 - t0).count();
-    full_s += std::chrono::duration<double>(t2 - t1).count();
-  }
-  const double n = static_cast<double>(state.iterations());
-  state.counters["cast_ms"] = 1e3 * cast_s / n;
-  state.counters["full_ms"] = 1e3 * full_s / n;
-  state.counters["full/cast"] = full_s / cast_s;
+  time_alternately(
+      state, "cast", [&] { benchmark::DoNotOptimize(embree().render(camera, cast)); }, "full",
+      [&] { benchmark::DoNotOptimize(embree().render(camera, full)); });
   state.SetLabel("full render / primary cast, alternately");
 }
 
