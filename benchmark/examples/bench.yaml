@@ -36,4 +36,4 @@ cases:
     output_stride: 16    # a 3 x 3 grid: at 16 x 16 (64 x 64, stride 4) the degraded views lost their object
   srms:
     query_size: 8        # the paper's Q in SRMS (every preset's)
-    self_warmup: 0.5     # its one scored agent's row took itself without it
+    self_warmup: 0.25    # its one scored agent's row took itself without it

@@ -66,9 +66,11 @@ BenchConfig preset_config(const std::string& name) {
     c.eval_batch = 16;  // a validation plus a test of MRMS in 0.86 of the time at 4
     c.key_size = 256;
     // Measured on the grid's data (docs/results/notes/2026-12-18-own-dropout.md): without the own-feature
-    // dropout no handshake matches; with it MRMS matches best with no warm-up and SRMS only with one.
+    // dropout no handshake matches; with it MRMS matches best with no warm-up and SRMS only with one,
+    // a quarter of the steps: it scored higher on validation than half in 6 of 6 seeds
+    // (2026-12-21-srms-warmup.md).
     c.own_dropout = 0.5;
-    c.cases["srms"].self_warmup = 0.5;
+    c.cases["srms"].self_warmup = 0.25;
     c.cases["shapes"].output_stride = 16;  // a 3 x 3 grid: at 16 x 16 the degraded views lost their object
     // 72 views a step: at 18 the held-out validation still rose through the last quarter, and batch 8
     // scored 6 to 8 points higher (docs/results/notes/2026-12-20-shapes-validation.md).

@@ -89,7 +89,7 @@ TEST(BenchConfig, CasesSectionOfAFileKeepsThePresetsOtherKeysOfThatCase) {
   EXPECT_EQ(resolved_key_query_width(shapes), 0.0625);
   EXPECT_EQ(for_case(c, index_of("mrms")).batch, 2);
   EXPECT_EQ(resolved_key_query_width(for_case(c, index_of("mrms"))), c.width);
-  EXPECT_EQ(c.cases.at("srms").self_warmup, 0.5);
+  EXPECT_EQ(c.cases.at("srms").self_warmup, 0.25);
   // What the run writes reads back to the same settings.
   write_text_atomic(dir / "resolved.yaml", to_yaml(c));
   BenchConfig back = preset_config("smoke");
