@@ -1,4 +1,4 @@
-# mapsim bench --data /work/K/data/srms --split srms --methods vain --preset cpu --config /work/K/configs/srms-vain-s2.yaml
+# mapsim bench --data /work/S/data/srms --split srms --methods vain --preset cpu --config /work/S/configs/srms-vain-s2.yaml
 input_width: 64
 input_height: 64
 backbone: convnet
@@ -32,4 +32,4 @@ cases:
     key_query_width: 0.0625
   srms:
     query_size: 8
-    self_warmup: 0.5
+    self_warmup: 0.25
