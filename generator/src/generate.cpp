@@ -311,7 +311,8 @@ void write_record(const UnitFrame& u, size_t unit, const Eigen::MatrixXd& overla
 double write_unit(const UnitContext& ctx, const RoadEdge& edge, const CapturedFrame& capture, size_t unit) {
   std::vector<Camera> cameras;
   std::vector<RenderOutput> outputs;
-  const double render_s = render_agents(ctx, capture, cameras, outputs);
+  double render_s = 0;
+  ctx.arena->execute([&] { render_s = render_agents(ctx, capture, cameras, outputs); });
   const size_t n = outputs.size();
 
   std::mt19937_64 plan_rng = seeded_rng(mix_seed(ctx.config->seed, unit, kPlanStream));

@@ -72,14 +72,21 @@ class EmbreeRenderer final : public Renderer {
     RenderOutput out = RenderOutput::blank(camera.intrinsics, options);
 
     const int tiles_x = (width + kTileSide - 1) / kTileSide, tiles_y = (height + kTileSide - 1) / kTileSide;
-    tbb::task_arena arena(options.threads > 0 ? options.threads : tbb::task_arena::automatic);
-    arena.execute([&] {
+    const auto tiles = [&] {
       tbb::parallel_for(
           tbb::blocked_range<int>(0, tiles_x * tiles_y), [&](const tbb::blocked_range<int>& range) {
             for (int tile = range.begin(); tile != range.end(); ++tile)
               render_tile(camera, options, (tile % tiles_x) * kTileSide, (tile / tiles_x) * kTileSide, out);
           });
-    });
+    };
+    // A caller's arena of the asked size is used as it is: a new arena a frame wakes and parks the
+    // workers every time (a generator's frames are a few milliseconds each).
+    if (options.threads > 0 && options.threads == tbb::this_task_arena::max_concurrency()) {
+      tiles();
+    } else {
+      tbb::task_arena arena(options.threads > 0 ? options.threads : tbb::task_arena::automatic);
+      arena.execute(tiles);
+    }
     return out;
   }
 
