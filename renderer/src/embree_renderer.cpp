@@ -3,13 +3,13 @@
 #include <embree3/rtcore.h>
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
-#include <tbb/task_arena.h>
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <map>
 
+#include "arena.hpp"
 #include "mapsim/common/error.hpp"
 #include "mapsim/common/labels.hpp"
 #include "registry.hpp"
@@ -79,14 +79,7 @@ class EmbreeRenderer final : public Renderer {
               render_tile(camera, options, (tile % tiles_x) * kTileSide, (tile / tiles_x) * kTileSide, out);
           });
     };
-    // A caller's arena of the asked size is used as it is: a new arena a frame wakes and parks the
-    // workers every time (a generator's frames are a few milliseconds each).
-    if (options.threads > 0 && options.threads == tbb::this_task_arena::max_concurrency()) {
-      tiles();
-    } else {
-      tbb::task_arena arena(options.threads > 0 ? options.threads : tbb::task_arena::automatic);
-      arena.execute(tiles);
-    }
+    run_on_threads(options.threads, tiles);
     return out;
   }
 

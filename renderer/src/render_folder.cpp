@@ -2,7 +2,6 @@
 
 #include <fmt/format.h>
 #include <tbb/parallel_for.h>
-#include <tbb/task_arena.h>
 
 #include <algorithm>
 #include <cmath>
@@ -11,6 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <tuple>
 
+#include "arena.hpp"
 #include "mapsim/common/io.hpp"
 #include "mapsim/common/json.hpp"
 #include "mapsim/common/labels.hpp"
@@ -106,22 +106,19 @@ void write_render_folder(const fs::path& dir, const Camera& camera, const Render
     const std::string text = camera_json(camera, backend).dump(2) + "\n";
     return std::vector<uint8_t>(text.begin(), text.end());
   });
-  std::vector<std::pair<std::string, std::vector<uint8_t>>> files(encoders.size());
-  tbb::task_arena arena(threads > 0 ? threads : tbb::task_arena::automatic);
-  arena.execute([&] {
-    tbb::parallel_for(size_t{0}, encoders.size(), [&](size_t i) {
-      files[i] = {encoders[i].first, encoders[i].second()};
-    });
-  });
-  std::vector<fs::path> written;
+  // Each file encoded and written on the threads; if one fails, the others written are removed.
+  std::vector<char> written(encoders.size(), 0);
   try {
-    for (const auto& [name, bytes] : files) {
-      write_file_atomic(dir / name, bytes);
-      written.push_back(dir / name);
-    }
+    run_on_threads(threads, [&] {
+      tbb::parallel_for(size_t{0}, encoders.size(), [&](size_t i) {
+        write_file_atomic(dir / encoders[i].first, encoders[i].second());
+        written[i] = 1;
+      });
+    });
   } catch (const Error&) {
     std::error_code ec;
-    for (const auto& path : written) fs::remove(path, ec);
+    for (size_t i = 0; i < encoders.size(); ++i)
+      if (written[i]) fs::remove(dir / encoders[i].first, ec);
     throw;
   }
 }
