@@ -32,6 +32,9 @@ command -v mpirun > /dev/null || { echo "scaling: no mpirun (apt-get install ope
 mkdir -p "$out"
 
 now() { date +%s.%N; }
+# Each run starts after `sync`: the disk's writeback of the run before (hundreds of MB) would otherwise
+# fall into its time.
+start() { sync; now; }
 since() { awk -v a="$1" -v b="$(now)" 'BEGIN { print b - a }'; }  # seconds since $1
 ratio() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.2f", a / b }'; }
 gen() { "$mapsim" generate --preset "$preset" --case "$case" --quiet "$@" > /dev/null; }
@@ -44,19 +47,19 @@ same() {
 echo "scaling: $("$mapsim" --version 2>/dev/null | head -1), --preset $preset --case $case, $(nproc) cores"
 for ((r = 1; r <= rounds; r++)); do
   rm -rf "$out/reference"
-  t0=$(now); gen --threads 1 --out "$out/reference"; one=$(since "$t0")
+  t0=$(start); gen --threads 1 --out "$out/reference"; one=$(since "$t0")
 
-  t0=$(now); gen --threads "$threads" --out "$out/threads"; many=$(since "$t0")
+  t0=$(start); gen --threads "$threads" --out "$out/threads"; many=$(since "$t0")
   same "$out/threads"
 
-  t0=$(now)
+  t0=$(start)
   mpirun --allow-run-as-root --oversubscribe -np "$threads" "$mapsim" generate --preset "$preset" --case "$case" \
     --quiet --threads 1 --out "$out/ranks" > /dev/null
   ranks=$(since "$t0")
   same "$out/ranks"
 
   # The ceiling: T copies of the 1 x 1 at once, no work shared; the slowest one's wall.
-  t0=$(now)
+  t0=$(start)
   pids=()
   for ((k = 0; k < threads; k++)); do gen --threads 1 --out "$out/copy$k" & pids+=($!); done
   for pid in "${pids[@]}"; do wait "$pid"; done
