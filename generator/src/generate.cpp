@@ -135,7 +135,6 @@ struct UnitContext {
   const Renderer* renderer = nullptr;
   Intrinsics intrinsics;
   RenderOptions render_options;
-  tbb::task_arena* arena = nullptr;
 };
 
 // The random streams of a unit, each a function of (seed, unit) only: the plan, and one per agent for
@@ -268,11 +267,9 @@ void write_jobs(const UnitContext& ctx, const std::vector<FileJob>& jobs) {
   for (const FileJob& job : jobs)
     for (const std::string& path : job.paths) folders.insert((ctx.out / path).parent_path());
   for (const fs::path& folder : folders) fs::create_directories(folder);
-  ctx.arena->execute([&] {
-    tbb::parallel_for(size_t{0}, jobs.size(), [&](size_t i) {
-      const std::vector<uint8_t> bytes = jobs[i].encode();
-      for (const std::string& path : jobs[i].paths) write_or_die_for_test(ctx.out / path, bytes);
-    });
+  tbb::parallel_for(size_t{0}, jobs.size(), [&](size_t i) {
+    const std::vector<uint8_t> bytes = jobs[i].encode();
+    for (const std::string& path : jobs[i].paths) write_or_die_for_test(ctx.out / path, bytes);
   });
 }
 
@@ -311,8 +308,7 @@ void write_record(const UnitFrame& u, size_t unit, const Eigen::MatrixXd& overla
 double write_unit(const UnitContext& ctx, const RoadEdge& edge, const CapturedFrame& capture, size_t unit) {
   std::vector<Camera> cameras;
   std::vector<RenderOutput> outputs;
-  double render_s = 0;
-  ctx.arena->execute([&] { render_s = render_agents(ctx, capture, cameras, outputs); });
+  const double render_s = render_agents(ctx, capture, cameras, outputs);
   const size_t n = outputs.size();
 
   std::mt19937_64 plan_rng = seeded_rng(mix_seed(ctx.config->seed, unit, kPlanStream));
@@ -321,10 +317,8 @@ double write_unit(const UnitContext& ctx, const RoadEdge& edge, const CapturedFr
   for (const RenderOutput& o : outputs) depths.push_back(&o.depth_planar);
   Degraded degraded;
   Eigen::MatrixXd overlap;
-  ctx.arena->execute([&] {
-    tbb::parallel_invoke([&] { degraded = degrade_agents(*ctx.config, plan, outputs, unit); },
-                         [&] { overlap = view_overlap(cameras, depths); });
-  });
+  tbb::parallel_invoke([&] { degraded = degrade_agents(*ctx.config, plan, outputs, unit); },
+                       [&] { overlap = view_overlap(cameras, depths); });
   const UnitFrame u{ctx,  edge,    capture,  DatasetLayout::frame_id(capture.frame),
                     plan, outputs, degraded, best_supporters(overlap)};
 
@@ -423,8 +417,7 @@ GenerateSummary generate_dataset(GenerateConfig config, const GenerateOptions& o
   write_meta(ranks, options.out, meta_text, resume);
 
   const int threads = worker_threads(options.threads, ranks);
-  tbb::task_arena arena(threads);
-  UnitContext ctx{options.out, layout, &swarm, &config, renderer.get(), intrinsics, {}, &arena};
+  UnitContext ctx{options.out, layout, &swarm, &config, renderer.get(), intrinsics, {}};
   ctx.render_options.threads = threads;
   ctx.render_options.supersampling = config.supersampling;
   ctx.render_options.shadows = config.shadows;
@@ -433,7 +426,11 @@ GenerateSummary generate_dataset(GenerateConfig config, const GenerateOptions& o
   const auto loop_start = Clock::now();
   const StopRequest stop;
   const bool quiet = options.quiet || (ranks.mpi() && ranks.rank() != 0);
-  const bool stopped = !write_share(ctx, edges, units, shard, quiet, stop, work);
+  // The whole loop on --threads workers: the renderer, the degradations and the encoders share them,
+  // and the renderer's tiles run in this arena instead of one of their own a frame.
+  bool stopped = false;
+  tbb::task_arena(threads).execute(
+      [&] { stopped = !write_share(ctx, edges, units, shard, quiet, stop, work); });
   work.loop_s = seconds_since(loop_start);
   ranks.barrier();
   if (ranks.max(stopped ? 1.0 : 0.0) > 0) throw_interrupted(options.out, units.size());

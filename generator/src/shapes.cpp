@@ -244,7 +244,6 @@ struct Context {
   std::array<std::vector<std::vector<size_t>>, kSplits.size()> pools;
   std::vector<Camera> rig;
   RenderOptions render_options;
-  tbb::task_arena* arena = nullptr;
 };
 
 void write_record(const fs::path& out, size_t unit, const nlohmann::json& record) {
@@ -276,10 +275,8 @@ double write_model_unit(const Context& ctx, size_t model_id, size_t unit) {
         {view_file(model, static_cast<int>(v), "depth.npy"), [&o] { return encode_npy(o.depth_planar); }});
   }
   fs::create_directories((ctx.out / jobs.front().path).parent_path());
-  ctx.arena->execute([&] {
-    tbb::parallel_for(size_t{0}, jobs.size(),
-                      [&](size_t i) { write_or_die_for_test(ctx.out / jobs[i].path, jobs[i].encode()); });
-  });
+  tbb::parallel_for(size_t{0}, jobs.size(),
+                    [&](size_t i) { write_or_die_for_test(ctx.out / jobs[i].path, jobs[i].encode()); });
   write_record(ctx.out, unit, {{"model", model_id}});
   return render_s;
 }
@@ -513,8 +510,7 @@ GenerateSummary generate_shapes_dataset(const GenerateConfig& config, const Gene
   write_meta(ranks, options.out, meta_text, resume);
 
   const int threads = worker_threads(options.threads, ranks);
-  tbb::task_arena arena(threads);
-  Context ctx{&config, options.out, &models, std::move(pools), {}, {}, &arena};
+  Context ctx{&config, options.out, &models, std::move(pools), {}, {}};
   for (const Pose& pose : rig) ctx.rig.push_back(Camera{intrinsics, pose});
   ctx.render_options.threads = threads;
   ctx.render_options.supersampling = config.supersampling;
@@ -524,7 +520,10 @@ GenerateSummary generate_shapes_dataset(const GenerateConfig& config, const Gene
   RankWork work;
   const auto loop_start = Clock::now();
   const StopRequest stop;
-  const bool stopped = !write_share(ctx, trial_list, shard, quiet, stop, work);
+  // The whole loop on --threads workers (the renderer's tiles too, as generate's).
+  bool stopped = false;
+  tbb::task_arena(threads).execute(
+      [&] { stopped = !write_share(ctx, trial_list, shard, quiet, stop, work); });
   work.loop_s = seconds_since(loop_start);
   ranks.barrier();
   if (ranks.max(stopped ? 1.0 : 0.0) > 0) throw_interrupted(options.out, units);
