@@ -24,7 +24,7 @@ if(MAPSIM_SANITIZE)
   set(sanitizer_environment ENVIRONMENT LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/sanitizers/lsan_suppressions.txt)
 endif()
 
-mapsim_test_folder(common mapsim_common opencv_core opencv_imgproc opencv_imgcodecs)
+mapsim_test_folder(common mapsim_common ZLIB::ZLIB opencv_core opencv_imgproc opencv_imgcodecs)
 mapsim_test_folder(renderer mapsim_scenes mapsim_renderer)
 mapsim_test_folder(scenes mapsim_scenes)
 mapsim_test_folder(cli RUNS_MAPSIM mapsim_scenes mapsim_renderer)

@@ -1,7 +1,6 @@
 #include "mapsim/common/io.hpp"
 
 #include <fmt/format.h>
-#include <libdeflate.h>
 #include <linux/magic.h>
 #include <spng.h>
 #include <sys/statfs.h>
@@ -16,6 +15,8 @@
 #include <fstream>
 #include <memory>
 #include <sstream>
+
+#include "deflate.hpp"
 
 namespace mapsim {
 
@@ -126,9 +127,6 @@ void check_can_create_dir(const fs::path& dir) {
 
 namespace {
 
-// Fast, and fixed so that the bytes depend on the pixels alone (docs/dataset-format.md, "Deterministic").
-constexpr int kPngDeflateLevel = 1;
-
 void put_u32(std::vector<uint8_t>& out, uint32_t v) {
   for (int shift = 24; shift >= 0; shift -= 8) out.push_back(static_cast<uint8_t>(v >> shift));
 }
@@ -150,8 +148,10 @@ std::vector<uint8_t> encode_png(const uint8_t* pixels, int width, int height, Pn
   const int sample_bytes = format == PngFormat::kGrey16 ? 2 : 1;
   const size_t row_bytes = static_cast<size_t>(width) * channels * sample_bytes;
   // Every row with the "Up" filter (difference to the row above) and big-endian 16-bit samples. One
-  // fixed filter and fast deflate: libpng's adaptive filter search was half of a dataset's write time.
-  std::vector<uint8_t> filtered((row_bytes + 1) * static_cast<size_t>(height));
+  // fixed filter and a deflate of runs only: libpng's adaptive filter search was half of a dataset's
+  // write time, libdeflate's fastest level 0.83x a render (docs/results/notes/2026-12-22-png-runs.md).
+  thread_local std::vector<uint8_t> filtered;  // kept: a fresh one faults in every page
+  filtered.resize((row_bytes + 1) * static_cast<size_t>(height));
   std::vector<uint8_t> previous(row_bytes, 0), current(row_bytes);
   for (int y = 0; y < height; ++y) {
     const uint8_t* row = pixels + static_cast<size_t>(y) * row_bytes;
@@ -164,14 +164,8 @@ std::vector<uint8_t> encode_png(const uint8_t* pixels, int width, int height, Pn
     for (size_t i = 0; i < row_bytes; ++i) out[i + 1] = static_cast<uint8_t>(current[i] - previous[i]);
     std::swap(previous, current);
   }
-  // A compressor per thread: making one allocates about half a megabyte.
-  thread_local const std::unique_ptr<libdeflate_compressor, void (*)(libdeflate_compressor*)> compressor(
-      libdeflate_alloc_compressor(kPngDeflateLevel), libdeflate_free_compressor);
-  if (!compressor) throw_error("could not allocate a PNG compressor");
-  std::vector<uint8_t> compressed(libdeflate_zlib_compress_bound(compressor.get(), filtered.size()));
-  const size_t compressed_size = libdeflate_zlib_compress(compressor.get(), filtered.data(), filtered.size(),
-                                                          compressed.data(), compressed.size());
-  if (compressed_size == 0) throw_error("could not compress a {}x{} PNG", width, height);
+  const std::vector<uint8_t> compressed =
+      zlib_compress_runs(filtered, static_cast<size_t>(channels) * sample_bytes);
 
   std::vector<uint8_t> png = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
   std::vector<uint8_t> header;
@@ -180,7 +174,7 @@ std::vector<uint8_t> encode_png(const uint8_t* pixels, int width, int height, Pn
   const uint8_t colour_type = channels == 1 ? 0 : channels == 3 ? 2 : 6;
   header.insert(header.end(), {static_cast<uint8_t>(8 * sample_bytes), colour_type, 0, 0, 0});
   put_chunk(png, "IHDR", header.data(), header.size());
-  put_chunk(png, "IDAT", compressed.data(), compressed_size);
+  put_chunk(png, "IDAT", compressed.data(), compressed.size());
   put_chunk(png, "IEND", nullptr, 0);
   return png;
 }
