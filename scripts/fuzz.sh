@@ -7,7 +7,7 @@ set -euo pipefail
 seconds=${1:-600}
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=$root/build-fuzz
-targets=(config road_graph off image frames labels)
+targets=(config road_graph off image deflate frames labels)
 if [[ $# -gt 1 ]]; then targets=("${@:2}"); fi
 
 cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang \
