@@ -26,7 +26,7 @@ variant: paper           # paper: the paper's formulas; reference: the released 
 test_split: test         # the split the figures are of; val or train for a dataset without test frames (--test-split)
 # A case's own settings in place of the ones above, by case (srms, mrms, mrmps, shapes); a key left out
 # is the run's. Keys: input_size (a square input), batch, iterations, output_stride, query_size,
-# self_warmup, key_query_width.
+# self_warmup, own_dropout, key_query_width.
 cases:
   shapes:
     batch: 8             # 72 views a step: at 18 the held-out validation still rose
@@ -34,6 +34,8 @@ cases:
     iterations: 3000
     key_query_width: 0.0625  # 16 channels: this trunk runs at the encoder's stride, so costs as much
     output_stride: 16    # a 3 x 3 grid: at 16 x 16 (64 x 64, stride 4) the degraded views lost their object
+  mrms:
+    own_dropout: 0.25    # validation higher in 2 of 3 seeds than at 0.5, fewer links from normal agents
   srms:
     query_size: 8        # the paper's Q in SRMS (every preset's)
     self_warmup: 0.25    # its one scored agent's row took itself without it

@@ -30,6 +30,7 @@ BenchConfig for_case(const BenchConfig& config, const DatasetIndex& index) {
   if (s.output_stride) c.output_stride = *s.output_stride;
   if (s.query_size) c.query_size = *s.query_size;
   if (s.self_warmup) c.self_warmup = *s.self_warmup;
+  if (s.own_dropout) c.own_dropout = *s.own_dropout;
   if (s.key_query_width) c.key_query_width = *s.key_query_width;
   return c;
 }
@@ -71,6 +72,9 @@ BenchConfig preset_config(const std::string& name) {
     // (2026-12-21-srms-warmup.md).
     c.own_dropout = 0.5;
     c.cases["srms"].self_warmup = 0.25;
+    // MRMS at a quarter: validation higher in 2 of 3 seeds, the normal agents' links 0.4 instead of 0.6
+    // to 0.9 (2026-12-22-mrms-own-dropout.md).
+    c.cases["mrms"].own_dropout = 0.25;
     c.cases["shapes"].output_stride = 16;  // a 3 x 3 grid: at 16 x 16 the degraded views lost their object
     // 72 views a step: at 18 the held-out validation still rose through the last quarter, and batch 8
     // scored 6 to 8 points higher (docs/results/notes/2026-12-20-shapes-validation.md).
@@ -137,6 +141,7 @@ void apply_cases(BenchConfig& c, ConfigMap cases, const fs::path& path) {
       check_stride(path, "cases." + info.name + ".output_stride", *s.output_stride, false, c.backbone);
     get_optional(e, "query_size", s.query_size, int64_t{1}, int64_t{65536});
     get_optional(e, "self_warmup", s.self_warmup, 0.0, 0.99);
+    get_optional(e, "own_dropout", s.own_dropout, 0.0, 0.99);
     get_optional(e, "key_query_width", s.key_query_width, 0.0, 4.0);
     e.finish();
   }
@@ -249,6 +254,7 @@ std::string to_yaml(const BenchConfig& c) {
     if (s.output_stride) out << YAML::Key << "output_stride" << YAML::Value << *s.output_stride;
     if (s.query_size) out << YAML::Key << "query_size" << YAML::Value << *s.query_size;
     if (s.self_warmup) out << YAML::Key << "self_warmup" << YAML::Value << *s.self_warmup;
+    if (s.own_dropout) out << YAML::Key << "own_dropout" << YAML::Value << *s.own_dropout;
     if (s.key_query_width) out << YAML::Key << "key_query_width" << YAML::Value << *s.key_query_width;
     out << YAML::EndMap;
   }

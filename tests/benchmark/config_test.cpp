@@ -90,6 +90,8 @@ TEST(BenchConfig, CasesSectionOfAFileKeepsThePresetsOtherKeysOfThatCase) {
   EXPECT_EQ(for_case(c, index_of("mrms")).batch, 2);
   EXPECT_EQ(resolved_key_query_width(for_case(c, index_of("mrms"))), c.width);
   EXPECT_EQ(c.cases.at("srms").self_warmup, 0.25);
+  EXPECT_EQ(for_case(c, index_of("mrms")).own_dropout, 0.25);
+  EXPECT_EQ(for_case(c, index_of("srms")).own_dropout, 0.5);
   // What the run writes reads back to the same settings.
   write_text_atomic(dir / "resolved.yaml", to_yaml(c));
   BenchConfig back = preset_config("smoke");
@@ -128,6 +130,8 @@ TEST(BenchConfig, CasesSectionRejectsAnUnknownCaseOrKeyNamingItsPath) {
   EXPECT_NE(stride.find("cases.shapes.output_stride: 12 is not 4, 8, 16, 32"), std::string::npos) << stride;
   const std::string range = config_error("cases:\n  srms: {self_warmup: 1.5}\n");
   EXPECT_NE(range.find("cases.srms.self_warmup: 1.5 is outside"), std::string::npos) << range;
+  const std::string dropout = config_error("cases:\n  mrms: {own_dropout: 1}\n");
+  EXPECT_NE(dropout.find("cases.mrms.own_dropout: 1 is outside"), std::string::npos) << dropout;
 }
 
 TEST(BenchConfig, UnknownKeyNamesFileAndKey) {

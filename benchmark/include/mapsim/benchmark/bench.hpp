@@ -23,6 +23,7 @@ struct CaseSettings {
   std::optional<int> output_stride;  // where a whole object needs a coarser grid than a street
   std::optional<int64_t> query_size;
   std::optional<double> self_warmup;
+  std::optional<double> own_dropout;
   std::optional<double> key_query_width;
 };
 
