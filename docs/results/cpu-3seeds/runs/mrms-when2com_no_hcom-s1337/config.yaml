@@ -1,4 +1,4 @@
-# mapsim bench --data /work/K/data/mrms --split mrms --methods when2com_no_hcom --preset cpu --config /work/K/configs/mrms-when2com_no_hcom-s1337.yaml
+# mapsim bench --data /work/M/data/mrms --split mrms --methods when2com_no_hcom --preset cpu --config /work/M/configs/mrms-when2com_no_hcom-s1337.yaml
 input_width: 64
 input_height: 64
 backbone: convnet
@@ -24,6 +24,8 @@ own_dropout: 0.5
 variant: paper
 test_split: test
 cases:
+  mrms:
+    own_dropout: 0.25
   shapes:
     input_size: 48
     batch: 8
@@ -32,4 +34,4 @@ cases:
     key_query_width: 0.0625
   srms:
     query_size: 8
-    self_warmup: 0.5
+    self_warmup: 0.25
