@@ -33,6 +33,7 @@ cases:
     input_size: 48       # the 64 x 64 views area-averaged: the accuracy held in 0.57 of the time
     iterations: 3000
     key_query_width: 0.0625  # 16 channels: this trunk runs at the encoder's stride, so costs as much
+    own_dropout: 0.25    # When2com's validation higher in 2 of 3 seeds than at 0.5
     output_stride: 16    # a 3 x 3 grid: at 16 x 16 (64 x 64, stride 4) the degraded views lost their object
   mrms:
     own_dropout: 0.25    # validation higher in 2 of 3 seeds than at 0.5, fewer links from normal agents

@@ -72,9 +72,10 @@ BenchConfig preset_config(const std::string& name) {
     // (2026-12-21-srms-warmup.md).
     c.own_dropout = 0.5;
     c.cases["srms"].self_warmup = 0.25;
-    // MRMS at a quarter: validation higher in 2 of 3 seeds, the normal agents' links 0.4 instead of 0.6
-    // to 0.9 (2026-12-22-mrms-own-dropout.md).
+    // MRMS and the 3D shapes at a quarter: When2com's validation higher in 2 of 3 seeds in both, MRMS's
+    // normal agents' links 0.4 instead of 0.6 to 0.9 (2026-12-22-mrms-own-dropout.md).
     c.cases["mrms"].own_dropout = 0.25;
+    c.cases["shapes"].own_dropout = 0.25;
     c.cases["shapes"].output_stride = 16;  // a 3 x 3 grid: at 16 x 16 the degraded views lost their object
     // 72 views a step: at 18 the held-out validation still rose through the last quarter, and batch 8
     // scored 6 to 8 points higher (docs/results/notes/2026-12-20-shapes-validation.md).

@@ -91,6 +91,7 @@ TEST(BenchConfig, CasesSectionOfAFileKeepsThePresetsOtherKeysOfThatCase) {
   EXPECT_EQ(resolved_key_query_width(for_case(c, index_of("mrms"))), c.width);
   EXPECT_EQ(c.cases.at("srms").self_warmup, 0.25);
   EXPECT_EQ(for_case(c, index_of("mrms")).own_dropout, 0.25);
+  EXPECT_EQ(shapes.own_dropout, 0.25);
   EXPECT_EQ(for_case(c, index_of("srms")).own_dropout, 0.5);
   // What the run writes reads back to the same settings.
   write_text_atomic(dir / "resolved.yaml", to_yaml(c));
