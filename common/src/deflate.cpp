@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <array>
 #include <cstring>
-#include <numeric>
 
 #include "mapsim/common/error.hpp"
 
@@ -242,8 +241,8 @@ std::vector<uint8_t> zlib_compress_runs(std::span<const uint8_t> data, size_t di
   do {
     const size_t end = std::min(n, i + kBlockInput);
     std::array<uint32_t, kLitLenSymbols> litlen_freq{};
-    std::array<std::array<uint32_t, 256>, 4> literal_freq{};  // four tables: a run of one byte value
-                                                              // would otherwise wait on one counter
+    // Four literal tables, used in turn: a run of one byte value would otherwise wait on one counter.
+    std::array<std::array<uint32_t, 256>, 4> literal_freq{};
     uint32_t matches = 0;
     uint16_t* token = tokens.data();
     while (i < end) {
