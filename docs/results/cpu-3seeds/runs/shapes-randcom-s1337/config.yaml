@@ -1,10 +1,10 @@
-# mapsim bench --data /work/G6/data/shapes --split shapes --methods randcom --preset cpu --config /work/G6/configs/shapes-randcom-s1337.yaml
+# mapsim bench --data /work/H/data/shapes --split shapes --methods randcom --preset cpu --config /work/H/configs/shapes-randcom-s1337.yaml
 input_width: 64
 input_height: 64
 backbone: convnet
 width: 0.125
 output_stride: 4
-key_query_stride: 16
+key_query_stride: 0
 key_query_width: 0
 batch: 2
 iterations: 3000
@@ -24,12 +24,15 @@ own_dropout: 0.5
 variant: paper
 test_split: test
 cases:
+  mrms:
+    own_dropout: 0.25
   shapes:
     input_size: 48
     batch: 8
     iterations: 3000
     output_stride: 16
+    own_dropout: 0.25
     key_query_width: 0.0625
   srms:
     query_size: 8
-    self_warmup: 0.5
+    self_warmup: 0.25
