@@ -82,7 +82,7 @@ class BitWriter {
     bits_ = bytes == 8 ? 0 : bits_ >> (8 * bytes);
     count_ &= 7;
   }
-  void write(uint64_t value, int count) {  // count <= 32
+  void write(uint64_t value, int count) {  // count <= 56
     put(value, count);
     flush();
   }
@@ -162,6 +162,12 @@ void canonical_codes(const uint8_t* lengths, int symbols, uint16_t* codes) {
   }
 }
 
+// A prefix code of `freq`: its lengths, then its canonical codes.
+void prefix_code(const uint32_t* freq, int symbols, int max_bits, uint8_t* lengths, uint16_t* codes) {
+  huffman_lengths(freq, symbols, max_bits, lengths);
+  canonical_codes(lengths, symbols, codes);
+}
+
 struct Code {
   std::array<uint8_t, kLitLenSymbols> litlen_lengths{};
   std::array<uint16_t, kLitLenSymbols> litlen_codes{};
@@ -198,8 +204,7 @@ void write_header(BitWriter& out, const Code& code, bool final) {
   for (const auto& [symbol, extra] : tokens) ++freq[symbol];
   std::array<uint8_t, kCodeLengthSymbols> lengths{};
   std::array<uint16_t, kCodeLengthSymbols> codes{};
-  huffman_lengths(freq.data(), kCodeLengthSymbols, 7, lengths.data());
-  canonical_codes(lengths.data(), kCodeLengthSymbols, codes.data());
+  prefix_code(freq.data(), kCodeLengthSymbols, 7, lengths.data(), codes.data());
   int hclen = kCodeLengthSymbols;
   while (hclen > 4 && lengths[kCodeLengthOrder[hclen - 1]] == 0) --hclen;
 
@@ -283,12 +288,10 @@ std::vector<uint8_t> zlib_compress_runs(std::span<const uint8_t> data, size_t di
     litlen_freq[kEndOfBlock] = 1;
 
     Code code;
-    huffman_lengths(litlen_freq.data(), kLitLenSymbols, 15, code.litlen_lengths.data());
-    canonical_codes(code.litlen_lengths.data(), kLitLenSymbols, code.litlen_codes.data());
+    prefix_code(litlen_freq.data(), kLitLenSymbols, 15, code.litlen_lengths.data(), code.litlen_codes.data());
     std::array<uint32_t, kDistSymbols> dist_freq{};
     dist_freq[dist_code] = matches;
-    huffman_lengths(dist_freq.data(), kDistSymbols, 15, code.dist_lengths.data());
-    canonical_codes(code.dist_lengths.data(), kDistSymbols, code.dist_codes.data());
+    prefix_code(dist_freq.data(), kDistSymbols, 15, code.dist_lengths.data(), code.dist_codes.data());
     write_header(bits, code, i == n);
 
     // Each token's bits and their count: a literal's code, or a match's length code, its extra bits
@@ -308,10 +311,7 @@ std::vector<uint8_t> zlib_compress_runs(std::span<const uint8_t> data, size_t di
                               (dist_bits << length_count);
       token_count[256 + len] = static_cast<uint8_t>(length_count + dist_count);
     }
-    for (const uint16_t* t = tokens.data(); t != token; ++t) {
-      bits.put(token_bits[*t], token_count[*t]);
-      bits.flush();
-    }
+    for (const uint16_t* t = tokens.data(); t != token; ++t) bits.write(token_bits[*t], token_count[*t]);
     bits.write(code.litlen_codes[kEndOfBlock], code.litlen_lengths[kEndOfBlock]);
   } while (i < n);
   uint8_t* end = bits.finish();
